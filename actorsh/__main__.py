@@ -1,0 +1,5 @@
+"""``python -m actorsh`` entry point."""
+
+from actorsh.cli import main
+
+raise SystemExit(main())

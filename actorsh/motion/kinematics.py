@@ -1,0 +1,154 @@
+"""Rotation helpers and forward kinematics over joint hierarchies.
+
+Conventions: right-handed, column vectors, angles in degrees at the edges and radians
+inside. An Euler order string such as ``"ZXY"`` means intrinsic rotations applied in that
+order, R = Rz · Rx · Ry, exactly as BVH ``CHANNELS … Zrotation Xrotation Yrotation``.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+
+def axis_rotation(axis: str, angle_rad: np.ndarray) -> np.ndarray:
+    """Rotation matrices about one principal axis.
+
+    Parameters
+    ----------
+    axis
+        ``"X"``, ``"Y"`` or ``"Z"``.
+    angle_rad
+        Angles, shape ``(...)``.
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(..., 3, 3)``.
+    """
+    angle_rad = np.asarray(angle_rad, dtype=float)
+    cos, sin = np.cos(angle_rad), np.sin(angle_rad)
+    zero, one = np.zeros_like(angle_rad), np.ones_like(angle_rad)
+    if axis == "X":
+        rows = [[one, zero, zero], [zero, cos, -sin], [zero, sin, cos]]
+    elif axis == "Y":
+        rows = [[cos, zero, sin], [zero, one, zero], [-sin, zero, cos]]
+    elif axis == "Z":
+        rows = [[cos, -sin, zero], [sin, cos, zero], [zero, zero, one]]
+    else:
+        raise ValueError(f"axis must be X, Y or Z, not {axis!r}")
+    return np.stack([np.stack(row, axis=-1) for row in rows], axis=-2)
+
+
+def euler_to_matrix(angles_deg: np.ndarray, order: str = "ZXY") -> np.ndarray:
+    """Intrinsic Euler angles to rotation matrices.
+
+    Parameters
+    ----------
+    angles_deg
+        Shape ``(..., 3)``; column ``i`` is the angle about axis ``order[i]``.
+    order
+        Axis order as the BVH channels list them.
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(..., 3, 3)``: ``R = R[order[0]] @ R[order[1]] @ R[order[2]]``.
+    """
+    radians = np.deg2rad(np.asarray(angles_deg, dtype=float))
+    result = axis_rotation(order[0], radians[..., 0])
+    for index in (1, 2):
+        result = result @ axis_rotation(order[index], radians[..., index])
+    return result
+
+
+def matrix_to_euler_zxy(matrix: np.ndarray) -> np.ndarray:
+    """Rotation matrices to ZXY Euler angles (inverse of ``euler_to_matrix(·, "ZXY")``).
+
+    Parameters
+    ----------
+    matrix
+        Shape ``(..., 3, 3)``.
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(..., 3)`` in degrees, columns (Z, X, Y); X in [-90, 90].
+    """
+    # R = Rz Rx Ry: R[2,1] = sin x, R[0,1] = -sin z cos x, R[1,1] = cos z cos x,
+    # R[2,0] = -cos x sin y, R[2,2] = cos x cos y.
+    sin_x = np.clip(matrix[..., 2, 1], -1.0, 1.0)
+    x = np.arcsin(sin_x)
+    z = np.arctan2(-matrix[..., 0, 1], matrix[..., 1, 1])
+    y = np.arctan2(-matrix[..., 2, 0], matrix[..., 2, 2])
+    return np.rad2deg(np.stack([z, x, y], axis=-1))
+
+
+def unwrap_degrees(angles_deg: np.ndarray, axis: int = 0) -> np.ndarray:
+    """Remove ±360° jumps along ``axis`` so channel curves stay continuous."""
+    return np.rad2deg(np.unwrap(np.deg2rad(angles_deg), axis=axis))
+
+
+def forward_kinematics(
+    parents: Sequence[int],
+    offsets: np.ndarray,
+    local_rotations: np.ndarray,
+    root_positions: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """World positions and orientations of every joint over time.
+
+    Parameters
+    ----------
+    parents
+        Parent index per joint (``-1`` for the root); parents come before children.
+    offsets
+        Rest offsets from the parent, shape ``(J, 3)``.
+    local_rotations
+        Local rotation matrices, shape ``(F, J, 3, 3)``.
+    root_positions
+        Root translation per frame, shape ``(F, 3)`` (added to the root's offset).
+
+    Returns
+    -------
+    positions : np.ndarray
+        Shape ``(F, J, 3)``.
+    rotations : np.ndarray
+        World rotation matrices, shape ``(F, J, 3, 3)``.
+    """
+    frames, joints = local_rotations.shape[:2]
+    positions = np.empty((frames, joints, 3))
+    rotations = np.empty((frames, joints, 3, 3))
+    for joint, parent in enumerate(parents):
+        if parent < 0:
+            rotations[:, joint] = local_rotations[:, joint]
+            positions[:, joint] = root_positions + offsets[joint]
+        else:
+            rotations[:, joint] = rotations[:, parent] @ local_rotations[:, joint]
+            positions[:, joint] = positions[:, parent] + rotations[:, parent] @ offsets[joint]
+    return positions, rotations
+
+
+def rotation_between(source: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """The smallest rotation taking unit vectors ``source`` onto ``target``.
+
+    Parameters
+    ----------
+    source, target
+        Shape ``(..., 3)``, need not be normalised; not anti-parallel.
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(..., 3, 3)``.
+    """
+    a = source / np.linalg.norm(source, axis=-1, keepdims=True)
+    b = target / np.linalg.norm(target, axis=-1, keepdims=True)
+    axis = np.cross(a, b)
+    cos = np.sum(a * b, axis=-1)
+    skew = np.zeros(axis.shape[:-1] + (3, 3))
+    skew[..., 0, 1], skew[..., 0, 2] = -axis[..., 2], axis[..., 1]
+    skew[..., 1, 0], skew[..., 1, 2] = axis[..., 2], -axis[..., 0]
+    skew[..., 2, 0], skew[..., 2, 1] = -axis[..., 1], axis[..., 0]
+    factor = (1.0 / (1.0 + cos))[..., None, None]
+    return np.eye(3) + skew + skew @ skew * factor
