@@ -25,13 +25,27 @@ class FourierCurve:
         """Evaluate at gait ``phase`` (any shape) with the oscillation scaled by ``amplitude``."""
         return self.a0 + amplitude * self.oscillation(phase)
 
-    def oscillation(self, phase: np.ndarray) -> np.ndarray:
-        """The curve without its mean, same shape as ``phase``."""
-        angle = 2.0 * np.pi * np.asarray(phase, dtype=float)
-        total = np.zeros_like(angle)
-        for harmonic, (a, b) in enumerate(zip(self.cos, self.sin), start=1):
-            total += a * np.cos(harmonic * angle) + b * np.sin(harmonic * angle)
+    def oscillation(self, phase: np.ndarray | "HarmonicBasis") -> np.ndarray:
+        """The curve without its mean, same shape as ``phase``.
+
+        ``phase`` may be a :class:`HarmonicBasis` built once for many curves sharing it.
+        """
+        basis = phase if isinstance(phase, HarmonicBasis) else HarmonicBasis(phase, len(self.cos))
+        total = np.zeros(basis.shape)
+        for harmonic, (a, b) in enumerate(zip(self.cos, self.sin)):
+            total += a * basis.cos[harmonic] + b * basis.sin[harmonic]
         return total
+
+
+class HarmonicBasis:
+    """cos(2πkφ) and sin(2πkφ) for k = 1…``harmonics``, computed once per phase array."""
+
+    def __init__(self, phase: np.ndarray, harmonics: int = 3) -> None:
+        angle = 2.0 * np.pi * np.asarray(phase, dtype=float)
+        self.shape = angle.shape
+        multiples = np.arange(1, harmonics + 1).reshape((-1,) + (1,) * angle.ndim)
+        self.cos = np.cos(multiples * angle)
+        self.sin = np.sin(multiples * angle)
 
 
 # Harmonics 1–3 (gait-facts.md §2, dataset A "Spont").

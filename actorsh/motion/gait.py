@@ -152,6 +152,14 @@ def _sharpen(phase: np.ndarray, sharpness: float) -> np.ndarray:
     return (angle - sharpness * np.sin(2.0 * angle) / 2.0) / (2.0 * np.pi)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of ``(F, 3)`` arrays (np.cross has a large fixed overhead)."""
+    return np.stack(
+        [a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]],
+        axis=1,
+    )
+
+
 def _leg_length(knee_deg: np.ndarray) -> np.ndarray:
     """Hip-to-ankle distance for a knee flexion (law of cosines), cm."""
     knee = np.deg2rad(knee_deg)
@@ -238,7 +246,9 @@ def generate(
         euler[:, J[joint_name]] = channels
     for joint_name, channels in legs["channels"].items():
         euler[:, J[joint_name]] = channels
-    euler = unwrap_degrees(euler, axis=0)
+    # IK-derived channels can cross ±180° between frames; keep them continuous.
+    legs_idx = [J[name] for name in legs["channels"]]
+    euler[:, legs_idx] = unwrap_degrees(euler[:, legs_idx], axis=0)
 
     stance = legs["stance"]
     left_contact = np.flatnonzero(np.diff(np.floor(phase), prepend=-1.0) > 0)
@@ -258,6 +268,8 @@ def _soft_clip(values: np.ndarray, low: float, high: float, knee: float = 4.0) -
     """Clip into [low, high] with smooth (softplus) shoulders ``knee`` degrees wide."""
     margin = min(knee, (high - low) / 4.0)
     inner_low, inner_high = low + margin, high - margin
+    if values.min() >= inner_low and values.max() <= inner_high:
+        return values
     above = values - inner_high
     below = inner_low - values
     result = np.where(above > 0, inner_high + margin * np.tanh(above / margin), values)
@@ -271,11 +283,16 @@ def _channels_from_anatomical(joint: str, angles: Mapping[str, np.ndarray], fram
     combinations saturate like a real joint instead of breaking it.
     """
     result = np.zeros((frames, 3))
-    for dof in skeleton.DOFS:
-        if dof.joint == joint and dof.axis in angles:
+    for dof in _DOFS_OF_JOINT[joint]:
+        if dof.axis in angles:
             angle = _soft_clip(np.broadcast_to(angles[dof.axis], (frames,)), dof.low, dof.high)
             result[:, skeleton.CHANNEL_AXES.index(dof.axis)] = dof.sign * angle
     return result
+
+
+_DOFS_OF_JOINT: dict[str, list[skeleton.Dof]] = {
+    joint.name: [dof for dof in skeleton.DOFS if dof.joint == joint.name] for joint in skeleton.JOINTS
+}
 
 
 def _upper_body(
@@ -291,9 +308,10 @@ def _upper_body(
 
     # Pelvis (world): amplitudes grow with speed (gait-facts.md §1.5).
     pelvis_scale = 0.45 + 0.55 * sf
-    tilt = fourier.PELVIS_TILT.oscillation(phase) * pelvis_scale + 1.2 * values["heaviness"] * _impacts(phase)
-    obliquity = fourier.PELVIS_OBLIQUITY.oscillation(phase) * pelvis_scale * (0.75 + 0.25 * values["lateral_sway"])
-    rotation = fourier.PELVIS_ROTATION.oscillation(phase) * pelvis_scale * values["pelvis_rotation"] * amp_noise
+    basis = fourier.HarmonicBasis(phase)
+    tilt = fourier.PELVIS_TILT.oscillation(basis) * pelvis_scale + 1.2 * values["heaviness"] * _impacts(phase)
+    obliquity = fourier.PELVIS_OBLIQUITY.oscillation(basis) * pelvis_scale * (0.75 + 0.25 * values["lateral_sway"])
+    rotation = fourier.PELVIS_ROTATION.oscillation(basis) * pelvis_scale * values["pelvis_rotation"] * amp_noise
     pelvis = {"X": tilt, "Z": obliquity, "Y": rotation}
 
     # Trunk: the thorax counter-rotates against the pelvis and stays nearly upright.
@@ -318,7 +336,7 @@ def _upper_body(
     chest_pitch = lean + trunk_bob
     arms: dict[str, dict[str, np.ndarray]] = {}
     for side, offset, side_scale in (("Left", 0.0, asym), ("Right", 0.5, 1.0 / asym)):
-        side_phase = _sharpen(phase + offset, sharp)
+        side_phase = fourier.HarmonicBasis(_sharpen(phase + offset, sharp))
         swing = values["arm_swing"] * arm_speed * side_scale * amp_noise
         flexion = -5.0 + 0.8 * chest_pitch + fourier.SHOULDER_FLEXION.oscillation(side_phase) * swing
         abduction = values["arm_out"] + 0.3 * fourier.SHOULDER_ABDUCTION.oscillation(side_phase) * swing
@@ -661,11 +679,11 @@ def _two_bone_ik(hip: np.ndarray, ankle_target: np.ndarray, forward: np.ndarray)
     sin_hip = np.sqrt(np.clip(1.0 - cos_hip**2, 0.0, 1.0))
     knee = hip + THIGH * (cos_hip[:, None] * along + sin_hip[:, None] * knee_dir)
     ankle = hip + clamped[:, None] * along
-    hinge = np.cross(knee_dir, along)
+    hinge = _cross(knee_dir, along)
     hinge /= np.linalg.norm(hinge, axis=1, keepdims=True)
 
     def bone_frame(down: np.ndarray) -> np.ndarray:
         up = -down / np.linalg.norm(down, axis=1, keepdims=True)
-        return np.stack([hinge, up, np.cross(hinge, up)], axis=2)
+        return np.stack([hinge, up, _cross(hinge, up)], axis=2)
 
     return {"thigh_rot": bone_frame(knee - hip), "shank_rot": bone_frame(ankle - knee)}

@@ -29,16 +29,23 @@ def axis_rotation(axis: str, angle_rad: np.ndarray) -> np.ndarray:
     """
     angle_rad = np.asarray(angle_rad, dtype=float)
     cos, sin = np.cos(angle_rad), np.sin(angle_rad)
-    zero, one = np.zeros_like(angle_rad), np.ones_like(angle_rad)
-    if axis == "X":
-        rows = [[one, zero, zero], [zero, cos, -sin], [zero, sin, cos]]
-    elif axis == "Y":
-        rows = [[cos, zero, sin], [zero, one, zero], [-sin, zero, cos]]
-    elif axis == "Z":
-        rows = [[cos, -sin, zero], [sin, cos, zero], [zero, zero, one]]
-    else:
+    # Index pairs (row, col) of the cos and ±sin entries for each axis.
+    first, second = _AXIS_PLANES.get(axis, (None, None))
+    if first is None:
         raise ValueError(f"axis must be X, Y or Z, not {axis!r}")
-    return np.stack([np.stack(row, axis=-1) for row in rows], axis=-2)
+    result = np.zeros(angle_rad.shape + (3, 3))
+    keep = 3 - first - second
+    result[..., keep, keep] = 1.0
+    result[..., first, first] = cos
+    result[..., second, second] = cos
+    result[..., first, second] = -sin
+    result[..., second, first] = sin
+    return result
+
+
+# For a right-handed rotation about an axis, the plane it turns: (first, second) with
+# first → second positive (X: Y→Z, Y: Z→X, Z: X→Y).
+_AXIS_PLANES: dict[str, tuple[int, int]] = {"X": (1, 2), "Y": (2, 0), "Z": (0, 1)}
 
 
 def euler_to_matrix(angles_deg: np.ndarray, order: str = "ZXY") -> np.ndarray:

@@ -1,0 +1,62 @@
+"""``actorsh model show|weights``: the emotion expression model as in the paper's figures."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from actorsh import model as model_pkg
+from actorsh.atomic import write_text_atomic
+from actorsh.errors import EXIT_OK, EXIT_USAGE
+from actorsh.i18n import tr
+from actorsh.model import render
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add ``model`` with its ``show`` and ``weights`` sub-commands."""
+    parser = subparsers.add_parser(
+        "model", help=tr("感情表出モデル(木・重み)を表示", "show the emotion expression model (tree, weights)"))
+    parser.set_defaults(handler=lambda args: _no_action(parser))
+    actions = parser.add_subparsers(dest="model_command")
+
+    show = actions.add_parser("show", help=tr("クラスター木を表示(論文の図 1・2)", "show the cluster tree (paper's Figs. 1–2)"))
+    show.add_argument("--unweighted", action="store_true",
+                      help=tr("重みなしモデル(システム I)", "the unweighted model (System I)"))
+    show.add_argument("--level", type=int, choices=(18, 72), default=18,
+                      help=tr("クラスター数(既定 18)", "number of clusters (default 18)"))
+    show.add_argument("--json", action="store_true", help=tr("JSON で出力", "print JSON"))
+    show.add_argument("--svg", metavar="FILE", help=tr("樹形図を SVG で保存", "also write the dendrogram as SVG"))
+    show.set_defaults(handler=_show)
+
+    weights = actions.add_parser("weights", help=tr("関節動作ごとの分散比 F_k", "variance ratio F_k per DOF"))
+    weights.add_argument("--unweighted", action="store_true",
+                         help=tr("重みなしモデル(システム I)", "the unweighted model (System I)"))
+    weights.add_argument("--json", action="store_true", help=tr("JSON で出力", "print JSON"))
+    weights.set_defaults(handler=_weights)
+
+
+def _no_action(parser: argparse.ArgumentParser) -> int:
+    parser.print_help(sys.stderr)
+    return EXIT_USAGE
+
+
+def _show(args: argparse.Namespace) -> int:
+    model = model_pkg.default_model(weighted=not args.unweighted)
+    if args.svg:
+        path = write_text_atomic(args.svg, render.render_svg(model, args.level))
+        print(tr(f"SVG を書きました: {path}", f"wrote SVG: {path}"), file=sys.stderr)
+    if args.json:
+        print(json.dumps(render.model_json(model, args.level), ensure_ascii=False))
+    else:
+        sys.stdout.write(render.render_tree_text(model, args.level))
+    return EXIT_OK
+
+
+def _weights(args: argparse.Namespace) -> int:
+    model = model_pkg.default_model(weighted=not args.unweighted)
+    if args.json:
+        print(json.dumps(render.weights_json(model), ensure_ascii=False))
+    else:
+        sys.stdout.write(render.render_weights(model))
+    return EXIT_OK

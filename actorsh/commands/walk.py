@@ -1,0 +1,143 @@
+"""``actorsh walk``: one walk from generator parameters or a lexicon word, as BVH.
+
+Examples::
+
+    actorsh walk -o walk.bvh
+    actorsh walk --set speed=0.8 --set head_pitch=25 --cycles 4 -o sad.bvh
+    actorsh walk --word とぼとぼ --intensity 0.7 -o - | some-viewer
+    actorsh walk --list
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import TYPE_CHECKING
+
+from actorsh.bvh import format_bvh
+from actorsh.errors import EXIT_OK, UsageError
+from actorsh.i18n import language, tr
+from actorsh.motion import gait
+from actorsh.motion.export import motion_to_document
+from actorsh.motion.params import PARAM_SPECS, make_params, parse_assignments
+from actorsh.atomic import write_text_atomic
+
+if TYPE_CHECKING:
+    from actorsh.vocab import Word
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add the ``walk`` sub-command."""
+    parser = subparsers.add_parser(
+        "walk",
+        help="write one walk as BVH / 歩行を1つ BVH に書き出す",
+        description="Generate one walk from parameters (--set) or a lexicon word (--word) and write it as BVH.",
+    )
+    parser.add_argument("--word", metavar="W", help="lexicon emotion word, any known spelling (e.g. とぼとぼ)")
+    parser.add_argument("--intensity", type=float, default=1.0, metavar="X", help="strength of the word's manner, 0–1.5 (default 1)")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="set a parameter (see --list)")
+    length = parser.add_mutually_exclusive_group()
+    length.add_argument("--cycles", type=int, metavar="N", help="whole gait cycles (default 2)")
+    length.add_argument("--seconds", type=float, metavar="S", help="duration, rounded to whole cycles")
+    parser.add_argument("--fps", type=float, default=60.0, metavar="F", help="frames per second (default 60)")
+    parser.add_argument("--seed", type=int, default=0, metavar="N", help="seed of the stride-to-stride variation")
+    parser.add_argument("-o", "--output", metavar="FILE", help="BVH file to write, or - for stdout")
+    parser.add_argument("--list", action="store_true", help="list the parameters with units, ranges and defaults")
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Generate and write the walk (or list the parameters)."""
+    if args.list:
+        print(parameter_table())
+        return EXIT_OK
+    if not args.output:
+        raise UsageError("出力先を -o FILE（標準出力なら -o -）で指定してください", "give an output with -o FILE (or -o - for stdout)")
+    if args.seconds is not None and not (0.2 <= args.seconds <= 3600):
+        raise UsageError(f"--seconds は 0.2〜3600 です（{args.seconds}）", f"--seconds must be 0.2..3600, not {args.seconds}")
+    overrides = parse_assignments(args.set)
+    params = dict(word_params(args.word, args.intensity)) if args.word else {}
+    params.update(overrides)
+    motion = gait.generate(make_params(params), cycles=args.cycles, seconds=args.seconds, fps=args.fps, seed=args.seed)
+    text = format_bvh(motion_to_document(motion))
+    if args.output == "-":
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    else:
+        write_text_atomic(args.output, text)
+        print(
+            tr(
+                f"{args.output} に書き出しました（{motion.n_frames} フレーム、{motion.n_frames / motion.fps:.2f} 秒）",
+                f"wrote {args.output} ({motion.n_frames} frames, {motion.n_frames / motion.fps:.2f} s)",
+            ),
+            file=sys.stderr,
+        )
+    return EXIT_OK
+
+
+def word_params(word: str, intensity: float) -> dict[str, float]:
+    """Generator parameters of a lexicon word in any spelling the lexicon knows.
+
+    Raises
+    ------
+    UsageError
+        For an unknown word (with near matches) or an intensity outside 0–1.5.
+    """
+    if not (0.0 <= intensity <= 1.5):
+        raise UsageError(f"--intensity は 0〜1.5 です（{intensity}）", f"--intensity must be 0..1.5, not {intensity}")
+    return find_word(word).params(intensity)
+
+
+def find_word(text: str) -> "Word":
+    """The lexicon word spelled ``text``: headword, alias or reading, kana-insensitively.
+
+    Raises
+    ------
+    UsageError
+        When no word matches; the message suggests up to five near spellings.
+    """
+    import difflib
+    import unicodedata
+
+    import jaconv
+
+    from actorsh.vocab import load_lexicon
+
+    lexicon = load_lexicon()
+
+    def fold(value: str) -> str:
+        return jaconv.kata2hira(unicodedata.normalize("NFKC", value).strip())
+
+    spellings: dict[str, str] = {}
+    for word in lexicon.words:
+        spellings.setdefault(fold(word.headword), word.headword)
+        spellings.setdefault(fold(word.reading), word.headword)
+    for variant, headword in lexicon.aliases.items():
+        spellings.setdefault(fold(variant), headword)
+    key = fold(text)
+    if key in spellings:
+        return lexicon.word(spellings[key])
+    near = difflib.get_close_matches(key, list(spellings), n=5, cutoff=0.5)
+    hint_ja = f" 近い語: {'、'.join(spellings[n] for n in near)}" if near else ""
+    hint_en = f" Close: {', '.join(spellings[n] for n in near)}" if near else ""
+    raise UsageError(
+        f"「{text}」は語彙にありません。{hint_ja}（一覧: actorsh lookup で確認できます）",
+        f"'{text}' is not in the lexicon.{hint_en}",
+    )
+
+
+def parameter_table() -> str:
+    """The parameters as an aligned text table, in the current language."""
+    header = tr("名前", "name"), tr("単位", "unit"), tr("範囲", "range"), tr("既定", "default"), tr("意味", "meaning")
+    rows = [
+        (spec.name, spec.unit, f"{spec.low:g}–{spec.high:g}", f"{spec.default:g}", spec.ja if language() == "ja" else spec.en)
+        for spec in PARAM_SPECS
+    ]
+    widths = [max(len(str(row[i])) for row in [header, *rows]) for i in range(4)]
+    lines = ["  ".join(str(cell).ljust(widths[i]) for i, cell in enumerate(row[:4])) + "  " + row[4] for row in [header, *rows]]
+    other = tr("English:", "日本語:")
+    lines.append("")
+    lines.append(other)
+    for spec in PARAM_SPECS:
+        lines.append(f"  {spec.name}: {spec.en if language() == 'ja' else spec.ja}")
+    return "\n".join(lines)

@@ -1,0 +1,41 @@
+"""The emotion expression model (paper §2.2): weights F_k, Ward tree, 18/72 cuts, labels.
+
+Modules, one job each:
+
+* :mod:`~actorsh.model.weights` — standardisation and the variance ratio ``F_k``
+* :mod:`~actorsh.model.tree` — exact Ward, cuts, leaf-order numbering, the tree above a cut
+* :mod:`~actorsh.model.scale` — Ward over k-means micro-clusters for very large corpora
+* :mod:`~actorsh.model.labels` — class letters and the paper's 2/3–1/3 label rule
+* :mod:`~actorsh.model.emotion` — :class:`EmotionModel` and :func:`build_model`
+* :mod:`~actorsh.model.store` — the ``.npz`` cache
+* :mod:`~actorsh.model.render` — text / SVG / JSON views used by ``actorsh model``
+
+Features come from :mod:`actorsh.features`.
+"""
+
+from __future__ import annotations
+
+from actorsh.errors import DataError
+from actorsh.model.emotion import LEVELS, EmotionModel, build_model
+from actorsh.model.store import StaleCacheError, content_hash, load_model, load_or_build, save_model
+
+__all__ = [
+    "LEVELS", "EmotionModel", "build_model", "default_model",
+    "StaleCacheError", "content_hash", "load_model", "load_or_build", "save_model",
+]
+
+
+def default_model(weighted: bool) -> EmotionModel:
+    """The model of the shipped corpus (weighted = System II, unweighted = System I).
+
+    Every command obtains the shipped model through this one function.
+
+    Raises
+    ------
+    DataError
+        Until the corpus is built.
+    """
+    raise DataError(
+        "コーパスがまだ作られていません(actorsh corpus build を実行してください)",
+        "the corpus is not built yet (run `actorsh corpus build`)",
+    )

@@ -1,0 +1,140 @@
+"""Normalise raw user text before tokenizing: width, control characters, elongation, romaji.
+
+Every function here is pure (text in, text out) and never raises on any ``str``.
+
+The steps, in order (:func:`normalize`):
+
+1. NFKC (half-width ｳｷｳｷ → ウキウキ, full-width ＯＫ → OK, ！ → !).
+2. Control, format, surrogate and private-use characters are removed; every run of
+   white space becomes one ASCII space; the ends are stripped.
+3. Runs of three or more identical kana/punctuation collapse to one (怖いいいい → 怖い,
+   ！！！ → !), repeated emoji to one (😀😀😀 → 😀), ``〜``/``~`` after kana become ``ー``, and runs of ``ー`` become one.
+4. ``ー`` after hiragana is dropped (うれしーい → うれしい, うきうきー → うきうき):
+   hiragana words do not use the long-vowel mark, katakana words (ハッピー) keep it.
+5. A ``っ``/``ッ``/``ー`` inserted into a reduplication is removed (うっきうき → うきうき,
+   びっくびく → びくびく, ウッキウキ → ウキウキ).
+6. Romaji: when the text has no kana or kanji, ASCII words are converted with
+   ``jaconv.alphabet2kana`` (ukiuki → うきうき) unless the result is not plausible kana
+   (English words such as "happy" are left as they are).
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+
+import jaconv
+
+_REMOVED_CATEGORIES = frozenset({"Cc", "Cf", "Cs", "Co", "Cn"})
+_SPACE_RE = re.compile(r"\s+")
+_RUN_RE = re.compile(r"([ぁ-ゖァ-ヺー!?.,。、・…wW])\1{2,}")
+_SYMBOL_RUN_RE = re.compile(r"([^\w\s])\1+")
+_WAVE_RE = re.compile(r"(?<=[ぁ-んァ-ヶ])[〜~～]+")
+_LONG_RUN_RE = re.compile(r"ー{2,}")
+_HIRAGANA_LONG_RE = re.compile(r"(?<=[ぁ-ゖ])ー")
+_REDUP_RE = re.compile(r"([ぁ-んァ-ヶ])[っッー]([ぁ-んァ-ヶ])\1\2")
+_JAPANESE_RE = re.compile(r"[ぁ-ゖァ-ヺ一-鿿㐀-䶿々〆]")
+_ASCII_WORD_RE = re.compile(r"[A-Za-z]+")
+_KANA_ONLY_RE = re.compile(r"^[ぁ-ゖー ]+$")
+
+
+@dataclass(frozen=True)
+class Normalized:
+    """The result of :func:`normalize`.
+
+    Attributes
+    ----------
+    original
+        The text as typed.
+    text
+        NFKC, cleaned and elongation-folded text (still with any ASCII words); used for
+        the English command table.
+    kana_text
+        ``text`` with romaji converted to hiragana when the input was romaji; what the
+        tokenizer sees.
+    romaji
+        Whether the romaji conversion was applied.
+    """
+
+    original: str
+    text: str
+    kana_text: str
+    romaji: bool
+
+
+def strip_controls(text: str) -> str:
+    """Remove control/format/unassigned characters and fold white space to single spaces."""
+    kept = "".join(
+        " " if ch.isspace() else ch
+        for ch in text
+        if ch.isspace() or unicodedata.category(ch) not in _REMOVED_CATEGORIES
+    )
+    return _SPACE_RE.sub(" ", kept).strip()
+
+
+def _fold_symbol_run(match: re.Match[str]) -> str:
+    char = match.group(1)
+    return char if unicodedata.category(char) == "So" else match.group(0)
+
+
+def fold_elongation(text: str) -> str:
+    """Collapse repeated characters, long-vowel marks and っ/ー inside reduplications."""
+    text = _RUN_RE.sub(r"\1", text)
+    text = _SYMBOL_RUN_RE.sub(_fold_symbol_run, text)
+    text = _WAVE_RE.sub("ー", text)
+    text = _LONG_RUN_RE.sub("ー", text)
+    text = _HIRAGANA_LONG_RE.sub("", text)
+    text = _REDUP_RE.sub(r"\1\2\1\2", text)
+    return text
+
+
+def has_japanese(text: str) -> bool:
+    """Whether ``text`` holds at least one kana or kanji character."""
+    return _JAPANESE_RE.search(text) is not None
+
+
+def romaji_to_kana(text: str) -> str | None:
+    """Hiragana for an all-romaji ``text``, or ``None`` when it does not read as romaji.
+
+    >>> romaji_to_kana("ukiuki")
+    'うきうき'
+    >>> romaji_to_kana("happy") is None
+    True
+    """
+    if has_japanese(text) or not _ASCII_WORD_RE.search(text):
+        return None
+    converted = jaconv.alphabet2kana(text.lower())
+    if not _KANA_ONLY_RE.match(converted) or "っっ" in converted:
+        return None
+    if any(word.endswith("っ") or word.startswith(("ん", "っ")) for word in converted.split()):
+        return None
+    return converted
+
+
+def normalize(text: str) -> Normalized:
+    """Normalise ``text`` for matching (see the module docstring for the steps).
+
+    Parameters
+    ----------
+    text
+        Raw user input, any Unicode.
+
+    Returns
+    -------
+    Normalized
+        ``text`` and ``kana_text`` are empty strings when nothing meaningful is left.
+    """
+    if not isinstance(text, str):
+        text = str(text)
+    cleaned = strip_controls(unicodedata.normalize("NFKC", text))
+    folded = fold_elongation(cleaned)
+    kana = romaji_to_kana(folded)
+    if kana is not None:
+        return Normalized(original=text, text=folded, kana_text=fold_elongation(kana), romaji=True)
+    return Normalized(original=text, text=folded, kana_text=folded, romaji=False)
+
+
+def to_hiragana(text: str) -> str:
+    """Katakana → hiragana (other characters unchanged)."""
+    return jaconv.kata2hira(text)

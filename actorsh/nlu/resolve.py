@@ -1,0 +1,349 @@
+"""Resolve content units to one of the lexicon's words or to a basic emotion.
+
+For each clause, runs of up to :data:`MAX_WINDOW` candidate units are looked up longest
+first, each run through these layers in order (the first that answers wins):
+
+============  =========================================================  ==========
+layer         key                                                        ``match``
+============  =========================================================  ==========
+headword      the typed characters equal a headword (とぼとぼ)            exact
+alias         the typed characters equal an alias (トボトボ, ﾄﾎﾞﾄﾎﾞ)       variant
+lemma         lemma chain equals a headword's (嬉しそうに → 嬉しい)      lemma
+alias lemma   lemma chain equals an alias's                               variant
+kana          hiragana of the typed characters equals a headword's        variant
+reading       hiragana lemma reading equals a word's (≥ 3 kana; おこってる)    reading
+learned       the person's own lexicon                                    learned
+basic name    喜び, 悲しみ, 怒り, 恐怖, joy … (``word`` stays ``None``)    exact
+ML-Ask        the ML-Ask dictionary, mapped onto the 4 basic emotions     lexicon
+============  =========================================================  ==========
+
+A key that points at words of different basic emotions is ambiguous: the resolution
+carries ``choices`` and the instruction asks instead of guessing.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable, Iterable, Protocol, Sequence
+
+from actorsh.nlu.mlask_index import CLASS_JA, MlaskIndex, basic_of_classes
+from actorsh.nlu.normalize import normalize, to_hiragana
+from actorsh.nlu.phrase_match import is_function, is_negation
+from actorsh.nlu.phrases import BASIC_NAMES
+from actorsh.nlu.tokenize import Token, tokenize
+from actorsh.nlu.units import Unit, analyse, base_chain_key, candidates, chain_key
+from actorsh.nlu.user_lexicon import UserLexicon
+
+MAX_WINDOW = 4
+"""Longest run of units looked up as one phrase (肩を落として is 2)."""
+MIN_READING_CHARS = 3
+"""Shorter readings are too ambiguous to match on (かっ, いや …)."""
+
+
+class WordLike(Protocol):
+    """What the resolver needs from :class:`actorsh.vocab.Word`."""
+
+    headword: str
+    reading: str
+    basic: str
+
+
+class LexiconLike(Protocol):
+    """What the resolver needs from :class:`actorsh.vocab.Lexicon`."""
+
+    words: Sequence[WordLike]
+    aliases: Any  # Mapping[str, str]: variant -> headword
+
+
+@dataclass(frozen=True)
+class Resolution:
+    """What a run of units was understood as.
+
+    Attributes
+    ----------
+    word
+        Headword of the lexicon word, or ``None`` (basic name, ML-Ask, learned, ambiguous).
+    basic
+        The basic emotion, or ``None`` when ambiguous.
+    match
+        ``exact`` ``lemma`` ``reading`` ``variant`` ``learned`` ``lexicon``.
+    source
+        Which table answered: ``words`` ``aliases`` ``user`` ``basic`` ``mlask``.
+    choices
+        Basic emotions to offer when ambiguous (empty otherwise).
+    detail
+        Human-readable extra (the ML-Ask classes, the alias used …).
+    negation_included
+        The key itself carried the negation (a learned 「嬉しくない」), so the result is not
+        negated again.
+    """
+
+    word: str | None
+    basic: str | None
+    match: str
+    source: str
+    choices: tuple[str, ...] = ()
+    detail: str = ""
+    negation_included: bool = False
+
+    @property
+    def ambiguous(self) -> bool:
+        """Whether the resolution needs a question (no single basic emotion)."""
+        return self.basic is None
+
+
+@dataclass(frozen=True)
+class Hit:
+    """A run of units and its resolution."""
+
+    units: tuple[Unit, ...]
+    surface: str
+    resolution: Resolution
+
+    @property
+    def negated(self) -> bool:
+        """A negation follows the run and was not part of the matched key."""
+        return any(u.negated for u in self.units) and not self.resolution.negation_included
+
+
+@dataclass(frozen=True)
+class WordIndex:
+    """Lookup tables built once per lexicon (:func:`build_word_index`)."""
+
+    exact: dict[str, tuple[WordLike, ...]]
+    alias_exact: dict[str, tuple[WordLike, ...]]
+    lemma: dict[str, tuple[WordLike, ...]]
+    alias_lemma: dict[str, tuple[WordLike, ...]]
+    kana: dict[str, tuple[WordLike, ...]]
+    reading: dict[str, tuple[WordLike, ...]]
+
+
+def entry_units(text: str) -> list[Unit]:
+    """Candidate units of a dictionary entry (headword, alias, learned word)."""
+    return candidates(analyse(tokenize(normalize(text).kana_text)))
+
+
+def _add(table: dict[str, list[WordLike]], key: str, word: WordLike) -> None:
+    if key:
+        bucket = table.setdefault(key, [])
+        if word not in bucket:
+            bucket.append(word)
+
+
+def build_word_index(lexicon: LexiconLike) -> WordIndex:
+    """Index every word by typed form, lemma chain, hiragana form and reading."""
+    exact: dict[str, list[WordLike]] = {}
+    alias_exact: dict[str, list[WordLike]] = {}
+    lemma: dict[str, list[WordLike]] = {}
+    alias_lemma: dict[str, list[WordLike]] = {}
+    kana: dict[str, list[WordLike]] = {}
+    reading: dict[str, list[WordLike]] = {}
+    by_headword = {word.headword: word for word in lexicon.words}
+    for word in lexicon.words:
+        typed = normalize(word.headword).kana_text
+        _add(exact, typed, word)
+        _add(kana, to_hiragana(typed), word)
+        units = entry_units(word.headword)
+        _add(lemma, chain_key(units), word)
+        given = to_hiragana(normalize(word.reading).kana_text) if word.reading else ""
+        for key in (given, "".join(unit.reading for unit in units)):
+            if len(key) >= MIN_READING_CHARS:
+                _add(reading, key, word)
+    for variant, headword in dict(lexicon.aliases).items():
+        word = by_headword.get(headword)
+        if word is None:
+            continue
+        typed = normalize(variant).kana_text
+        _add(alias_exact, typed, word)
+        _add(kana, to_hiragana(typed), word)
+        _add(alias_lemma, chain_key(entry_units(variant)), word)
+
+    def freeze(table: dict[str, list[WordLike]]) -> dict[str, tuple[WordLike, ...]]:
+        return {k: tuple(v) for k, v in table.items()}
+
+    return WordIndex(
+        freeze(exact), freeze(alias_exact), freeze(lemma), freeze(alias_lemma), freeze(kana), freeze(reading)
+    )
+
+
+_INDEX_CACHE: dict[int, tuple[object, WordIndex]] = {}
+
+
+def word_index(lexicon: LexiconLike) -> WordIndex:
+    """:func:`build_word_index`, cached per lexicon object (a few are kept)."""
+    cached = _INDEX_CACHE.get(id(lexicon))
+    if cached is not None and cached[0] is lexicon:
+        return cached[1]
+    index = build_word_index(lexicon)
+    if len(_INDEX_CACHE) >= 8:
+        _INDEX_CACHE.clear()
+    _INDEX_CACHE[id(lexicon)] = (lexicon, index)
+    return index
+
+
+@dataclass(frozen=True)
+class LearnedIndex:
+    """The person's lexicon by typed form and by unit chain."""
+
+    by_text: dict[str, str]
+    by_key: dict[str, str]
+
+
+_LEARNED_CACHE: dict[tuple[tuple[str, str], ...], LearnedIndex] = {}
+
+
+def learned_index(user_lexicon: UserLexicon | None) -> LearnedIndex:
+    """Index the learned words (cached by content)."""
+    if user_lexicon is None or not user_lexicon.words:
+        return LearnedIndex({}, {})
+    signature = tuple(sorted(user_lexicon.words.items()))
+    cached = _LEARNED_CACHE.get(signature)
+    if cached is not None:
+        return cached
+    by_text: dict[str, str] = {}
+    by_key: dict[str, str] = {}
+    for text, basic in signature:
+        by_text[normalize(text).kana_text] = basic
+        units = entry_units(text)
+        if units:
+            by_key.setdefault(chain_key(units), basic)
+    index = LearnedIndex(by_text, by_key)
+    if len(_LEARNED_CACHE) >= 8:
+        _LEARNED_CACHE.clear()
+    _LEARNED_CACHE[signature] = index
+    return index
+
+
+def _from_words(words: tuple[WordLike, ...], match: str, source: str, detail: str = "") -> Resolution:
+    basics = list(dict.fromkeys(word.basic for word in words))
+    if len(basics) == 1:
+        return Resolution(words[0].headword, basics[0], match, source, detail=detail)
+    heads = "/".join(word.headword for word in words)
+    return Resolution(None, None, match, source, tuple(basics), detail=f"ambiguous: {heads}")
+
+
+def _span_texts(tokens: tuple[Token, ...], units: tuple[Unit, ...]) -> list[str]:
+    """Typed text of the run, alone and with up to 4 trailing function/negation tokens."""
+    first, last = units[0].first, units[-1].last
+    texts = ["".join(t.surface for t in tokens[first : last + 1])]
+    for extra in range(1, 5):
+        end = last + extra
+        if end >= len(tokens) or not (is_function(tokens[end]) or is_negation(tokens[end])):
+            break
+        texts.append("".join(t.surface for t in tokens[first : end + 1]))
+    return texts
+
+
+def lookup(
+    tokens: tuple[Token, ...],
+    units: tuple[Unit, ...],
+    index: WordIndex,
+    learned: LearnedIndex,
+    mlask: Callable[[], MlaskIndex],
+) -> Resolution | None:
+    """Resolve one run of units through the layers (module docstring), or ``None``.
+
+    ``mlask`` is called only when every other layer failed (the index is built lazily).
+    """
+    texts = _span_texts(tokens, units)
+    base = base_chain_key(units)
+    negated = units[-1].negated
+    if negated:
+        neg_key = chain_key(units)
+        if neg_key in learned.by_key:
+            return Resolution(None, learned.by_key[neg_key], "learned", "user", negation_included=True)
+        for table, match, source in ((index.lemma, "lemma", "words"), (index.alias_lemma, "variant", "aliases")):
+            if neg_key in table:  # headwords that contain a negation: 元気なく, やるせない
+                found = _from_words(table[neg_key], match, source)
+                return Resolution(found.word, found.basic, found.match, found.source, found.choices,
+                                  found.detail, negation_included=True)
+    for text in texts:
+        if text in index.exact:
+            return _from_words(index.exact[text], "exact", "words")
+    for text in texts:
+        if text in index.alias_exact:
+            return _from_words(index.alias_exact[text], "variant", "aliases", detail=text)
+    if base in index.lemma:
+        return _from_words(index.lemma[base], "lemma", "words")
+    if base in index.alias_lemma:
+        return _from_words(index.alias_lemma[base], "variant", "aliases")
+    for text in texts:
+        hira = to_hiragana(text)
+        if hira in index.kana:
+            return _from_words(index.kana[hira], "variant", "words", detail=hira)
+    reading = "".join(unit.reading for unit in units)
+    if len(reading) >= MIN_READING_CHARS and reading in index.reading:
+        return _from_words(index.reading[reading], "reading", "words", detail=reading)
+    if base in learned.by_key:
+        return Resolution(None, learned.by_key[base], "learned", "user")
+    for text in texts:
+        if text in learned.by_text:
+            return Resolution(None, learned.by_text[text], "learned", "user")
+    for text in [texts[0], base]:
+        basic = BASIC_NAMES.get(text.lower())
+        if basic is not None:
+            return Resolution(None, basic, "exact", "basic")
+    ml = mlask()
+    if negated and chain_key(units) in ml.by_key:
+        return _mlask(ml.by_key[chain_key(units)], negation_included=True)
+    classes = ml.by_key.get(base) or ml.by_surface.get(texts[0])
+    if classes:
+        return _mlask(classes)
+    return None
+
+
+def _mlask(classes: frozenset[str], negation_included: bool = False) -> Resolution:
+    basic, choices = basic_of_classes(classes)
+    detail = "ML-Ask " + "".join(CLASS_JA[c] for c in sorted(classes, key=list(CLASS_JA).index))
+    return Resolution(None, basic, "lexicon", "mlask", choices, detail, negation_included)
+
+
+def resolve_units(
+    tokens: tuple[Token, ...],
+    units: Iterable[Unit],
+    index: WordIndex,
+    learned: LearnedIndex,
+    mlask: Callable[[], MlaskIndex],
+) -> tuple[list[Hit], list[Unit]]:
+    """Greedy longest-first lookup over each clause: (hits, units left unresolved)."""
+    hits: list[Hit] = []
+    unresolved: list[Unit] = []
+    by_clause: dict[int, list[Unit]] = {}
+    for unit in units:
+        by_clause.setdefault(unit.clause, []).append(unit)
+    for clause_units in by_clause.values():
+        start = 0
+        while start < len(clause_units):
+            for length in range(min(MAX_WINDOW, len(clause_units) - start), 0, -1):
+                run = tuple(clause_units[start : start + length])
+                resolution = lookup(tokens, run, index, learned, mlask)
+                if resolution is not None:
+                    surface = "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1])
+                    hits.append(Hit(run, surface, resolution))
+                    start += length
+                    break
+            else:
+                unresolved.append(clause_units[start])
+                start += 1
+    return hits, unresolved
+
+
+def lookup_whole_text(text: str, index: WordIndex) -> Resolution | None:
+    """The whole input as exactly one headword or alias (満足げ, 激おこ), or ``None``.
+
+    Parameters
+    ----------
+    text
+        The normalised input without trailing punctuation.
+    """
+    if text in index.exact:
+        return _from_words(index.exact[text], "exact", "words")
+    if text in index.alias_exact:
+        return _from_words(index.alias_exact[text], "variant", "aliases", detail=text)
+    return None
+
+
+def lookup_symbols(text: str, mlask: Callable[[], MlaskIndex]) -> Resolution | None:
+    """An input that ML-Ask lists verbatim (kaomoji such as ``(>_<)``), or ``None``."""
+    classes = mlask().by_surface.get(text)
+    return _mlask(classes) if classes else None

@@ -1,0 +1,164 @@
+"""Morphological analysis with fugashi + unidic-lite: the only module that imports fugashi.
+
+One :class:`fugashi.Tagger` is built lazily per process (:func:`tagger`). Tokens come back
+as plain :class:`Token` records whose fields are ``None`` — never ``"*"`` or missing — when
+UniDic has no value (unknown words, emoji, digits), so callers never touch raw features.
+
+Known behaviour this module relies on (measured in ``reference/japanese-nlp.md``):
+lemmas merge kana/kanji spellings (うれしい → 嬉しい, トボトボ → とぼとぼ); a katakana
+spelling of an adjective (ウレシイ) is unknown, so unknown all-katakana tokens are re-read
+in hiragana.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import TYPE_CHECKING, Any
+
+import jaconv
+
+if TYPE_CHECKING:  # pragma: no cover
+    import fugashi
+
+_KATAKANA_RE = re.compile(r"^[ァ-ヺー]+$")
+_tagger: "fugashi.Tagger | None" = None
+
+
+@dataclass(frozen=True)
+class Token:
+    """One morpheme.
+
+    Attributes
+    ----------
+    surface
+        The text as it appears in the (normalised) input.
+    pos, pos2
+        UniDic part of speech, levels 1 and 2 (e.g. ``形容詞``, ``非自立可能``).
+    lemma
+        UniDic lemma without its gloss suffix (``ヘルプ-help`` → ``ヘルプ``), or ``None``.
+    orth_base
+        Dictionary form in the spelling typed (``orthBase``), or ``None``.
+    reading
+        Hiragana reading of the lemma (from ``lForm``), or ``None``.
+    c_form
+        Conjugation form (``cForm``), or ``None``.
+    unknown
+        Whether MeCab did not find the token in the dictionary.
+    """
+
+    surface: str
+    pos: str
+    pos2: str | None
+    lemma: str | None
+    orth_base: str | None
+    reading: str | None
+    c_form: str | None
+    unknown: bool
+
+    def to_json(self) -> dict[str, Any]:
+        """A JSON-ready dict (for ``actorsh lookup --json``)."""
+        return {
+            "surface": self.surface,
+            "pos": self.pos if self.pos2 is None else f"{self.pos},{self.pos2}",
+            "lemma": self.lemma,
+            "reading": self.reading,
+            "unknown": self.unknown,
+        }
+
+
+def tagger() -> "fugashi.Tagger":
+    """The process-wide tagger (built on first use; about 2 ms)."""
+    global _tagger
+    if _tagger is None:
+        import fugashi  # the one fugashi import in actorsh
+
+        _tagger = fugashi.Tagger()
+    return _tagger
+
+
+def _field(feature: Any, name: str) -> str | None:
+    """A feature field, ``None`` when absent, empty or ``*`` (unknown tokens lack most)."""
+    value = getattr(feature, name, None)
+    if value is None or value == "" or value == "*":
+        return None
+    return str(value)
+
+
+def _clean_lemma(lemma: str | None) -> str | None:
+    if lemma is None:
+        return None
+    head = lemma.split("-", 1)[0]
+    return head or lemma
+
+
+def _to_token(word: Any) -> Token:
+    feature = word.feature
+    reading = _field(feature, "lForm")
+    return Token(
+        surface=str(word.surface),
+        pos=_field(feature, "pos1") or "未知",
+        pos2=_field(feature, "pos2"),
+        lemma=_clean_lemma(_field(feature, "lemma")),
+        orth_base=_field(feature, "orthBase"),
+        reading=jaconv.kata2hira(reading) if reading else None,
+        c_form=_field(feature, "cForm"),
+        unknown=bool(getattr(word, "is_unk", False)),
+    )
+
+
+def _raw_tokens(text: str) -> list[Token]:
+    return [_to_token(word) for word in tagger()(text)]
+
+
+def _rejoin_katakana(tokens: list[Token]) -> list[Token]:
+    """Re-read a katakana run split around a prefix or symbol (オシイ → オ|シイ) in hiragana.
+
+    The hiragana reading replaces the run only when it is fully known and shorter
+    (おしい → 惜しい).
+    """
+    result: list[Token] = []
+    i = 0
+    while i < len(tokens):
+        j = i
+        while j < len(tokens) and _KATAKANA_RE.match(tokens[j].surface):
+            j += 1
+        run = tokens[i:j]
+        if len(run) >= 2 and any(t.pos in ("接頭辞", "記号", "補助記号") or t.unknown for t in run):
+            retry = _raw_tokens(jaconv.kata2hira("".join(t.surface for t in run)))
+            if retry and len(retry) < len(run) and not any(t.unknown for t in retry):
+                result.extend(retry)
+                i = j
+                continue
+        if run:
+            result.extend(run)
+            i = j
+        else:
+            result.append(tokens[i])
+            i += 1
+    return result
+
+
+def tokenize_uncached(text: str) -> tuple[Token, ...]:
+    """Tokenize ``text`` (already normalised); never raises, empty text gives ``()``.
+
+    Unknown all-katakana tokens, and katakana read as symbols (ノシ is ASCII-art in
+    UniDic), are re-analysed in hiragana (ウレシイ → うれしい → lemma 嬉しい; ノシノシ →
+    のしのし) and replaced when that reading is fully known.
+    """
+    if not text:
+        return ()
+    tokens: list[Token] = []
+    for token in _rejoin_katakana(_raw_tokens(text)):
+        if (token.unknown or token.pos in ("補助記号", "記号")) and _KATAKANA_RE.match(token.surface):
+            retry = _raw_tokens(jaconv.kata2hira(token.surface))
+            if retry and not any(t.unknown for t in retry):
+                tokens.extend(retry)
+                continue
+        tokens.append(token)
+    return tuple(tokens)
+
+
+tokenize = lru_cache(maxsize=4096)(tokenize_uncached)
+""":func:`tokenize_uncached` with a cache of recent inputs (what the parser calls)."""
