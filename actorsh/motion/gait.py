@@ -543,8 +543,7 @@ def _foot_path(
     end_rot = _foot_rotation(yaw, np.array([strike_pitch]))[0]
     swing_start = ball_point + start_rot @ -ANKLE_TO_BALL
     swing_end = following + heel_rel + end_rot @ -ANKLE_TO_HEEL
-    energy = values["energy"]
-    progress = (1.0 - energy) * _smoothstep(s) + energy * _smootherstep(s)
+    progress = _smootherstep(s)  # minimum-jerk transport of the swing foot
     lift = (3.0 + 6.0 * sf) * foot_lift
     bump = s**0.8 * (1.0 - s) ** 1.6 / (0.333**0.8 * 0.667**1.6)
     ankle_swing = swing_start + (swing_end - swing_start) * progress[:, None]

@@ -32,7 +32,7 @@ from actorsh.i18n import tr
 from actorsh.nlu.basics import BASICS, label, labels
 from actorsh.nlu.mlask_index import MlaskIndex, default_index
 from actorsh.nlu.normalize import normalize
-from actorsh.nlu.phrase_match import PhraseMatch, find_phrases, is_function
+from actorsh.nlu.phrase_match import PhraseMatch, find_phrases
 from actorsh.nlu.phrases import FEEDBACK_RANK, INTENSITY_RANGE, WHOLE_TEXT
 from actorsh.nlu.resolve import (
     Hit,

@@ -146,7 +146,8 @@ def build_word_index(lexicon: LexiconLike) -> WordIndex:
         units = entry_units(word.headword)
         _add(lemma, chain_key(units), word)
         given = to_hiragana(normalize(word.reading).kana_text) if word.reading else ""
-        for key in (given, "".join(unit.reading for unit in units)):
+        derived = "" if any(u.negated for u in units) else "".join(unit.reading for unit in units)
+        for key in (given, derived):
             if len(key) >= MIN_READING_CHARS:
                 _add(reading, key, word)
     for variant, headword in dict(lexicon.aliases).items():

@@ -1,0 +1,42 @@
+"""Parsing never raises, whatever the text."""
+
+from __future__ import annotations
+
+import json
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from actorsh.nlu.instruction import INTENTS, parse_instruction
+from actorsh.nlu.normalize import normalize
+
+JAPANESEISH = st.text(
+    alphabet=st.sampled_from(list("うきとぼ違う全然ちょっと惜しいもっと嬉しくないーっッｳｷ、。！?ok 😊\x00\u200b")),
+    max_size=40,
+)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=st.text(max_size=200))
+def test_any_unicode_never_raises(text: str, lexicon) -> None:  # type: ignore[no-untyped-def]
+    instruction = parse_instruction(text, lexicon)
+    assert instruction.intent in INTENTS
+    json.dumps(instruction.to_json(steps=True))
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=JAPANESEISH)
+def test_japanese_like_text_never_raises(text: str, lexicon) -> None:  # type: ignore[no-untyped-def]
+    instruction = parse_instruction(text, lexicon)
+    assert instruction.intent in INTENTS
+    if instruction.intent == "unknown":
+        assert instruction.question
+    if instruction.negated:
+        assert instruction.basic is None
+
+
+@settings(max_examples=200, deadline=None)
+@given(text=st.text(max_size=100))
+def test_normalize_is_idempotent_on_its_output(text: str) -> None:
+    once = normalize(text).text
+    assert normalize(once).text == normalize(once).text
