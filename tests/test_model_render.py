@@ -6,13 +6,14 @@ import json
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import actorsh.model
 from actorsh import cli
 from actorsh.i18n import set_language
 from actorsh.model import EmotionModel, build_model
-from actorsh.model.render import model_json, render_svg, render_tree_text, render_weights, weights_json
+from actorsh.model.render import model_json, render_svg, render_tree_text, render_weights, text_layout, weights_json
 from actorsh.motion.skeleton import DOF_NAMES
 from tests.test_model import synthetic
 
@@ -61,14 +62,18 @@ def test_text_tree_fits_80_columns(model: EmotionModel, level: int) -> None:
     assert body.count("┐") + body.count("┬") >= level - 1  # one top corner per merge
 
 
-def test_text_tree_heights_are_proportional(model: EmotionModel) -> None:
-    rows = render_tree_text(model, 18).splitlines()[2:-1]
-    tree = model.cut_tree(18)
-    # the root's vertical bar is the right-most glyph of all
-    right_most = max(len(r.rstrip()) for r in rows)
-    first_merge_col = min(len(r) - len(r.lstrip(" 0123456789()JSAF")) for r in rows)
-    assert right_most > first_merge_col
-    assert tree.heights[-1] == max(tree.heights)
+@pytest.mark.parametrize("level", [18, 72])
+def test_text_tree_columns_follow_heights(model: EmotionModel, level: int) -> None:
+    tree = model.cut_tree(level)
+    rows, cols = text_layout(tree, 60)
+    c = tree.n_clusters
+    assert np.all(cols[:c] == 0) and cols[-1] == 59  # the root at the right edge
+    wanted = np.round(tree.heights / tree.heights.max() * 59)
+    assert np.all(cols[c:] >= wanted)
+    assert np.mean(cols[c:] == wanted) > 0.5  # pushes are the exception
+    for r, (a, b) in enumerate(tree.children):
+        assert cols[c + r] > max(cols[a], cols[b])
+        assert rows[a] < rows[b] and rows[a] <= rows[c + r] < rows[b]
 
 
 def test_tiny_models_render(model: EmotionModel) -> None:

@@ -61,8 +61,18 @@ def _heights(tree: CutTree) -> np.ndarray:
 _GLYPH_UP_DOWN = "│"
 
 
-def _text_grid(tree: CutTree, columns: int) -> list[list[str]]:
-    """Box-drawing dendrogram, leaves as rows, height growing to the right."""
+def text_layout(tree: CutTree, columns: int) -> tuple[np.ndarray, np.ndarray]:
+    """Row and column of every node of the sideways text dendrogram.
+
+    Clusters sit at column 0 on rows ``0 … c−1``; a merge sits at column
+    ``round(height / max height · (columns − 1))``, pushed right when rounding would put it on
+    or left of a child's column, on the row midway (rounded down) between its children.
+
+    Returns
+    -------
+    rows, cols : np.ndarray
+        Shape ``(2c − 1,)`` each, int: clusters first, then merges in linkage order.
+    """
     c = tree.n_clusters
     heights = _heights(tree)
     top = float(heights.max()) if c > 1 else 0.0
@@ -74,6 +84,13 @@ def _text_grid(tree: CutTree, columns: int) -> list[list[str]]:
         wanted = int(round(heights[node] / top * (columns - 1))) if top > 0 else 1
         col[node] = max(wanted, col[a] + 1, col[b] + 1)
         row[node] = (row[a] + row[b]) // 2
+    return row, col
+
+
+def _text_grid(tree: CutTree, columns: int) -> list[list[str]]:
+    """Box-drawing dendrogram, leaves as rows, height growing to the right."""
+    c = tree.n_clusters
+    row, col = text_layout(tree, columns)
     width = max(columns, int(col.max()) + 1)
     grid = [[" "] * width for _ in range(c)]
     root = 2 * c - 2
