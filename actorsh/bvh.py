@@ -394,15 +394,23 @@ def _motion_text(motion: np.ndarray) -> str:
     """All frame lines at once, each ``%.6f`` value single-spaced, ending in a newline.
 
     Same bytes as :func:`_fmt_row` per line, but one format string per frame instead of one
-    call per value (this is the hot path of every walk written). ``%`` formatting never
-    depends on the locale; negative zero is normalised afterwards.
+    call per value (this is the hot path of every walk written), and constant columns — many
+    channels of a walk never move — are formatted once into the format string itself.
+    ``%`` formatting never depends on the locale; negative zero is normalised.
     """
-    if motion.shape[1] == 0:
-        return "\n" * motion.shape[0]
-    row_format = " ".join(["%.6f"] * motion.shape[1])
+    frames, columns = motion.shape
+    if columns == 0:
+        return "\n" * frames
     # Values that print as zero become +0 first, so the regex below rarely has work to do.
     cleaned = np.where(np.abs(motion) <= 5e-7, 0.0, motion)
-    text = "\n".join([row_format % tuple(row) for row in cleaned.tolist()]) + "\n"
+    constant = np.all(cleaned == cleaned[:1], axis=0)
+    pieces = [_fmt(float(cleaned[0, c])) if constant[c] else "%.6f" for c in range(columns)]
+    row_format = " ".join(pieces)
+    moving = cleaned[:, ~constant]
+    if moving.shape[1] == 0:
+        text = (row_format + "\n") * frames
+    else:
+        text = "\n".join([row_format % tuple(row) for row in moving.tolist()]) + "\n"
     if "-0.000000" in text:
         text = _NEGATIVE_ZERO.sub(r"\g<1>0.000000", text)
     return text

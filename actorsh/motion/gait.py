@@ -40,10 +40,14 @@ ANKLE_TO_BALL = np.array(skeleton.JOINTS[J["LeftToeBase"]].offset)  # ToeBase jo
 ANKLE_TO_HEEL = skeleton.HEEL_OFFSET
 DORSIFLEXION_COMFORT = 36.0
 """Stance dorsiflexion (degrees) above which the heel starts to rise."""
+SWING_FRONT_LOAD = 0.85
+SWING_LIFT_BASE, SWING_LIFT_SPEED = 2.0, 5.0  # cm of extra ankle lift, and per unit speed factor
+SWING_LIFT_RISE, SWING_LIFT_FALL = 0.7, 2.2  # shape of the lift: peaks at ≈24 % of swing
 MAX_BOB_CM = 10.0
 """Largest vertical bob that ``vertical_bounce`` > 1 may produce."""
 SWING_REACH_SLACK = 2.0
-"""How far (cm) the root may sit above the height at which a swing leg reaches its target."""
+"""How far (cm) the root may sit above the height at which a swing leg reaches its target
+at heel strike; earlier in swing the leg may fall further short (it is in the air)."""
 BALL_CLEARANCE = 5.4
 """Minimum height (cm) of the ToeBase joint while the swing foot moves fast, so that the
 skating measure (contact = height < 5 cm) never counts the swinging foot."""
@@ -183,12 +187,13 @@ class _Phase:
     phase: np.ndarray  # (F,)
     cycles: int
     stride_cm: float
-    noise: object
+    grid: np.ndarray  # (G,) phases 0…cycles
+    length_noise: np.ndarray  # (G,) ∫ stride-length fluctuation, periodic (zero at both ends)
 
     def distance(self, phase: np.ndarray) -> np.ndarray:
         """Cumulative forward progression D(φ) in cm (periodic increments over the loop)."""
-        length_noise = 0.6 * self.noise.integral(phase, 0) + 0.8 * self.noise.integral(phase, 1)  # type: ignore[attr-defined]
-        return self.stride_cm * (phase + length_noise)
+        wrapped = np.mod(phase, self.cycles)
+        return self.stride_cm * (phase + np.interp(wrapped, self.grid, self.length_noise))
 
 
 def generate(
@@ -235,7 +240,9 @@ def generate(
     time_grid = grid + noise.integral(grid, 0)
     time_grid *= cycles / time_grid[-1]
     phase = np.interp(np.arange(n_frames) * cycles / n_frames, time_grid, grid)
-    timeline = _Phase(phase, cycles, timing.stride_length * 100.0, noise)
+    # Stride length fluctuates with stride time (correlated) plus a part of its own.
+    length_noise = 0.6 * noise.integral(grid, 0) + 0.8 * noise.integral(grid, 1)
+    timeline = _Phase(phase, cycles, timing.stride_length * 100.0, grid, length_noise)
 
     upper = _upper_body(values, timing, phase, noise, rng)
     legs = _legs(values, timing, timeline, upper["pelvis"], fps, noise)
@@ -463,7 +470,8 @@ def _root_height(
         height = foot["ankle"][:, 1] + rise - offset[:, 1]
         # A swing foot may fall a little short of its target near heel strike rather than
         # dragging the whole body down early (the IK then stops at 1° knee flexion).
-        proposals.append(np.where(foot["stance"], height, height + SWING_REACH_SLACK))
+        slack = SWING_REACH_SLACK + 20.0 * (1.0 - _smoothstep((foot["swing"] - 0.7) / 0.3))
+        proposals.append(np.where(foot["stance"], height, height + slack))
     supported = np.min(np.stack(proposals, axis=1), axis=1)
     # The envelope drops abruptly when a foot lands; a smoothed erosion starts the descent
     # before heel strike, and the final minimum keeps every stance foot within reach.
@@ -505,7 +513,7 @@ def _foot_path(
 
     # Foot pitch at heel strike (toe up) and at toe-off (heel up), degrees (gait-facts §5.1).
     strike_pitch = float(np.clip(6.0 + 14.0 * sf, 6.0, 24.0) * (1.0 - 0.4 * values["heaviness"]) * (0.7 + 0.3 * foot_lift))
-    toeoff_pitch = float(np.clip(30.0 + 32.0 * sf, 30.0, 66.0))
+    toeoff_pitch = float(np.clip(24.0 + 26.0 * sf, 26.0, 60.0))
     yaw = side_sign * 7.0  # toe-out (foot progression angle, §1.2)
 
     def flat_ankle(k: np.ndarray) -> np.ndarray:
@@ -522,7 +530,7 @@ def _foot_path(
 
     # Stance roll-over.
     q = np.clip(u / stance, 0.0, 1.0)
-    q_flat, q_off = 0.15, 0.65
+    q_flat, q_off = 0.15, 0.68
     push = _smoothstep((q - q_off) / (1.0 - q_off))
     pitch_stance = np.where(
         q < q_flat, strike_pitch * (1.0 - _smoothstep(q / q_flat)), np.where(q < q_off, 0.0, -toeoff_pitch * push)
@@ -543,9 +551,12 @@ def _foot_path(
     end_rot = _foot_rotation(yaw, np.array([strike_pitch]))[0]
     swing_start = ball_point + start_rot @ -ANKLE_TO_BALL
     swing_end = following + heel_rel + end_rot @ -ANKLE_TO_HEEL
-    progress = _smootherstep(s)  # minimum-jerk transport of the swing foot
-    lift = (3.0 + 6.0 * sf) * foot_lift
-    bump = s**0.8 * (1.0 - s) ** 1.6 / (0.333**0.8 * 0.667**1.6)
+    # Minimum-jerk transport, slightly front-loaded: the foot is near its landing spot well
+    # before heel strike, as in real terminal swing.
+    progress = _smootherstep(s**SWING_FRONT_LOAD)
+    lift = (SWING_LIFT_BASE + SWING_LIFT_SPEED * sf) * foot_lift
+    peak = SWING_LIFT_RISE / (SWING_LIFT_RISE + SWING_LIFT_FALL)
+    bump = s**SWING_LIFT_RISE * (1.0 - s) ** SWING_LIFT_FALL / (peak**SWING_LIFT_RISE * (1.0 - peak) ** SWING_LIFT_FALL)
     ankle_swing = swing_start + (swing_end - swing_start) * progress[:, None]
     ankle_swing[:, 1] += lift * bump
     toe_swing = toeoff_pitch * (1.0 - _smoothstep(s / 0.35))
