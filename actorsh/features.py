@@ -45,7 +45,7 @@ def _whole_cycles(starts: np.ndarray, n_frames: int) -> np.ndarray:
 
 
 def resample_cycles(dof_curves: np.ndarray, cycle_starts: Sequence[float] | np.ndarray,
-                    n_samples: int = DEFAULT_SAMPLES) -> np.ndarray:
+                    n_samples: int = DEFAULT_SAMPLES, periodic: bool = False) -> np.ndarray:
     """Every whole gait cycle resampled to ``n_samples`` phase points.
 
     Parameters
@@ -58,6 +58,9 @@ def resample_cycles(dof_curves: np.ndarray, cycle_starts: Sequence[float] | np.n
         ignored.
     n_samples
         Phase samples per cycle.
+    periodic
+        The clip loops seamlessly (frame ``F`` is frame 0 again, as in the generator's
+        whole-cycle walks): a cycle may end at frame ``F``.
 
     Returns
     -------
@@ -76,6 +79,8 @@ def resample_cycles(dof_curves: np.ndarray, cycle_starts: Sequence[float] | np.n
             f"DOF 曲線の形が正しくありません: {curves.shape}(フレーム数 × DOF 数が必要)",
             f"DOF curves have shape {curves.shape}; expected (frames, DOFs)",
         )
+    if periodic:
+        curves = np.concatenate([curves, curves[:1]], axis=0)
     n_frames = curves.shape[0]
     cycles = _whole_cycles(np.asarray(cycle_starts), n_frames)
     if cycles.shape[0] == 0:
@@ -91,7 +96,7 @@ def resample_cycles(dof_curves: np.ndarray, cycle_starts: Sequence[float] | np.n
 
 
 def gait_features(dof_curves: np.ndarray, cycle_starts: Sequence[float] | np.ndarray,
-                  n_samples: int = DEFAULT_SAMPLES) -> np.ndarray:
+                  n_samples: int = DEFAULT_SAMPLES, periodic: bool = False) -> np.ndarray:
     """DC and harmonics 1–3 of every DOF, averaged over the whole gait cycles.
 
     Parameters
@@ -103,6 +108,8 @@ def gait_features(dof_curves: np.ndarray, cycle_starts: Sequence[float] | np.nda
         :func:`resample_cycles`.
     n_samples
         Phase samples per cycle for the DFT (≥ 8).
+    periodic
+        The clip loops seamlessly, so its last cycle may end at frame ``F`` (≡ frame 0).
 
     Returns
     -------
@@ -112,12 +119,38 @@ def gait_features(dof_curves: np.ndarray, cycle_starts: Sequence[float] | np.nda
     """
     if n_samples < 2 * N_HARMONICS:
         raise ValueError(f"n_samples must be at least {2 * N_HARMONICS}")
-    cycles = resample_cycles(dof_curves, cycle_starts, n_samples)  # (C, M, K)
+    cycles = resample_cycles(dof_curves, cycle_starts, n_samples, periodic)  # (C, M, K)
     spectrum = np.fft.rfft(cycles, axis=1)[:, :N_HARMONICS, :] / n_samples  # (C, 4, K)
     spectrum[:, 1:, :] *= 2.0
     mean = spectrum.mean(axis=0).T  # (K, 4)
     mean[:, 0] = mean[:, 0].real
     return mean
+
+
+def cycle_starts_from_phase(phase: Sequence[float] | np.ndarray) -> np.ndarray:
+    """Fractional frames where a known gait phase passes a whole number of cycles.
+
+    Parameters
+    ----------
+    phase
+        Shape ``(F,)``: gait phase in cycles at every frame, increasing (e.g. the generator's
+        ``Motion.phase``, 0 at the first left initial contact).
+
+    Returns
+    -------
+    np.ndarray
+        Float frame positions of every integer phase from ``ceil(phase[0])`` up to the phase
+        one frame past the clip (extrapolated linearly), so a seamless loop's last cycle
+        ends at frame ``F``. Exact where a rounded frame index would jitter the cycle start.
+    """
+    ph = np.asarray(phase, dtype=float)
+    if ph.ndim != 1 or ph.size < 2 or np.any(np.diff(ph) <= 0):
+        raise DataError("歩行位相は増加する 1 次元系列でなければなりません",
+                        "gait phase must be an increasing 1-D series")
+    extended = np.append(ph, 2 * ph[-1] - ph[-2])
+    frames = np.arange(extended.size, dtype=float)
+    whole = np.arange(np.ceil(ph[0] - 1e-9), np.floor(extended[-1] + 1e-9) + 1)
+    return np.interp(whole, extended, frames)
 
 
 def as_real(features: np.ndarray) -> np.ndarray:

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from actorsh.errors import DataError
-from actorsh.features import as_real, find_cycle_starts, from_real, gait_features, resample_cycles
+from actorsh.features import (as_real, cycle_starts_from_phase, find_cycle_starts, from_real, gait_features,
+                              resample_cycles)
 
 
 def _coefficients(rng: np.random.Generator, k: int) -> np.ndarray:
@@ -171,3 +172,24 @@ def test_detected_starts_feed_gait_features() -> None:
     scale = np.abs(coef).max()
     assert np.abs(got[:, 0] - coef[:, 0]).max() < 0.01 * scale
     assert np.abs(np.abs(got[:, 1:]) - np.abs(coef[:, 1:])).max() < 0.02 * scale
+
+
+def test_periodic_clip_uses_its_last_cycle_and_phase_gives_exact_starts() -> None:
+    rng = np.random.default_rng(10)
+    coef = _coefficients(rng, 6)
+    period, cycles = 61.4, 3
+    frames = int(round(period * cycles))  # 184 frames: the loop closes at frame 184 ≡ 0
+    stride = frames / cycles
+    phase = np.arange(frames) / stride
+    curves = _curve(coef, phase)
+    starts = cycle_starts_from_phase(phase)
+    np.testing.assert_allclose(starts, stride * np.arange(cycles + 1), atol=1e-9)
+    assert resample_cycles(curves, starts).shape[0] == cycles - 1
+    assert resample_cycles(curves, starts, periodic=True).shape[0] == cycles
+    got = gait_features(curves, starts, periodic=True)
+    assert np.abs(got - coef).max() < 0.01 * np.abs(coef).max()
+
+
+def test_phase_must_increase() -> None:
+    with pytest.raises(DataError):
+        cycle_starts_from_phase([0.0, 0.5, 0.4])
