@@ -140,16 +140,18 @@ def cycle_starts_from_phase(phase: Sequence[float] | np.ndarray) -> np.ndarray:
     -------
     np.ndarray
         Float frame positions of every integer phase from ``ceil(phase[0])`` up to the phase
-        one frame past the clip (extrapolated linearly), so a seamless loop's last cycle
-        ends at frame ``F``. Exact where a rounded frame index would jitter the cycle start.
+        one frame past the clip (extrapolated linearly, with a quarter-frame tolerance), so a
+        seamless loop's last cycle ends at frame ``F``. Exact where a rounded frame index would jitter the cycle start.
     """
     ph = np.asarray(phase, dtype=float)
     if ph.ndim != 1 or ph.size < 2 or np.any(np.diff(ph) <= 0):
         raise DataError("歩行位相は増加する 1 次元系列でなければなりません",
                         "gait phase must be an increasing 1-D series")
-    extended = np.append(ph, 2 * ph[-1] - ph[-2])
+    step = ph[-1] - ph[-2]
+    extended = np.append(ph, ph[-1] + step)
     frames = np.arange(extended.size, dtype=float)
-    whole = np.arange(np.ceil(ph[0] - 1e-9), np.floor(extended[-1] + 1e-9) + 1)
+    # a whole phase within a quarter frame past the extrapolated end counts as frame F
+    whole = np.arange(np.ceil(ph[0] - 1e-9), np.floor(extended[-1] + 0.25 * step) + 1)
     return np.interp(whole, extended, frames)
 
 

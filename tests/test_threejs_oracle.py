@@ -100,3 +100,27 @@ def test_oracle_sees_the_pitfalls_the_validator_rejects(threejs: None, tmp_path:
     assert any("Invalid channel type" in warning for warning in lower["warnings"])
     assert offset["ok"] and offset["positions"]["Hips"][0][1] == pytest.approx(185.0)  # 95 + 90: doubled
     assert not more["ok"] and "TypeError" in more["error"]
+
+
+def test_threejs_reads_generated_walks_like_our_fk(threejs: None, tmp_path: Path) -> None:
+    """Walks from the generator itself (random parameters, several lengths and frame rates)."""
+    from actorsh.motion import gait, params
+    from actorsh.motion.export import motion_to_document
+
+    rng = np.random.default_rng(7)
+    paths, docs = [], []
+    for index, (cycles, fps) in enumerate([(1, 30.0), (2, 60.0), (3, 24.0)]):
+        motion = gait.generate(params.random_params(rng), cycles=cycles, fps=fps, seed=index)
+        path = write_bvh(motion_to_document(motion), tmp_path / f"generated{index}.bvh")
+        paths.append(path)
+        docs.append(read_bvh(path))
+    for path, doc in zip(paths, docs):
+        times = [k * doc.frame_time for k in range(doc.n_frames)]
+        (result,) = parse_with_threejs([path], joint=["LeftFoot", "RightHand", "Head"], times=times)
+        assert result["ok"] and result["warnings"] == []
+        assert result["bones"] == len(skeleton.JOINTS) + sum(j.end_site is not None for j in skeleton.JOINTS)
+        assert result["duration"] == pytest.approx((doc.n_frames - 1) * doc.frame_time, rel=1e-6)
+        ours, _ = forward_kinematics_doc(doc)
+        for name in ("LeftFoot", "RightHand", "Head"):
+            theirs = np.array(result["positions"][name])
+            np.testing.assert_allclose(theirs, ours[:, doc.joint_index(name)], atol=1e-3, err_msg=f"{path} {name}")

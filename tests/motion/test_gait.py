@@ -87,7 +87,7 @@ def test_bvh_round_trip_keeps_the_physics() -> None:
         document = parse_bvh(format_bvh(motion_to_document(motion)))
         world, _ = forward_kinematics_doc(document)
         ours = positions(motion)
-        assert np.abs(world - ours).max() < 1e-3
+        assert np.abs(world - ours).max() < 1e-4
         feet = world[:, [J["LeftFoot"], J["LeftToeBase"], J["RightFoot"], J["RightToeBase"]]]
         assert quality.skating_ratio(feet, document.fps) <= 0.02
 
