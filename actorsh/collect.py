@@ -79,7 +79,7 @@ VOCAB_EXTRA_RANGE = (0.15, 0.35)
 """Probability range of a word (beyond the two guaranteed owners) joining a vocabulary."""
 POPULARITY_STD = 0.8
 FAVOURITE_STD = 0.8
-FAVOURITE_POWER = 1.5
+FAVOURITE_POWER = 1.0
 SCORE_TOP = 3
 """The consistency score averages this many largest standardised deviations."""
 SCALE_FLOOR = 0.02
