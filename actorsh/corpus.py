@@ -99,8 +99,8 @@ class Corpus:
 
 
 def round_param(value: float) -> float:
-    """A parameter value as the file stores it (``%.4f`` round trip)."""
-    return float(f"{value:.{PARAM_DECIMALS}f}")
+    """A parameter value as the file stores it (``%.4f`` round trip; ``-0.0`` becomes ``0.0``)."""
+    return float(f"{value:.{PARAM_DECIMALS}f}") + 0.0
 
 
 def round_params(params: Mapping[str, float]) -> dict[str, float]:

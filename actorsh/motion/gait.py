@@ -170,10 +170,10 @@ def _leg_length(knee_deg: np.ndarray) -> np.ndarray:
     return np.sqrt(THIGH**2 + SHANK**2 + 2.0 * THIGH * SHANK * np.cos(knee))
 
 
-def _foot_rotation(yaw_deg: float, pitch_deg: np.ndarray) -> np.ndarray:
+def _foot_rotation(yaw_deg: np.ndarray, pitch_deg: np.ndarray) -> np.ndarray:
     """World foot orientation: heading ``yaw`` then ``pitch`` (toe up +), shape ``(F, 3, 3)``."""
     pitch = np.deg2rad(np.asarray(pitch_deg, dtype=float))
-    heading = axis_rotation("Y", np.full(pitch.shape, np.deg2rad(yaw_deg)))
+    heading = axis_rotation("Y", np.broadcast_to(np.deg2rad(yaw_deg), pitch.shape))
     return heading @ axis_rotation("X", -pitch)
 
 
@@ -417,38 +417,46 @@ def _legs(
     root_x = sway_cm * np.cos(2.0 * np.pi * (phase - 0.3))
 
     pelvis_rot = euler_to_matrix(pelvis_channels, "ZXY")  # (F, 3, 3)
-    sides = (("Left", 1.0, 0.0), ("Right", -1.0, 0.5))
-    feet = {side: _foot_path(values, timing, timeline, sign, offset, noise) for side, sign, offset in sides}
-    hip_offsets = {side: pelvis_rot @ np.array(skeleton.JOINTS[J[f"{side}UpLeg"]].offset) for side, _, _ in sides}
-
+    # Both legs are computed at once: rows 0…F−1 are the left leg, F…2F−1 the right.
+    side_sign = np.repeat([1.0, -1.0], frames)
+    side_offset = np.repeat([0.0, 0.5], frames)
+    feet = _foot_path(values, timing, timeline, side_sign, side_offset, noise)
+    hip_offsets = np.concatenate(
+        [pelvis_rot @ np.array(skeleton.JOINTS[J[f"{side}UpLeg"]].offset) for side in ("Left", "Right")]
+    )
     root_y = _root_height(values, feet, hip_offsets, root_x, root_z, frames / timeline.cycles)
     root = np.stack([root_x, root_y, root_z], axis=1)
 
+    hip = np.tile(root, (2, 1)) + hip_offsets
+    first = _two_bone_ik(hip, feet["ankle"], feet["forward"])
+    _limit_dorsiflexion(feet, first["shank_rot"])
+    pitch = _swing_pitch(feet, first["shank_rot"])
+    rotation = _foot_rotation(feet["yaw"], pitch)
+    ankle = _ensure_clearance(feet["ankle"], rotation, feet["toe_extension"], feet["stance"], feet["swing"], fps)
+    leg = _two_bone_ik(hip, ankle, feet["forward"])
+    pelvis_both = np.concatenate([pelvis_rot, pelvis_rot])
+    hip_channels = matrix_to_euler_zxy(np.swapaxes(pelvis_both, 1, 2) @ leg["thigh_rot"])
+    knee_channels = matrix_to_euler_zxy(np.swapaxes(leg["thigh_rot"], 1, 2) @ leg["shank_rot"])
+    ankle_channels = matrix_to_euler_zxy(np.swapaxes(leg["shank_rot"], 1, 2) @ rotation)
+    toe_channels = np.zeros((2 * frames, 3))
+    toe_channels[:, 1] = -feet["toe_extension"]  # toes up is −X (skeleton sign)
+
     channels: dict[str, np.ndarray] = {}
-    for side, _, _ in sides:
-        foot = feet[side]
-        hip = root + hip_offsets[side]
-        first = _two_bone_ik(hip, foot["ankle"], foot["forward"])
-        _limit_dorsiflexion(foot, first["shank_rot"])
-        pitch = _swing_pitch(foot, first["shank_rot"])
-        rotation = _foot_rotation(foot["yaw"], pitch)
-        ankle = _ensure_clearance(foot["ankle"], rotation, foot["toe_extension"], foot["stance"], foot["swing"], fps)
-        leg = _two_bone_ik(hip, ankle, foot["forward"])
-        channels[f"{side}UpLeg"] = matrix_to_euler_zxy(np.swapaxes(pelvis_rot, 1, 2) @ leg["thigh_rot"])
-        channels[f"{side}Leg"] = matrix_to_euler_zxy(np.swapaxes(leg["thigh_rot"], 1, 2) @ leg["shank_rot"])
-        channels[f"{side}Foot"] = matrix_to_euler_zxy(np.swapaxes(leg["shank_rot"], 1, 2) @ rotation)
-        toe = np.zeros((frames, 3))
-        toe[:, 1] = -foot["toe_extension"]  # toes up is −X (skeleton sign)
-        channels[f"{side}ToeBase"] = toe
-    stance_mask = np.stack([feet["Left"]["stance"], feet["Right"]["stance"]], axis=1)
+    for index, side in enumerate(("Left", "Right")):
+        rows = slice(index * frames, (index + 1) * frames)
+        channels[f"{side}UpLeg"] = hip_channels[rows]
+        channels[f"{side}Leg"] = knee_channels[rows]
+        channels[f"{side}Foot"] = ankle_channels[rows]
+        channels[f"{side}ToeBase"] = toe_channels[rows]
+    stance_mask = feet["stance"].reshape(2, frames).T
     root[:, 2] -= root[0, 2]  # start at the origin; angles are unaffected
     return {"channels": channels, "root": root, "stance": stance_mask}
 
 
 def _root_height(
     values: Mapping[str, float],
-    feet: Mapping[str, dict],
-    hip_offsets: Mapping[str, np.ndarray],
+    feet: Mapping[str, np.ndarray],
+    hip_offsets: np.ndarray,
     root_x: np.ndarray,
     root_z: np.ndarray,
     frames_per_cycle: float,
@@ -457,22 +465,21 @@ def _root_height(
 
     Each stance leg proposes the root height at which its knee would be at its target
     flexion, each swing leg the height at which it still reaches its ankle target; the
-    lowest proposal keeps every foot within reach. ``vertical_bounce``
-    then deepens or flattens the bob without ever exceeding that reach.
+    lowest proposal keeps every foot within reach. ``vertical_bounce`` then deepens or
+    flattens the bob without ever exceeding that reach. Rows of ``feet`` and
+    ``hip_offsets`` are both legs stacked (left, then right).
     """
-    proposals = []
-    for side, foot in feet.items():
-        offset = hip_offsets[side]
-        hip_xz = np.stack([root_x + offset[:, 0], root_z + offset[:, 2]], axis=1)
-        horizontal = np.linalg.norm(foot["ankle"][:, [0, 2]] - hip_xz, axis=1)
-        reach = _leg_length(foot["knee_target"])
-        rise = np.sqrt(np.maximum(reach**2 - horizontal**2, 1.0))
-        height = foot["ankle"][:, 1] + rise - offset[:, 1]
-        # A swing foot may fall a little short of its target near heel strike rather than
-        # dragging the whole body down early (the IK then stops at 1° knee flexion).
-        slack = SWING_REACH_SLACK + 20.0 * (1.0 - _smoothstep((foot["swing"] - 0.7) / 0.3))
-        proposals.append(np.where(foot["stance"], height, height + slack))
-    supported = np.min(np.stack(proposals, axis=1), axis=1)
+    frames = root_x.shape[0]
+    hip_xz = np.stack([np.tile(root_x, 2) + hip_offsets[:, 0], np.tile(root_z, 2) + hip_offsets[:, 2]], axis=1)
+    horizontal = np.linalg.norm(feet["ankle"][:, [0, 2]] - hip_xz, axis=1)
+    reach = _leg_length(feet["knee_target"])
+    rise = np.sqrt(np.maximum(reach**2 - horizontal**2, 1.0))
+    height = feet["ankle"][:, 1] + rise - hip_offsets[:, 1]
+    # A swing foot may fall a little short of its target near heel strike rather than
+    # dragging the whole body down early (the IK then stops at 1° knee flexion).
+    slack = SWING_REACH_SLACK + 20.0 * (1.0 - _smoothstep((feet["swing"] - 0.7) / 0.3))
+    proposals = np.where(feet["stance"], height, height + slack).reshape(2, frames)
+    supported = proposals.min(axis=0)
     # The envelope drops abruptly when a foot lands; a smoothed erosion starts the descent
     # before heel strike, and the final minimum keeps every stance foot within reach.
     window = max(3, int(round(0.08 * frames_per_cycle)))
@@ -491,18 +498,21 @@ def _foot_path(
     values: Mapping[str, float],
     timing: GaitTiming,
     timeline: _Phase,
-    side_sign: float,
-    offset: float,
+    side_sign: np.ndarray,
+    offset: np.ndarray,
     noise: object,
 ) -> dict:
-    """World ankle targets, stance foot pitch and toe angle of one foot over the frames.
+    """World ankle targets, stance foot pitch and toe angle of both feet over the frames.
+
+    Rows are (leg, frame) pairs: ``side_sign`` is +1 for the left leg and −1 for the right,
+    ``offset`` the phase lag of that leg (0 and 0.5), both of shape ``(2F,)``.
 
     Stance (``u < stance``): heel rocker about the heel sole point, foot flat, then forefoot
     rocker about the ToeBase joint with the toes flat — the pivot never moves. Swing: from
     the toe-off pose to the next heel-strike pose along a smooth lifted path; its foot pitch
     is set later from the shank (:func:`_swing_pitch`).
     """
-    phase = timeline.phase
+    phase = np.tile(timeline.phase, 2)
     sf = timing.speed_factor
     stance = timing.stance
     leg_phase = phase - offset  # the right leg's cycle starts half a cycle later
@@ -522,7 +532,7 @@ def _foot_path(
         width = values["step_width"] * (1.0 + 0.5 * noise(k + offset, 3))  # type: ignore[operator]
         return np.stack([side_sign * width / 2.0, np.full_like(z, skeleton.ANKLE_HEIGHT), z], axis=-1)
 
-    rest_rot = _foot_rotation(yaw, np.zeros(1))[0]
+    rest_rot = _foot_rotation(yaw, np.zeros_like(yaw))
     heel_rel = rest_rot @ ANKLE_TO_HEEL
     ball_rel = rest_rot @ ANKLE_TO_BALL
     current = flat_ankle(cycle)
@@ -547,8 +557,8 @@ def _foot_path(
 
     # Swing path of the ankle: zero velocity at both ends, lifted early (heel rise ≈20 cm).
     s = np.clip((u - stance) / (1.0 - stance), 0.0, 1.0)
-    start_rot = _foot_rotation(yaw, np.array([-toeoff_pitch]))[0]
-    end_rot = _foot_rotation(yaw, np.array([strike_pitch]))[0]
+    start_rot = _foot_rotation(yaw, np.full_like(yaw, -toeoff_pitch))
+    end_rot = _foot_rotation(yaw, np.full_like(yaw, strike_pitch))
     swing_start = ball_point + start_rot @ -ANKLE_TO_BALL
     swing_end = following + heel_rel + end_rot @ -ANKLE_TO_HEEL
     # Minimum-jerk transport, slightly front-loaded: the foot is near its landing spot well
@@ -568,7 +578,7 @@ def _foot_path(
     knee_stance = 3.0 + crouch + loading * np.sin(np.pi * np.clip(q / 0.45, 0.0, 1.0)) ** 2 + 12.0 * _smoothstep((q - 0.6) / 0.4)
     # A swing leg only has to reach its target (the IK keeps ≥ 1° flexion).
     knee_target = np.where(in_stance, knee_stance, 1.5)
-    forward = np.array([np.sin(np.deg2rad(yaw)), 0.0, np.cos(np.deg2rad(yaw))])
+    forward = np.stack([np.sin(np.deg2rad(yaw)), np.zeros_like(yaw), np.cos(np.deg2rad(yaw))], axis=1)
     return {
         "ankle": np.where(in_stance[:, None], ankle_stance, ankle_swing),
         "stance_pitch": pitch_stance,
@@ -641,21 +651,23 @@ def _ensure_clearance(
 
     The ToeBase joint must stay above :data:`BALL_CLEARANCE` whenever it moves faster than
     0.3 m/s, and no sole point may go below 0.5 cm during swing. The deficit is spread in
-    time (max filter, then Gaussian) and windowed to zero at toe-off and heel strike.
+    time (max filter, then Gaussian, per leg and circular over the loop) and windowed to
+    zero at toe-off and heel strike. Rows are both legs stacked, shape ``(2F, …)``.
     """
     ball = ankle + np.einsum("fij,j->fi", rotation, ANKLE_TO_BALL)
     heel = ankle + np.einsum("fij,j->fi", rotation, ANKLE_TO_HEEL)
     toe_rot = rotation @ axis_rotation("X", np.deg2rad(-toe_extension))
     toe = ball + np.einsum("fij,j->fi", toe_rot, skeleton.TOE_OFFSET)
-    speed = np.linalg.norm(np.gradient(ball[:, [0, 2]], axis=0), axis=1) * fps / 100.0  # m/s
+    per_leg = ball[:, [0, 2]].reshape(2, -1, 2)
+    speed = np.linalg.norm(np.gradient(per_leg, axis=1), axis=2).reshape(-1) * fps / 100.0  # m/s
     low_ball = np.where(speed > 0.3, BALL_CLEARANCE - ball[:, 1], 0.0)
     low_sole = 0.5 - np.minimum(heel[:, 1], toe[:, 1])
     deficit = np.where(in_stance, 0.0, np.maximum(np.maximum(low_ball, low_sole), 0.0))
     if not np.any(deficit > 0.0):
         return ankle
     width = max(3, int(round(0.08 * fps)))
-    spread = maximum_filter1d(deficit, size=width, mode="wrap")
-    spread = gaussian_filter1d(spread, sigma=max(1.0, 0.02 * fps), mode="wrap") * 1.15 + 0.05
+    spread = maximum_filter1d(deficit.reshape(2, -1), size=width, axis=1, mode="wrap")
+    spread = gaussian_filter1d(spread, sigma=max(1.0, 0.02 * fps), axis=1, mode="wrap").reshape(-1) * 1.15 + 0.05
     window = _smoothstep(swing_progress / 0.06) * _smoothstep((1.0 - swing_progress) / 0.06)
     raised = ankle.copy()
     raised[:, 1] += np.where(in_stance, 0.0, np.maximum(spread, deficit) * window)

@@ -1,0 +1,134 @@
+"""``actorsh corpus build|info|import``: the walk corpus.
+
+Examples::
+
+    actorsh corpus build                 # regenerate actorsh/data/corpus.tsv (seed 0)
+    actorsh corpus build --seed 3 --out /tmp/c
+    actorsh corpus info                  # counts of the shipped corpus
+    actorsh corpus info ~/.local/share/actorsh/collect/taro.tsv --cues
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+from actorsh.errors import EXIT_OK, EXIT_USAGE, UsageError
+from actorsh.i18n import tr
+from actorsh.paths import DATA_DIR
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add ``corpus`` with its ``build``, ``info`` and ``import`` sub-commands."""
+    parser = subparsers.add_parser(
+        "corpus", help=tr("歩行コーパス（作成・確認・取り込み）", "the walk corpus (build, info, import)"))
+    parser.set_defaults(handler=lambda args: _no_action(parser))
+    actions = parser.add_subparsers(dest="corpus_command")
+
+    build = actions.add_parser(
+        "build", help=tr("仮想被験者の収集手順でコーパスを作り直す", "rebuild the corpus with the virtual-subject protocol"))
+    build.add_argument("--seed", type=int, default=0, metavar="N",
+                       help=tr("乱数の種（既定 0 = 同梱のコーパス）", "random seed (default 0 = the shipped corpus)"))
+    build.add_argument("--out", metavar="DIR",
+                       help=tr("書き出すフォルダ（既定: actorsh/data）", "folder to write corpus.tsv into (default actorsh/data)"))
+    build.set_defaults(handler=_build)
+
+    info = actions.add_parser("info", help=tr("コーパスの件数と内訳", "counts of a corpus file"))
+    info.add_argument("file", nargs="?", metavar="FILE",
+                      help=tr("コーパスファイル（既定: 同梱）", "corpus file (default: the shipped one)"))
+    info.add_argument("--cues", action="store_true",
+                      help=tr("基本感情ごとの運動学的手がかりの表も出す", "also print the kinematic cue table per basic emotion"))
+    info.add_argument("--json", action="store_true", help=tr("JSON で出力", "print JSON"))
+    info.set_defaults(handler=_info)
+
+    # `corpus import DIR --labels FILE`: a corpus from a BVH library. Built by a later issue;
+    # it will read BVH files (actorsh.bvh), map them to our skeleton and write the same
+    # corpus format with the labels given. The parser is here so the command is discoverable.
+    imp = actions.add_parser("import", help=tr("BVH ライブラリからコーパスを作る（未実装）",
+                                               "build a corpus from a BVH library (not yet implemented)"))
+    imp.add_argument("directory", metavar="DIR")
+    imp.add_argument("--labels", metavar="FILE")
+    imp.set_defaults(handler=_import)
+
+
+def _no_action(parser: argparse.ArgumentParser) -> int:
+    parser.print_help(sys.stderr)
+    return EXIT_USAGE
+
+
+def _build(args: argparse.Namespace) -> int:
+    from actorsh.collect import TARGET_WALKS, run_protocol
+    from actorsh.corpus import CORPUS_FILE, save_corpus
+
+    if args.seed < 0:
+        raise UsageError(f"--seed は 0 以上の整数です（{args.seed}）", f"--seed must be a non-negative integer, not {args.seed}")
+    started = time.perf_counter()
+    collection = run_protocol(args.seed)
+    folder = Path(args.out) if args.out else DATA_DIR
+    path = save_corpus(collection.corpus, folder / CORPUS_FILE)
+    walks = collection.corpus.walks
+    reasons = Counter(collection.dropped.values())
+    words = len({walk.word for walk in walks})
+    print(
+        tr(
+            f"{path} を書きました: {len(walks)} 歩行、{words} 語（{len(collection.trials)} 試行から"
+            f"物理的失敗 {reasons.get('physical', 0)}、一貫性の低いもの {reasons.get('inconsistent', 0)} を除外）"
+            f"、{time.perf_counter() - started:.1f} 秒",
+            f"wrote {path}: {len(walks)} walks, {words} words (of {len(collection.trials)} trials, dropped "
+            f"{reasons.get('physical', 0)} physical failures and {reasons.get('inconsistent', 0)} inconsistent), "
+            f"{time.perf_counter() - started:.1f} s",
+        ),
+        file=sys.stderr,
+    )
+    if len(walks) != TARGET_WALKS:
+        print(tr(f"注意: {TARGET_WALKS} 歩行になりませんでした", f"note: not {TARGET_WALKS} walks"), file=sys.stderr)
+    return EXIT_OK
+
+
+def summary(corpus) -> dict:  # type: ignore[no-untyped-def]
+    """Counts of a corpus as a JSON-ready dict."""
+    from actorsh.vocab import BASIC_EMOTIONS
+
+    walks = corpus.walks
+    basics = Counter(walk.basic for walk in walks)
+    return {
+        "walks": len(walks),
+        "subjects": len({walk.subject for walk in walks}),
+        "situations": len({walk.situation for walk in walks}),
+        "words": len({walk.word for walk in walks}),
+        "basic": {basic: basics.get(basic, 0) for basic in BASIC_EMOTIONS},
+        "content_hash": corpus.content_hash(),
+    }
+
+
+def _info(args: argparse.Namespace) -> int:
+    from actorsh.corpus import cue_table, format_cue_table, load_corpus
+
+    corpus = load_corpus(args.file, free_words=args.file is not None)
+    counts = summary(corpus)
+    table = cue_table(corpus) if args.cues and corpus.walks else None
+    if args.json:
+        if table is not None:
+            counts["cues"] = {"means": table.means, "corpus_mean": table.corpus_mean, "neutral": table.neutral}
+        print(json.dumps(counts, ensure_ascii=False))
+        return EXIT_OK
+    total = max(1, counts["walks"])
+    shares = ", ".join(f"{basic} {n} ({100 * n / total:.1f} %)" for basic, n in counts["basic"].items())
+    print(tr(
+        f"歩行 {counts['walks']}、被験者 {counts['subjects']}、状況 {counts['situations']}、感情語 {counts['words']}",
+        f"{counts['walks']} walks, {counts['subjects']} subjects, {counts['situations']} situations, {counts['words']} words",
+    ))
+    print(tr(f"基本感情: {shares}", f"basic emotions: {shares}"))
+    print(f"sha256: {counts['content_hash']}")
+    if table is not None:
+        print()
+        sys.stdout.write(format_cue_table(table))
+    return EXIT_OK
+
+
+def _import(args: argparse.Namespace) -> int:
+    raise UsageError("corpus import はまだ実装されていません", "corpus import is not implemented yet")
