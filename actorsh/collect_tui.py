@@ -382,6 +382,9 @@ def run_session(
 
     name = check_subject(subject)
     session: PromptSession[str] = PromptSession(input=input, output=output)
+    # A second session for the tuning screen: its key bindings must not leak into the line
+    # prompts (prompt() remembers its arguments), and its screen is erased after each walk.
+    tune_session: PromptSession[str] = PromptSession(input=input, output=output, erase_when_done=True)
     say = echo if echo is not None else (lambda text: print_formatted_text(text, output=session.output))
     corpus = load_or_new(out_path, name, lexicon)
     order = situation_order(name, lexicon, seed)
@@ -411,7 +414,7 @@ def run_session(
                 continue
             word_text, word = _ask_word(session, say, lexicon)
             tuning = start_tuning(word)
-            action, tuning = _tune(session, say, tuning, bvh_path, walk_seed(name, current),
+            action, tuning = _tune(tune_session, tuning, bvh_path, walk_seed(name, current),
                                    header=tr(f"状況 {current} ／ {basic_name(basic)} ／ 「{word_text}」",
                                              f"situation {current} / {basic_name(basic)} / '{word_text}'"))
             if action == "skip":
@@ -463,7 +466,7 @@ def _ask_word(session, say: Callable[[str], None], lexicon: Lexicon) -> tuple[st
         return text, word
 
 
-def _tune(session, say, tuning: Tuning, bvh_path: Path, seed: int, header: str):  # type: ignore[no-untyped-def]
+def _tune(session, tuning: Tuning, bvh_path: Path, seed: int, header: str):  # type: ignore[no-untyped-def]
     """The key-driven tuning screen; returns (``save`` | ``skip``, final tuning)."""
     state = {"tuning": tuning, "status": ""}
 
@@ -480,7 +483,7 @@ def _tune(session, say, tuning: Tuning, bvh_path: Path, seed: int, header: str):
         status = f"\n{state['status']}" if state["status"] else ""
         return f"{header}\n{format_tuning(state['tuning'])}\n{help_line()}\nBVH: {bvh_path}{status}\n> "
 
-    action = session.prompt(message, key_bindings=_key_bindings(state, write), erase_when_done=True)
+    action = session.prompt(message, key_bindings=_key_bindings(state, write))
     if action == "quit":
         raise _Quit
     return action, state["tuning"]

@@ -172,9 +172,16 @@ def _leg_length(knee_deg: np.ndarray) -> np.ndarray:
 
 def _foot_rotation(yaw_deg: np.ndarray, pitch_deg: np.ndarray) -> np.ndarray:
     """World foot orientation: heading ``yaw`` then ``pitch`` (toe up +), shape ``(F, 3, 3)``."""
+    # Ry(yaw) · Rx(−pitch), written out: this runs several times per walk.
     pitch = np.deg2rad(np.asarray(pitch_deg, dtype=float))
-    heading = axis_rotation("Y", np.broadcast_to(np.deg2rad(yaw_deg), pitch.shape))
-    return heading @ axis_rotation("X", -pitch)
+    yaw = np.broadcast_to(np.deg2rad(yaw_deg), pitch.shape)
+    cos_yaw, sin_yaw = np.cos(yaw), np.sin(yaw)
+    cos_p, sin_p = np.cos(pitch), -np.sin(pitch)
+    result = np.empty(pitch.shape + (3, 3))
+    result[..., 0, 0], result[..., 0, 1], result[..., 0, 2] = cos_yaw, sin_yaw * sin_p, sin_yaw * cos_p
+    result[..., 1, 0], result[..., 1, 1], result[..., 1, 2] = 0.0, cos_p, -sin_p
+    result[..., 2, 0], result[..., 2, 1], result[..., 2, 2] = -sin_yaw, cos_yaw * sin_p, cos_yaw * cos_p
+    return result
 
 
 # ---------------------------------------------------------------- the generator
@@ -255,7 +262,8 @@ def generate(
         euler[:, J[joint_name]] = channels
     # IK-derived channels can cross ±180° between frames; keep them continuous.
     legs_idx = [J[name] for name in legs["channels"]]
-    euler[:, legs_idx] = unwrap_degrees(euler[:, legs_idx], axis=0)
+    if np.any(np.abs(np.diff(euler[:, legs_idx], axis=0)) > 180.0):
+        euler[:, legs_idx] = unwrap_degrees(euler[:, legs_idx], axis=0)
 
     stance = legs["stance"]
     left_contact = np.flatnonzero(np.diff(np.floor(phase), prepend=-1.0) > 0)
