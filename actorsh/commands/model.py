@@ -1,4 +1,4 @@
-"""``actorsh model show|weights``: the emotion expression model as in the paper's figures."""
+"""``actorsh model show|weights|build``: the emotion expression model as in the paper's figures."""
 
 from __future__ import annotations
 
@@ -34,6 +34,28 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                          help=tr("重みなしモデル(システム I)", "the unweighted model (System I)"))
     weights.add_argument("--json", action="store_true", help=tr("JSON で出力", "print JSON"))
     weights.set_defaults(handler=_weights)
+
+    build = actions.add_parser(
+        "build", help=tr("特徴量と両モデルのキャッシュを作り直す", "rebuild the features and both model caches"))
+    build.add_argument("--out", metavar="DIR",
+                       help=tr("書き出すフォルダ(既定: actorsh/data)", "folder to write into (default actorsh/data)"))
+    build.set_defaults(handler=_build)
+
+
+def _build(args: argparse.Namespace) -> int:
+    import time
+    from pathlib import Path
+
+    from actorsh.model_source import shipped_source
+    from actorsh.paths import DATA_DIR
+
+    started = time.perf_counter()
+    folder = Path(args.out) if args.out else DATA_DIR
+    written = shipped_source().build_all(folder)
+    names = ", ".join(str(p) for p in written)
+    print(tr(f"書きました: {names}({time.perf_counter() - started:.1f} 秒)",
+             f"wrote {names} ({time.perf_counter() - started:.1f} s)"), file=sys.stderr)
+    return EXIT_OK
 
 
 def _no_action(parser: argparse.ArgumentParser) -> int:

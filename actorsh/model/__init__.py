@@ -15,7 +15,6 @@ Features come from :mod:`actorsh.features`.
 
 from __future__ import annotations
 
-from actorsh.errors import DataError
 from actorsh.model.emotion import LEVELS, EmotionModel, build_model
 from actorsh.model.store import StaleCacheError, content_hash, load_model, load_or_build, save_model
 
@@ -28,14 +27,16 @@ __all__ = [
 def default_model(weighted: bool) -> EmotionModel:
     """The model of the shipped corpus (weighted = System II, unweighted = System I).
 
-    Every command obtains the shipped model through this one function.
+    Every command obtains the shipped model through this one function. It is read from the
+    cache shipped in ``actorsh/data/`` (≈ 1 ms) or the person's cache folder; a missing,
+    damaged or stale cache is rebuilt (≈ 1.5 s) into the person's cache folder
+    (:mod:`actorsh.model_source`). Memoised per process.
 
     Raises
     ------
     DataError
-        Until the corpus is built.
+        When the shipped corpus or lexicon is missing or damaged.
     """
-    raise DataError(
-        "コーパスがまだ作られていません(actorsh corpus build を実行してください)",
-        "the corpus is not built yet (run `actorsh corpus build`)",
-    )
+    from actorsh.model_source import shipped_model
+
+    return shipped_model(bool(weighted))

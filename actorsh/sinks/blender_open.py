@@ -1,0 +1,128 @@
+"""Open an actorsh walk in Blender and play it (a script for Blender's ``--python``).
+
+Runs *inside* Blender's own Python, so it imports nothing from actorsh. Usage::
+
+    blender --python /path/to/blender_open.py -- walk.bvh
+    blender -b --factory-startup --python blender_open.py -- walk.bvh --report out.json
+
+(``python -m actorsh.sinks.viewer`` prints the first line with the real path, and
+``actorsh --viewer blender`` uses it for every walk.)
+
+What it does:
+
+1. Works around Debian's Blender 3.4, whose BVH importer calls ``open(path, 'rU')`` and
+   fails on Python 3.11 (``ValueError: invalid mode: 'rU'``). The importer's ``open`` is
+   replaced by one that drops the ``U``; on fixed Blender versions this changes nothing.
+2. Imports the file at 1/100 scale (our BVH is in centimetres, Blender in metres), sets the
+   scene's frame rate and frame range from the file.
+3. With a window: removes the start-up cube, frames the character and starts playback
+   (looping). In background mode (``-b``) with ``--report FILE`` it writes a JSON summary
+   (bone names, frame range, fps, world positions of the joints at two frames) and quits;
+   the test suite compares that with actorsh's own forward kinematics.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+
+import bpy  # type: ignore[import-not-found]
+
+
+def fix_rU_open() -> None:
+    """Make Blender 3.4's BVH importer work on Python 3.11 (drop ``'U'`` from open modes)."""
+    import builtins
+
+    try:
+        import io_anim_bvh.import_bvh as import_bvh  # type: ignore[import-not-found]
+    except ImportError:
+        import addon_utils  # type: ignore[import-not-found]
+
+        addon_utils.enable("io_anim_bvh", default_set=True)
+        import io_anim_bvh.import_bvh as import_bvh  # type: ignore[import-not-found]
+
+    def _open(file, mode="r", *args, **kwargs):  # noqa: ANN001, ANN002, ANN003, ANN202
+        return builtins.open(file, mode.replace("U", ""), *args, **kwargs)
+
+    import_bvh.open = _open
+
+
+def import_walk(path: str):  # noqa: ANN201 — a bpy object
+    """Import ``path`` and return the new armature object."""
+    fix_rU_open()
+    before = set(bpy.data.objects)
+    result = bpy.ops.import_anim.bvh(
+        filepath=path, global_scale=0.01, update_scene_fps=True, update_scene_duration=True,
+    )
+    if "FINISHED" not in result:
+        raise RuntimeError(f"BVH import failed: {result}")
+    new = [obj for obj in bpy.data.objects if obj not in before and obj.type == "ARMATURE"]
+    if not new:
+        raise RuntimeError("BVH import made no armature")
+    return new[0]
+
+
+def report(armature, out_path: str) -> None:  # noqa: ANN001
+    """Write a JSON summary of the imported walk for tests."""
+    scene = bpy.context.scene
+    action = armature.animation_data.action
+    start, end = (int(round(v)) for v in action.frame_range)
+    positions = {}
+    for frame in sorted({start, (start + end) // 2}):
+        scene.frame_set(frame)
+        bpy.context.view_layer.update()
+        positions[str(frame)] = {
+            bone.name: list(armature.matrix_world @ bone.head) for bone in armature.pose.bones
+        }
+    summary = {
+        "blender": list(bpy.app.version),
+        "bones": [bone.name for bone in armature.data.bones],
+        "frame_range": [start, end],
+        "scene_frames": [scene.frame_start, scene.frame_end],
+        "fps": scene.render.fps / scene.render.fps_base,
+        "positions": positions,
+    }
+    with open(out_path, "w", encoding="utf-8") as handle:
+        json.dump(summary, handle)
+
+
+def play(armature) -> None:  # noqa: ANN001
+    """Frame the character and start looping playback in the first 3D view."""
+    startup_cube = bpy.data.objects.get("Cube")
+    if startup_cube is not None and not bpy.data.filepath:
+        bpy.data.objects.remove(startup_cube, do_unlink=True)
+    bpy.context.scene.frame_set(bpy.context.scene.frame_start)
+
+    def start() -> None:
+        window = bpy.context.window_manager.windows[0]
+        areas = [area for area in window.screen.areas if area.type == "VIEW_3D"]
+        with bpy.context.temp_override(window=window, area=areas[0] if areas else None):
+            if areas:
+                for obj in bpy.context.view_layer.objects:
+                    obj.select_set(obj == armature)
+                bpy.context.view_layer.objects.active = armature
+                region = [r for r in areas[0].regions if r.type == "WINDOW"]
+                if region:
+                    with bpy.context.temp_override(window=window, area=areas[0], region=region[0]):
+                        bpy.ops.view3d.view_selected()
+            if not bpy.context.screen.is_animation_playing:
+                bpy.ops.screen.animation_play()
+
+    bpy.app.timers.register(lambda: start() and None, first_interval=0.5)
+
+
+def main(argv: list[str]) -> None:
+    """Entry point: ``argv`` are the arguments after Blender's ``--``."""
+    if not argv:
+        raise SystemExit("usage: blender --python blender_open.py -- FILE.bvh [--report OUT.json]")
+    path, rest = argv[0], argv[1:]
+    armature = import_walk(path)
+    if "--report" in rest:
+        report(armature, rest[rest.index("--report") + 1])
+    if bpy.app.background:
+        return
+    play(armature)
+
+
+if __name__ == "__main__":
+    main(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
