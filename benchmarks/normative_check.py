@@ -20,6 +20,7 @@ def main() -> None:
     rows = [
         ("knee flexion", "LeftLeg.X", fourier.KNEE_FLEXION, 0.0),
         ("hip flexion (thigh to level pelvis = normative − 11.4°)", "LeftUpLeg.X", fourier.HIP_FLEXION, -PELVIS_TILT_DEG),
+        ("ankle dorsiflexion", "LeftFoot.X", fourier.ANKLE_DORSIFLEXION, 0.0),
         ("shoulder flexion", "LeftArm.Y", fourier.SHOULDER_FLEXION, 0.0),
         ("elbow flexion", "LeftForeArm.Y", fourier.ELBOW_FLEXION, 0.0),
     ]

@@ -59,6 +59,7 @@ SHOULDER_ABDUCTION = FourierCurve(11.11, (-3.22, 0.57, -0.45), (0.60, -0.60, 0.2
 ELBOW_FLEXION = FourierCurve(36.22, (-12.16, 2.46, 0.08), (-1.79, 0.27, -0.67))
 HIP_FLEXION = FourierCurve(20.16, (19.18, -3.22, -0.45), (-4.89, -0.17, 2.04))
 KNEE_FLEXION = FourierCurve(26.09, (-4.56, -13.76, -0.94), (-19.94, 8.65, 5.30))
+ANKLE_DORSIFLEXION = FourierCurve(3.57, (-1.71, 0.75, -3.78), (5.47, -6.26, 0.88))
 
 
 def dft_coefficients(samples: np.ndarray, harmonics: int) -> np.ndarray:

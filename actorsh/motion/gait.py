@@ -531,7 +531,7 @@ def _foot_path(
 
     # Foot pitch at heel strike (toe up) and at toe-off (heel up), degrees (gait-facts §5.1).
     strike_pitch = float(np.clip(6.0 + 14.0 * sf, 6.0, 24.0) * (1.0 - 0.4 * values["heaviness"]) * (0.7 + 0.3 * foot_lift))
-    toeoff_pitch = float(np.clip(24.0 + 26.0 * sf, 26.0, 60.0))
+    toeoff_pitch = float(np.clip(30.0 + 34.0 * sf, 30.0, 68.0))
     yaw = side_sign * 7.0  # toe-out (foot progression angle, §1.2)
 
     def flat_ankle(k: np.ndarray) -> np.ndarray:
@@ -549,7 +549,7 @@ def _foot_path(
     # Stance roll-over.
     q = np.clip(u / stance, 0.0, 1.0)
     q_flat, q_off = 0.15, 0.68
-    push = _smoothstep((q - q_off) / (1.0 - q_off))
+    push = _smoothstep((q - q_off) / (1.0 - q_off)) ** 2  # the heel rises slowly, then fast
     pitch_stance = np.where(
         q < q_flat, strike_pitch * (1.0 - _smoothstep(q / q_flat)), np.where(q < q_off, 0.0, -toeoff_pitch * push)
     )

@@ -14,7 +14,7 @@ What it does:
    fails on Python 3.11 (``ValueError: invalid mode: 'rU'``). The importer's ``open`` is
    replaced by one that drops the ``U``; on fixed Blender versions this changes nothing.
 2. Imports the file at 1/100 scale (our BVH is in centimetres, Blender in metres), sets the
-   scene's frame rate and frame range from the file.
+   scene's frame rate from the file and its frame range to exactly the walk's frames.
 3. With a window: removes the start-up cube, frames the character and starts playback
    (looping). In background mode (``-b``) with ``--report FILE`` it writes a JSON summary
    (bone names, frame range, fps, world positions of the joints at two frames) and quits;
@@ -59,7 +59,11 @@ def import_walk(path: str):  # noqa: ANN201 — a bpy object
     new = [obj for obj in bpy.data.objects if obj not in before and obj.type == "ARMATURE"]
     if not new:
         raise RuntimeError("BVH import made no armature")
-    return new[0]
+    armature = new[0]
+    start, end = (int(round(v)) for v in armature.animation_data.action.frame_range)
+    scene = bpy.context.scene
+    scene.frame_start, scene.frame_end = start, end  # loop exactly this walk
+    return armature
 
 
 def report(armature, out_path: str) -> None:  # noqa: ANN001
