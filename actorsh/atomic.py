@@ -9,6 +9,17 @@ from pathlib import Path
 from actorsh.errors import OutputError
 
 
+def _current_umask() -> int:
+    """The process umask (reading it requires setting it; restored at once)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+# Read once at import: os.umask can only be read by setting it, which is not thread-safe.
+_UMASK = _current_umask()
+
+
 def write_text_atomic(path: str | os.PathLike[str], text: str, encoding: str = "utf-8") -> Path:
     """Write ``text`` to ``path`` via a temporary file in the same folder and ``os.replace``.
 
@@ -30,6 +41,12 @@ def write_text_atomic(path: str | os.PathLike[str], text: str, encoding: str = "
             f"cannot write {target}: {exc.strerror or exc}",
         ) from exc
     try:
+        # mkstemp creates 0600; give the file the mode a plain open() would (or keep the old one).
+        try:
+            mode = target.stat().st_mode & 0o777
+        except OSError:
+            mode = 0o666 & ~_UMASK
+        os.chmod(tmp_name, mode)
         with os.fdopen(fd, "w", encoding=encoding, newline="") as handle:
             handle.write(text)
             handle.flush()

@@ -28,7 +28,7 @@ import re
 import unicodedata
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Callable, Collection, Mapping
+from typing import TYPE_CHECKING, Any, Callable, Collection, Mapping
 
 import jaconv
 import numpy as np
@@ -43,6 +43,12 @@ from actorsh.motion.export import motion_to_document
 from actorsh.motion.params import DEFAULTS, PARAM_NAMES, PARAM_SPECS, SPEC_BY_NAME
 from actorsh.paths import user_data_dir
 from actorsh.vocab import BASIC_EMOTIONS, BASIC_JA, Lexicon, Word
+
+if TYPE_CHECKING:
+    from prompt_toolkit import PromptSession
+    from prompt_toolkit.input import Input
+    from prompt_toolkit.key_binding import KeyBindings
+    from prompt_toolkit.output import Output
 
 STEPS_PER_RANGE = 20
 BIG_STEPS_PER_RANGE = 5
@@ -321,19 +327,19 @@ class _Quit(Exception):
     pass
 
 
-def _key_bindings(state: dict, on_change: Callable[[], None]):  # type: ignore[no-untyped-def]
+def _key_bindings(state: dict[str, Any], on_change: Callable[[], None]) -> "KeyBindings":
     from prompt_toolkit.key_binding import KeyBindings
     from prompt_toolkit.keys import Keys
 
     bindings = KeyBindings()
 
     @bindings.add(Keys.Any)
-    def _ignore(event) -> None:  # type: ignore[no-untyped-def]
+    def _ignore(event: Any) -> None:
         """Other keys do nothing (nothing is typed here)."""
 
     def bind(action: str, key: str) -> None:
         @bindings.add(key)
-        def _handler(event) -> None:  # type: ignore[no-untyped-def]
+        def _handler(event: Any) -> None:
             if action in ("save", "skip", "quit"):
                 event.app.exit(result=action)
                 return
@@ -355,8 +361,8 @@ def run_session(
     lexicon: Lexicon,
     *,
     seed: int = 0,
-    input=None,  # type: ignore[no-untyped-def]
-    output=None,  # type: ignore[no-untyped-def]
+    input: "Input | None" = None,
+    output: "Output | None" = None,
     echo: Callable[[str], None] | None = None,
 ) -> SessionResult:
     """Run the interactive protocol until the person quits or every situation is saved.
@@ -431,7 +437,7 @@ def run_session(
     return result
 
 
-def _ask_basic(session, say: Callable[[str], None]) -> str:  # type: ignore[no-untyped-def]
+def _ask_basic(session: "PromptSession[str]", say: Callable[[str], None]) -> str:
     """Ask until a basic emotion, ``skip`` or quit (raises :class:`_Quit`)."""
     choices = "  ".join(f"{i}={basic_name(b)}" for i, b in enumerate(BASIC_EMOTIONS, start=1))
     while True:
@@ -449,7 +455,7 @@ def _ask_basic(session, say: Callable[[str], None]) -> str:  # type: ignore[no-u
         say(tr("1〜4 か 喜び・悲しみ・怒り・恐怖 で答えてください。", "answer 1–4 or joy, sad, angry, fear."))
 
 
-def _ask_word(session, say: Callable[[str], None], lexicon: Lexicon) -> tuple[str, Word | None]:  # type: ignore[no-untyped-def]
+def _ask_word(session: "PromptSession[str]", say: Callable[[str], None], lexicon: Lexicon) -> tuple[str, Word | None]:
     """Ask for the emotion word; show it back with where the walk starts from."""
     while True:
         text = clean_word(session.prompt(tr("その歩き方を表す感情語は？> ", "an emotion word for that walk?> ")))
@@ -466,7 +472,7 @@ def _ask_word(session, say: Callable[[str], None], lexicon: Lexicon) -> tuple[st
         return text, word
 
 
-def _tune(session, tuning: Tuning, bvh_path: Path, seed: int, header: str):  # type: ignore[no-untyped-def]
+def _tune(session: "PromptSession[str]", tuning: Tuning, bvh_path: Path, seed: int, header: str) -> tuple[str, Tuning]:
     """The key-driven tuning screen; returns (``save`` | ``skip``, final tuning)."""
     state = {"tuning": tuning, "status": ""}
 

@@ -104,9 +104,10 @@ def test_words_match_their_basic_emotion_and_situation_intensity(shipped: Corpus
         assert walk.intensity == situations[walk.situation].intensity
 
 
-def test_corpus_has_no_cached_features() -> None:
-    data = CORPUS_PATH.parent
-    assert not list(data.glob("*.npz")) and not list(data.glob("*.npy"))
+def test_the_file_holds_labels_and_parameters_only() -> None:
+    header = next(line for line in _rows() if not line.startswith("#"))
+    assert tuple(header.split("\t")) == COLUMNS
+    assert COLUMNS[7:] == PARAM_NAMES
 
 
 # --- file format -------------------------------------------------------------------------
@@ -277,4 +278,5 @@ def test_directions_also_hold_against_the_neutral_walk(shipped: Corpus, cues: np
 
 def test_cue_table_in_docs_is_current(shipped: Corpus, cues: np.ndarray) -> None:
     docs = Path(__file__).resolve().parents[1] / "docs" / "corpus.md"
-    assert format_cue_table(cue_table(shipped, cues)) in docs.read_text(encoding="utf-8")
+    assert format_cue_table(cue_table(shipped, cues)) in docs.read_text(encoding="utf-8"), (
+        "docs/corpus.md §4 cue table is stale: paste the output of `actorsh corpus info --cues`")

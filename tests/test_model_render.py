@@ -119,9 +119,11 @@ def test_bad_level(model: EmotionModel) -> None:
 
 
 # ----------------------------------------------------------------------------- command
-def test_command_without_corpus_is_a_data_error(capsys) -> None:  # type: ignore[no-untyped-def]
-    assert cli.main(["--lang", "en", "model", "show"]) == 3
-    assert "corpus" in capsys.readouterr().err
+def test_command_on_the_shipped_corpus(capsys) -> None:  # type: ignore[no-untyped-def]
+    assert cli.main(["model", "show", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["weighted"] is True and data["motions"] == 450 and len(data["clusters"]) == 18
+    assert sum(cluster["size"] for cluster in data["clusters"]) == 450
 
 
 def test_command_show_and_weights(model: EmotionModel, monkeypatch, capsys, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]

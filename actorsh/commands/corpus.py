@@ -16,10 +16,14 @@ import sys
 import time
 from collections import Counter
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from actorsh.errors import EXIT_OK, EXIT_USAGE, UsageError
 from actorsh.i18n import tr
 from actorsh.paths import DATA_DIR
+
+if TYPE_CHECKING:
+    from actorsh.corpus import Corpus
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -89,7 +93,7 @@ def _build(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def summary(corpus) -> dict:  # type: ignore[no-untyped-def]
+def summary(corpus: "Corpus") -> dict[str, Any]:
     """Counts of a corpus as a JSON-ready dict."""
     from actorsh.vocab import BASIC_EMOTIONS
 

@@ -1,0 +1,219 @@
+"""``actorsh`` with no sub-command: the interactive shell, or ``--script FILE|-``.
+
+:func:`add_shell_options` adds the shell's options to the top-level parser and
+:func:`run_shell` runs it (both called by :mod:`actorsh.cli`). Everything is assembled
+here — corpus, model, policy, person's lexicon, output folder, sinks, session log — and
+handed to :class:`actorsh.stage.Shell`; the REPL lives in :mod:`actorsh.prompt`.
+
+Exit codes of a script run (``docs/shell.md`` §4): 0 every line processed (unknown input
+included); 2 bad usage (``--json`` with ``--pipe``, a script file that cannot be opened);
+3 a data file (corpus, model, lexicon) missing or damaged; 4 a walk or the log could not be
+written (every line is still processed and answered); 130 interrupted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import sys
+from pathlib import Path
+from typing import Any, Iterable, Iterator, TextIO
+
+from actorsh.errors import EXIT_OK, EXIT_OUTPUT, UsageError
+from actorsh.i18n import language, tr
+
+DEFAULT_CYCLES = 4
+DEFAULT_FPS = 30.0
+HISTORY_FILE = "history"
+
+
+def add_shell_options(parser: argparse.ArgumentParser) -> None:
+    """The shell's options (DESIGN §3) on the top-level parser."""
+    from actorsh.search import POLICIES
+
+    group = parser.add_argument_group(tr("シェル(サブコマンドなしで起動)", "shell (no sub-command)"))
+    group.add_argument("--script", metavar="FILE", help=tr(
+        "1 行 1 指示のファイルを実行(- は標準入力)", "replay one instruction per line from FILE (- = stdin)"))
+    group.add_argument("--json", action="store_true", dest="shell_json", help=tr(
+        "1 行ごとに JSON を 1 行出力", "print one JSON object per input line"))
+    group.add_argument("--out", metavar="DIR", help=tr(
+        "歩行 BVH の出力先(既定: データフォルダ/sessions/日時)", "folder for the walks (default: data dir/sessions/<time>)"))
+    group.add_argument("--seed", type=int, metavar="N", dest="shell_seed",
+                       help=tr("乱数の種(同じ種と入力なら同じ結果)", "random seed (same seed and input → same walks)"))
+    group.add_argument("--unweighted", action="store_true", dest="shell_unweighted", help=tr(
+        "重みなしの木(システム I)", "the unweighted tree (System I)"))
+    group.add_argument("--policy", default="paper", metavar="NAME", help=tr(
+        f"探索方針(既定 paper; {', '.join(sorted(POLICIES))})",
+        f"search policy (default paper; {', '.join(sorted(POLICIES))})"))
+    group.add_argument("--viewer", metavar="CMD", help=tr("歩行ごとに実行するビューア", "viewer command run per walk"))
+    group.add_argument("--pipe", action="store_true", help=tr(
+        "BVH を標準出力へ(メッセージは標準エラー)", "BVH documents on stdout (messages on stderr)"))
+    group.add_argument("--web", nargs="?", const="", default=None, metavar="HOST:PORT", help=tr(
+        "ブラウザで表示", "show the walks in a browser"))
+    group.add_argument("--vmc", metavar="HOST:PORT", help=tr("VMC (OSC) で送信", "stream over VMC (OSC)"))
+    group.add_argument("--allow-remote", action="store_true", help=tr(
+        "ローカル以外のアドレスを許可", "allow non-local addresses for --web/--vmc"))
+    group.add_argument("--cycles", type=int, default=DEFAULT_CYCLES, metavar="N", help=tr(
+        f"歩行の周期数(既定 {DEFAULT_CYCLES})", f"gait cycles per walk (default {DEFAULT_CYCLES})"))
+    group.add_argument("--fps", type=float, default=DEFAULT_FPS, metavar="F", help=tr(
+        f"フレームレート(既定 {DEFAULT_FPS:g})", f"frame rate (default {DEFAULT_FPS:g})"))
+
+
+# ---------------------------------------------------------------------------------------
+# Assembly
+
+
+def build_sinks(args: argparse.Namespace) -> Any:
+    """The sinks asked for, through ``actorsh.sinks.build_sinks`` when it exists."""
+    from actorsh.sinks.base import SinkSet
+
+    try:
+        from actorsh.sinks import build_sinks as build  # type: ignore[attr-defined]
+    except ImportError:
+        build = None
+    if build is None:
+        if args.viewer or args.pipe or args.web is not None or args.vmc:
+            print(tr("警告: 出力先(--viewer/--pipe/--web/--vmc)はまだ使えません。", "warning: --viewer/--pipe/"
+                     "--web/--vmc are not available yet."), file=sys.stderr)
+        return SinkSet()
+    return build(viewer=args.viewer, pipe=bool(args.pipe), web=args.web, vmc=args.vmc,
+                 allow_remote=bool(args.allow_remote))
+
+
+def _check_args(args: argparse.Namespace) -> None:
+    from actorsh.search import POLICIES
+
+    if args.shell_json and args.pipe:
+        raise UsageError("--json と --pipe は同時に使えません(どちらも標準出力を使います)",
+                         "--json and --pipe cannot be combined (both use stdout)")
+    if args.policy not in POLICIES:
+        raise UsageError(f"探索方針 {args.policy!r} はありません({', '.join(sorted(POLICIES))})",
+                         f"no search policy {args.policy!r} (choose from {', '.join(sorted(POLICIES))})")
+    if not 1 <= args.cycles <= 20:
+        raise UsageError("--cycles は 1〜20 です", "--cycles must be 1-20")
+    if not 10.0 <= args.fps <= 240.0:
+        raise UsageError("--fps は 10〜240 です", "--fps must be 10-240")
+
+
+def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
+    """Corpus, model, policy, lexicons, output folder, sinks and log → a :class:`~actorsh.stage.Shell`."""
+    from actorsh.bvh import format_bvh
+    from actorsh.corpus import walk_motion
+    from actorsh.model import default_model
+    from actorsh.model_source import shipped_corpus, shipped_lexicon
+    from actorsh.motion.export import motion_to_document
+    from actorsh.nlu.user_lexicon import UserLexicon
+    from actorsh.paths import user_data_dir
+    from actorsh.search import SearchSpace, make_policy
+    from actorsh.session_log import LOG_FILE, SessionLog
+    from actorsh.shell import Session
+    from actorsh.stage import Shell, Stage, session_folder
+
+    warn = warn or sys.stderr
+    lexicon = shipped_lexicon()
+    corpus = shipped_corpus()
+    weighted = not args.shell_unweighted
+    model = default_model(weighted)
+    space = SearchSpace.from_corpus(model, corpus)
+    seed = args.shell_seed if args.shell_seed is not None else random.SystemRandom().randrange(2**31)
+    policy = make_policy(args.policy, space, seed)
+    user = UserLexicon.load(strict=False)
+    if user.problem:
+        print(tr(f"警告: {user.problem}", f"warning: {user.problem}"), file=warn)
+    folder = Path(args.out) if args.out else session_folder(user_data_dir() / "sessions")
+    walks = corpus.walks
+    cycles, fps = args.cycles, args.fps
+
+    def render(index: int) -> str:
+        return format_bvh(motion_to_document(walk_motion(walks[index], cycles=cycles, fps=fps)))
+
+    sinks = build_sinks(args)
+    stage = Stage(folder, render, sinks)
+    header = {"policy": args.policy, "weighted": weighted, "seed": seed, "corpus": corpus.content_hash(),
+              "model": model.content_hash, "lang": language(), "out": str(folder),
+              "mode": "script" if args.script is not None else "repl"}
+    try:
+        log = SessionLog(folder / LOG_FILE, header)
+    except Exception:
+        stage.close()
+        raise
+    session = Session(space, policy, lexicon, user)
+    return Shell(session, stage, log)
+
+
+# ---------------------------------------------------------------------------------------
+# Running
+
+
+def _script_lines(path: str) -> Iterator[str]:
+    """Lines of the script (``-`` = stdin, read lazily so each line is answered at once)."""
+    if path == "-":
+        stream = sys.stdin
+        try:
+            stream.reconfigure(errors="replace")  # type: ignore[union-attr]
+        except (AttributeError, ValueError):
+            pass
+        for line in stream:
+            yield line
+        return
+    try:
+        handle = open(path, encoding="utf-8", errors="replace")
+    except OSError as exc:
+        raise UsageError(f"スクリプト {path} を開けません: {exc.strerror or exc}",
+                         f"cannot open the script {path}: {exc.strerror or exc}") from exc
+    with handle:
+        yield from handle
+
+
+def run_script(shell: Any, lines: Iterable[str], *, as_json: bool, out: TextIO, human: TextIO) -> int:
+    """Run every line; JSON objects (``as_json``) or plain lines for people. Returns the exit code."""
+    from actorsh.render import turn_lines
+
+    for text in lines:
+        record = shell.run_line(text)
+        if as_json:
+            out.write(json.dumps(record, ensure_ascii=False) + "\n")
+            out.flush()
+        else:
+            for line in turn_lines(record, presented=bool(shell.last and shell.last.presented)):
+                human.write(line + "\n")
+            human.flush()
+        if shell.quit:
+            break
+    return EXIT_OUTPUT if shell.output_failed else EXIT_OK
+
+
+def run_shell(args: argparse.Namespace) -> int:
+    """Start the REPL (a terminal) or run a script (``--script``, or stdin that is not a TTY)."""
+    _check_args(args)
+    script = args.script
+    if script is None and not sys.stdin.isatty():
+        script = "-"
+        args.script = "-"
+    human = sys.stderr if args.pipe else sys.stdout
+    shell = build_shell(args)
+    try:
+        if script is not None:
+            return run_script(shell, _script_lines(script), as_json=bool(args.shell_json), out=sys.stdout,
+                              human=human)
+        return _run_repl(shell, args)
+    finally:
+        shell.close()
+
+
+def _run_repl(shell: Any, args: argparse.Namespace) -> int:
+    from prompt_toolkit.output import create_output
+    from rich.console import Console
+
+    from actorsh.paths import user_data_dir
+    from actorsh.prompt import WordIndex, make_prompt_session, run_repl
+
+    stream = sys.stderr if args.pipe else sys.stdout
+    console = Console(file=stream, highlight=False)
+    learned = dict(getattr(shell.session.user_lexicon, "words", {}) or {})
+    index = WordIndex.from_lexicon(shell.session.lexicon, learned)
+    output = create_output(stdout=stream) if args.pipe else None
+    session = make_prompt_session(shell, index, user_data_dir() / HISTORY_FILE, output=output)
+    code = run_repl(shell, console, session, weighted=not args.shell_unweighted, policy=args.policy)
+    return EXIT_OUTPUT if shell.output_failed else code
