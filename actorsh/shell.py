@@ -100,17 +100,20 @@ def help_text() -> str:
     """What the shell understands, for ``help`` / ``ヘルプ`` / ``?``."""
     return tr(
         "気持ちを日本語で伝えると、その気持ちで歩きます。\n"
-        "  気持ち     うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って / 少し怖そうに\n"
-        "  違うとき   全然違う（別の大きなグループ）/ ちょっと違う（近いグループ）/ 惜しい（すぐ隣の歩き方）\n"
+        "  気持ち     うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って\n"
+        "  違うとき   全然違う（別の大きなグループへ）\n"
+        "             ちょっと違う（近いグループへ）/ 惜しい（すぐ隣の歩き方へ）\n"
         "  決める     決定 / いいね / OK（続けて満足度 1〜5、例『決定 4』）\n"
         "  その他     戻して（一つ前へ）/ もう一回（再生）/ ヘルプ / 終わり（Ctrl-D）\n"
-        "知らない言葉は 1 喜び / 2 悲しみ / 3 怒り / 4 恐怖 のどれに近いか尋ねて覚えます。",
+        "知らない言葉は 1 喜び / 2 悲しみ / 3 怒り / 4 恐怖 のどれか尋ねて覚えます。",
         "Tell a feeling in Japanese and the character walks with it.\n"
-        "  feelings   うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って / 少し怖そうに\n"
-        "  not it     全然違う (another big group) / ちょっと違う (a nearby group) / 惜しい (the walk next to it)\n"
+        "  feelings   うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って\n"
+        "  not it     全然違う (another big group) / ちょっと違う (a nearby group)\n"
+        "             惜しい (the walk right next to it)\n"
         "  done       決定 / いいね / OK (then satisfaction 1-5, e.g. 『決定 4』)\n"
         "  other      戻して (back one) / もう一回 (replay) / help / 終わり (Ctrl-D)\n"
-        "Unknown words: you are asked which of 1 joy / 2 sadness / 3 anger / 4 fear is closest, and it is learned.",
+        "Unknown words: you are asked which of 1 joy / 2 sadness / 3 anger / 4 fear\n"
+        "is closest, and the answer is learned.",
     )
 
 

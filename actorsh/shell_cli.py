@@ -50,8 +50,9 @@ def add_shell_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument("--pipe", action="store_true", help=tr(
         "BVH を標準出力へ(メッセージは標準エラー)", "BVH documents on stdout (messages on stderr)"))
     group.add_argument("--web", nargs="?", const="", default=None, metavar="HOST:PORT", help=tr(
-        "ブラウザで表示", "show the walks in a browser"))
-    group.add_argument("--vmc", metavar="HOST:PORT", help=tr("VMC (OSC) で送信", "stream over VMC (OSC)"))
+        "ブラウザで表示(既定 127.0.0.1:8765)", "show the walks in a browser (default 127.0.0.1:8765)"))
+    group.add_argument("--vmc", nargs="?", const="", default=None, metavar="HOST:PORT", help=tr(
+        "VMC (OSC) で送信(既定 127.0.0.1:39539)", "stream over VMC (OSC) (default 127.0.0.1:39539)"))
     group.add_argument("--allow-remote", action="store_true", help=tr(
         "ローカル以外のアドレスを許可", "allow non-local addresses for --web/--vmc"))
     group.add_argument("--cycles", type=int, default=DEFAULT_CYCLES, metavar="N", help=tr(
@@ -73,7 +74,7 @@ def build_sinks(args: argparse.Namespace) -> Any:
     except ImportError:
         build = None
     if build is None:
-        if args.viewer or args.pipe or args.web is not None or args.vmc:
+        if args.viewer or args.pipe or args.web is not None or args.vmc is not None:
             print(tr("警告: 出力先(--viewer/--pipe/--web/--vmc)はまだ使えません。", "warning: --viewer/--pipe/"
                      "--web/--vmc are not available yet."), file=sys.stderr)
         return SinkSet()

@@ -234,9 +234,11 @@ def test_info_command(capsys) -> None:  # type: ignore[no-untyped-def]
     assert "450 walks, 8 subjects, 60 situations, 220 words" in out
 
 
-def test_import_is_reserved(capsys) -> None:  # type: ignore[no-untyped-def]
-    assert main(["--lang", "en", "corpus", "import", "somewhere"]) == 2
-    assert "not implemented" in capsys.readouterr().err
+def test_import_of_a_missing_folder_is_a_clear_error(capsys) -> None:  # type: ignore[no-untyped-def]
+    code = main(["--lang", "en", "corpus", "import", "/nonexistent/folder", "--label-pattern", "(x)", "--out", "/tmp/x"])
+    assert code in (2, 3)
+    err = capsys.readouterr().err
+    assert "/nonexistent/folder" in err and "Traceback" not in err
 
 
 # --- kinematic cues ----------------------------------------------------------------------

@@ -49,14 +49,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     info.add_argument("--json", action="store_true", help=tr("JSON で出力", "print JSON"))
     info.set_defaults(handler=_info)
 
-    # `corpus import DIR --labels FILE`: a corpus from a BVH library. Built by a later issue;
-    # it will read BVH files (actorsh.bvh), map them to our skeleton and write the same
-    # corpus format with the labels given. The parser is here so the command is discoverable.
-    imp = actions.add_parser("import", help=tr("BVH ライブラリからコーパスを作る（未実装）",
-                                               "build a corpus from a BVH library (not yet implemented)"))
-    imp.add_argument("directory", metavar="DIR")
-    imp.add_argument("--labels", metavar="FILE")
-    imp.set_defaults(handler=_import)
+    from actorsh.library.cli import register_import  # BVH-library import lives with the library
+
+    register_import(actions)
 
 
 def _no_action(parser: argparse.ArgumentParser) -> int:
@@ -132,7 +127,3 @@ def _info(args: argparse.Namespace) -> int:
         print()
         sys.stdout.write(format_cue_table(table))
     return EXIT_OK
-
-
-def _import(args: argparse.Namespace) -> int:
-    raise UsageError("corpus import はまだ実装されていません", "corpus import is not implemented yet")

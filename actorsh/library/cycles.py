@@ -9,16 +9,21 @@ The rule (also in ``docs/library.md``):
    the onset moved to the frame the foot reaches that stance's floor level). When the left
    foot gives fewer than two onsets the right foot is used.
 3. Consecutive onsets delimit **cycles**. A cycle is *regular* when its duration is within
-   ``[0.75, 1.33] ×`` the median duration and its mean horizontal root speed is at least
-   ``0.6 ×`` the median cycle speed (this drops the slow first and last steps of a walk that
+   ``[0.75, 1.33] ×`` the median duration (wide: a landing detected a couple of frames late
+   shortens one cycle and lengthens the next) and its mean horizontal root speed is at least
+   ``0.8 ×`` the median cycle speed (this drops the slow first and last steps of a walk that
    starts or ends standing, and a cycle that swallowed a missed landing).
 4. The clip keeps the **longest run of consecutive regular cycles** (the earliest on ties).
    Fewer than one regular cycle rejects the clip.
+5. For looping, :func:`trim_for_loop` may then drop up to one cycle at either end of a run of
+   three or more, choosing the range whose end pose best matches its start pose (seam RMS in
+   degrees plus 1° per dropped cycle, so a cycle is only dropped for a clearly better loop).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
@@ -26,7 +31,7 @@ from actorsh.features import find_cycle_starts
 
 DURATION_RANGE = (0.75, 1.33)
 """Allowed cycle duration relative to the median cycle."""
-MIN_SPEED_RATIO = 0.6
+MIN_SPEED_RATIO = 0.8
 """Minimum mean root speed of a cycle relative to the median cycle speed."""
 
 
@@ -149,3 +154,41 @@ def find_cycles(left_heights: np.ndarray, right_heights: np.ndarray, root_xz: np
         if right.size >= 2:
             foot, onsets = "right", right
     return CycleRange(regular_run(onsets, root_xz), foot, onsets)
+
+
+DROP_PENALTY_DEG = 1.0
+"""Seam improvement (degrees RMS) that one dropped cycle must buy."""
+
+
+def trim_for_loop(starts: np.ndarray, seam: Callable[[int, int], float], max_trim: int = 1) -> np.ndarray:
+    """The sub-range of a run of cycles that loops best (rule 5).
+
+    Parameters
+    ----------
+    starts
+        Shape ``(C + 1,)``: onsets bounding a run of cycles.
+    seam
+        ``seam(first, end)`` → pose mismatch between frames ``end`` and ``first``.
+    max_trim
+        Cycles that may be dropped at each end; only runs keeping at least
+        ``max(1, C − 2·max_trim)`` and at least 2 cycles when ``C ≥ 3`` are considered.
+
+    Returns
+    -------
+    np.ndarray
+        The chosen onsets (a contiguous slice of ``starts``) minimising
+        ``seam + DROP_PENALTY_DEG · dropped``; ties keep more cycles.
+    """
+    n = int(starts.size) - 1
+    if n < 3:
+        return starts
+    best, best_key = starts, None
+    for head in range(max_trim + 1):
+        for tail in range(max_trim + 1):
+            if n - head - tail < 2:
+                continue
+            part = starts[head:starts.size - tail]
+            key = (round(seam(int(part[0]), int(part[-1])) + DROP_PENALTY_DEG * (head + tail), 6), -part.size)
+            if best_key is None or key < best_key:
+                best, best_key = part, key
+    return best

@@ -98,7 +98,7 @@ def parse_rig(text: str, name: str) -> RigMap:
     """
     candidates: dict[str, list[str]] = {}
     for number, raw in enumerate(text.splitlines(), start=1):
-        line = raw.split("#", 1)[0].strip() if not raw.lstrip().startswith("#") else ""
+        line = raw.split("#", 1)[0].strip()
         if not line:
             continue
         fields = [field.strip() for field in line.split("\t") if field.strip()]

@@ -24,6 +24,7 @@ What it does:
 from __future__ import annotations
 
 import json
+import os
 import sys
 
 import bpy  # type: ignore[import-not-found]
@@ -86,8 +87,10 @@ def report(armature, out_path: str) -> None:  # noqa: ANN001
         "fps": scene.render.fps / scene.render.fps_base,
         "positions": positions,
     }
-    with open(out_path, "w", encoding="utf-8") as handle:
+    partial = out_path + ".part"
+    with open(partial, "w", encoding="utf-8") as handle:
         json.dump(summary, handle)
+    os.replace(partial, out_path)  # readers never see half a report
 
 
 def play(armature) -> None:  # noqa: ANN001

@@ -209,9 +209,15 @@ class ViewerSink:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m actorsh.sinks.viewer``: print the Blender preset command line."""
-    del argv
-    print(shlex.join(blender_command()))
+    """``python -m actorsh.sinks.viewer [--print-script]``: the Blender preset's command line.
+
+    With ``--print-script``, only the path of ``blender_open.py``.
+    """
+    args = sys.argv[1:] if argv is None else argv
+    if "--print-script" in args:
+        print(blender_script())
+    else:
+        print(shlex.join(blender_command()))
     return 0
 
 

@@ -326,11 +326,15 @@
     resize();
     let frame = 0;
     if (state.bvh) {
-      frame = Math.floor((now - state.start) / 1000 / state.bvh.frameTime) % state.bvh.frames;
+      // rAF's timestamp may precede the moment the walk was loaded: clamp, never negative.
+      const elapsed = Math.max(0, now - state.start) / 1000;
+      frame = Math.floor(elapsed / state.bvh.frameTime) % state.bvh.frames;
       const root = pose(state.bvh, frame).joints[0];
       // Follow the walker smoothly over the ground; the grid stays put, so travel is visible.
-      camera.target[0] += (root[0] - camera.target[0]) * 0.15;
-      camera.target[2] += (root[2] - camera.target[2]) * 0.15;
+      if (Number.isFinite(root[0]) && Number.isFinite(root[2])) {
+        camera.target[0] += (root[0] - camera.target[0]) * 0.15;
+        camera.target[2] += (root[2] - camera.target[2]) * 0.15;
+      }
     }
     const view = cameraBasis(canvas.width, canvas.height);
     ctx.fillStyle = BACKGROUND;
@@ -425,6 +429,6 @@
   }, { passive: false });
   canvas.addEventListener("dblclick", () => Object.assign(camera, DEFAULT_VIEW));
 
-  window.actorshViewer = { parseBVH, pose, camera, state };
+  window.actorshViewer = { parseBVH, pose, camera, state, cameraBasis, toView, toScreen, clip };
   window.requestAnimationFrame(render);
 })();

@@ -8,11 +8,11 @@ evaluate JavaScript, send mouse input, capture console errors and take a screens
 from __future__ import annotations
 
 import base64
-import fcntl
 import json
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -62,22 +62,28 @@ class Chromium:
         self._profile = tempfile.TemporaryDirectory(prefix="actorsh-chromium-")
         cmd_r, cmd_w = os.pipe()
         res_r, res_w = os.pipe()
-        high_r = fcntl.fcntl(cmd_r, fcntl.F_DUPFD, 10)
-        high_w = fcntl.fcntl(res_w, fcntl.F_DUPFD, 10)
-
-        def child_fds() -> None:
-            os.dup2(high_r, 3)
-            os.dup2(high_w, 4)
-
         self.log_path = Path(self._profile.name) / "stderr.log"
         self._log = open(self.log_path, "wb")
-        self.process = subprocess.Popen(
-            [binary, *FLAGS, f"--user-data-dir={self._profile.name}", f"--window-size={width},{height}",
-             "--remote-debugging-pipe", "--enable-logging=stderr", "--v=0", "about:blank"],
-            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=self._log,
-            preexec_fn=child_fds, close_fds=False,  # noqa: PLW1509 — needed to place fds 3 and 4
+        args = [binary, *FLAGS, f"--user-data-dir={self._profile.name}", f"--window-size={width},{height}",
+                "--remote-debugging-pipe", "--enable-logging=stderr", "--v=0", "about:blank"]
+        # The browser expects the pipe on fds 3 (commands) and 4 (answers). A tiny Python
+        # trampoline places them there and execs the browser; close_fds keeps every other
+        # descriptor of this process (pytest's capture files, sockets) out of the browser,
+        # which otherwise renders canvas strokes blank.
+        trampoline = (
+            "import fcntl, os, sys\n"
+            "high = [fcntl.fcntl(int(fd), fcntl.F_DUPFD, 10) for fd in sys.argv[1:3]]\n"
+            "for fd in sys.argv[1:3]: os.close(int(fd))\n"
+            "os.dup2(high[0], 3); os.dup2(high[1], 4)\n"
+            "for fd in high: os.close(fd)\n"
+            "os.execv(sys.argv[3], sys.argv[3:])\n"
         )
-        for fd in (cmd_r, res_w, high_r, high_w):
+        self.process = subprocess.Popen(
+            [sys.executable, "-c", trampoline, str(cmd_r), str(res_w), *args],
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=self._log,
+            pass_fds=(cmd_r, res_w), close_fds=True,
+        )
+        for fd in (cmd_r, res_w):
             os.close(fd)
         self._write = os.fdopen(cmd_w, "wb", buffering=0)
         self._read = os.fdopen(res_r, "rb", buffering=0)
