@@ -197,6 +197,18 @@ class ModelSource:
                 pass
         return feats
 
+    def is_cached(self, weighted: bool) -> bool:
+        """Whether a valid cache of this variant exists (so :meth:`model` takes milliseconds)."""
+        from actorsh.model.store import load_model
+
+        for folder in self.search_dirs:
+            try:
+                load_model(folder / model_file(weighted), self.key, weighted=weighted)
+                return True
+            except DataError:
+                continue
+        return False
+
     def model(self, weighted: bool):  # type: ignore[no-untyped-def]
         """The model of one variant: a valid cache, else built (and cached)."""
         from actorsh.model.emotion import build_model

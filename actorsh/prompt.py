@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any, Callable, Iterable
 
 from actorsh.i18n import tr
 from actorsh.render import basic_name, print_turn, toolbar_text, welcome_text
@@ -99,14 +99,19 @@ def current_fragment(text_before_cursor: str) -> str:
     return text_before_cursor
 
 
-def make_completer(index: WordIndex):  # type: ignore[no-untyped-def]
-    """A prompt_toolkit ``Completer`` over :meth:`WordIndex.suggest`."""
+def make_completer(index: WordIndex | Callable[[], WordIndex]):  # type: ignore[no-untyped-def]
+    """A prompt_toolkit ``Completer`` over :meth:`WordIndex.suggest`.
+
+    ``index`` may be a function returning the current index (so newly learned words appear).
+    """
     from prompt_toolkit.completion import Completer, Completion
+
+    current = index if callable(index) else (lambda: index)
 
     class EmotionCompleter(Completer):
         def get_completions(self, document, complete_event):  # type: ignore[no-untyped-def]
             fragment = current_fragment(document.text_before_cursor)
-            for item in index.suggest(fragment):
+            for item in current().suggest(fragment):
                 yield Completion(item.text, start_position=-len(fragment), display_meta=item.meta)
 
     return EmotionCompleter()
@@ -135,8 +140,22 @@ def history_for(path: Path | None):  # type: ignore[no-untyped-def]
         return InMemoryHistory()
 
 
-def make_prompt_session(shell: Any, index: WordIndex, history_path: Path | None, *, input: Any = None,
-                        output: Any = None):  # type: ignore[no-untyped-def]
+def learning_index(shell: Any) -> Callable[[], WordIndex]:
+    """The completion index of the shell's lexicons, rebuilt when a word has been learned."""
+    cache: dict[str, Any] = {}
+
+    def current() -> WordIndex:
+        user = shell.session.user_lexicon
+        if cache.get("user") is not user or "index" not in cache:
+            learned = dict(getattr(user, "words", {}) or {})
+            cache["index"], cache["user"] = WordIndex.from_lexicon(shell.session.lexicon, learned), user
+        return cache["index"]
+
+    return current
+
+
+def make_prompt_session(shell: Any, index: WordIndex | Callable[[], WordIndex], history_path: Path | None, *,
+                        input: Any = None, output: Any = None):  # type: ignore[no-untyped-def]
     """The ``PromptSession``: completer, toolbar, history; ``input``/``output`` for tests."""
     from prompt_toolkit import PromptSession
     from prompt_toolkit.auto_suggest import AutoSuggestFromHistory

@@ -102,7 +102,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     from actorsh.bvh import format_bvh
     from actorsh.corpus import walk_motion
     from actorsh.model import default_model
-    from actorsh.model_source import shipped_corpus, shipped_lexicon
+    from actorsh.model_source import shipped_corpus, shipped_lexicon, shipped_source
     from actorsh.motion.export import motion_to_document
     from actorsh.nlu.user_lexicon import UserLexicon
     from actorsh.paths import user_data_dir
@@ -115,6 +115,9 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     lexicon = shipped_lexicon()
     corpus = shipped_corpus()
     weighted = not args.shell_unweighted
+    if args.script is None and not shipped_source().is_cached(weighted):  # say why this start is slow
+        print(tr("感情表出モデルを作り直しています（数秒かかります）…", "rebuilding the emotion model (a few seconds)…"),
+              file=warn, flush=True)
     model = default_model(weighted)
     space = SearchSpace.from_corpus(model, corpus)
     seed = args.shell_seed if args.shell_seed is not None else random.SystemRandom().randrange(2**31)
@@ -151,6 +154,8 @@ def _script_lines(path: str) -> Iterator[str]:
     """Lines of the script (``-`` = stdin, read lazily so each line is answered at once)."""
     if path == "-":
         stream = sys.stdin
+        if stream is None:  # started without any standard input
+            return
         try:
             stream.reconfigure(errors="replace")  # type: ignore[union-attr]
         except (AttributeError, ValueError):
@@ -189,7 +194,7 @@ def run_shell(args: argparse.Namespace) -> int:
     """Start the REPL (a terminal) or run a script (``--script``, or stdin that is not a TTY)."""
     _check_args(args)
     script = args.script
-    if script is None and not sys.stdin.isatty():
+    if script is None and (sys.stdin is None or not sys.stdin.isatty()):
         script = "-"
         args.script = "-"
     human = sys.stderr if args.pipe else sys.stdout
@@ -208,13 +213,11 @@ def _run_repl(shell: Any, args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from actorsh.paths import user_data_dir
-    from actorsh.prompt import WordIndex, make_prompt_session, run_repl
+    from actorsh.prompt import learning_index, make_prompt_session, run_repl
 
     stream = sys.stderr if args.pipe else sys.stdout
     console = Console(file=stream, highlight=False)
-    learned = dict(getattr(shell.session.user_lexicon, "words", {}) or {})
-    index = WordIndex.from_lexicon(shell.session.lexicon, learned)
     output = create_output(stdout=stream) if args.pipe else None
-    session = make_prompt_session(shell, index, user_data_dir() / HISTORY_FILE, output=output)
+    session = make_prompt_session(shell, learning_index(shell), user_data_dir() / HISTORY_FILE, output=output)
     code = run_repl(shell, console, session, weighted=not args.shell_unweighted, policy=args.policy)
     return EXIT_OUTPUT if shell.output_failed else code

@@ -112,3 +112,17 @@ def test_help_and_welcome_fit_80_columns(lang: str) -> None:
     for weighted in (True, False):
         text = help_text() + "\n" + welcome_text(model_name(weighted, "paper"), 450)
         assert max(_columns(line) for line in text.splitlines()) <= 80
+
+
+def test_a_learned_word_is_completed_at_once(tmp_path: Path) -> None:
+    from actorsh.prompt import learning_index
+
+    shell = make_shell("--seed 1", tmp_path / "out")
+    try:
+        index = learning_index(shell)
+        assert "てくてく" not in [s.text for s in index().suggest("てく")]
+        shell.run_line("てくてく")
+        shell.run_line("1")
+        assert "てくてく" in [s.text for s in index().suggest("てく")]
+    finally:
+        shell.close()
