@@ -19,7 +19,7 @@ from typing import Any, Callable
 
 from actorsh.errors import ActorshError
 from actorsh.i18n import tr
-from actorsh.nlu.basics import BASICS, label, parse_basic_answer
+from actorsh.nlu.basics import BASICS, label, labels, parse_basic_answer
 from actorsh.nlu.instruction import Instruction, parse_instruction
 from actorsh.search import Policy, SearchSpace, Step
 
@@ -186,6 +186,12 @@ class Session:
         basic = parse_basic_answer(text)
         if basic is None:
             return None
+        if pending.choices and basic not in pending.choices:  # e.g. 喜び for 嬉しくない: ask again
+            self.pending = pending
+            offered = labels(pending.choices, numbered=True)
+            return self._turn(text, "unknown", question=True, message=tr(
+                f"『{label(basic)}』は選べません。{offered} から選んでください。",
+                f"{label(basic)} is not one of the choices; choose from {offered}."))
         learned, notes = None, []
         if pending.word and self.user_lexicon is not None:
             try:

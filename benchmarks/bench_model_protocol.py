@@ -72,7 +72,8 @@ def _measure(args: argparse.Namespace) -> None:
     model = build_model(features, labels, ids, weighted=True, method=args.method)
     seconds = time.perf_counter() - started
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-    np.savez(args.cuts, c18=model.cluster18, c72=model.cluster72)
+    extra = {"points": model.scaled(features).astype(np.float32)} if args.method == "exact" else {}
+    np.savez(args.cuts, c18=model.cluster18, c72=model.cluster72, **extra)
     print(json.dumps({"n": len(labels), "method": model.method, "seconds": seconds, "peak_mb": peak_mb}))
 
 
@@ -91,18 +92,17 @@ def main() -> None:
         _measure(args)
         return
 
-    from actorsh.model.agreement import adjusted_rand_index
-
     largest = max(args.sizes)
     features, labels = protocol_features(largest, args.cache)
-    feature_file = args.cache / "features-for-children.npz"
-    np.savez(feature_file, features=features, labels=np.array(labels))
     print(f"machine: {os.cpu_count()} cores; Python {sys.version.split()[0]}")
     print("| walks | method | build s | peak MB |")
     print("|---|---|---|---|")
     cuts = {}
     for n in sorted(set(args.sizes)):
         methods = ["exact", "micro"] if n == args.agreement_at else ["auto"]
+        # Each child reads only its own walks, so its peak memory is the model's, not the cache's.
+        feature_file = args.cache / f"features-{n}.npz"
+        np.savez(feature_file, features=features[:n], labels=np.array(labels[:n]))
         for method in methods:
             cut_file = args.cache / f"cuts-{n}-{method}.npz"
             done = subprocess.run(
@@ -114,10 +114,40 @@ def main() -> None:
             print(f"| {result['n']} | {result['method']} | {result['seconds']:.1f} | {result['peak_mb']:.0f} |", flush=True)
             cuts[(n, method)] = np.load(cut_file)
     if (args.agreement_at, "exact") in cuts:
-        exact, micro = cuts[(args.agreement_at, "exact")], cuts[(args.agreement_at, "micro")]
-        for level in ("c18", "c72"):
-            ari = adjusted_rand_index(exact[level], micro[level])
-            print(f"agreement at {args.agreement_at} walks, {level[1:]}-cut, exact vs micro: ARI {ari:.3f}")
+        _agreement(labels[: args.agreement_at], cuts)
+
+
+def _agreement(labels: list[str], cuts: dict) -> None:
+    """ARI exact vs micro, next to the exact tree's own stability and Ward's objective.
+
+    Exact Ward is itself unstable on protocol corpora (a continuum of walks, not separated
+    groups), so the ARI is printed beside the ARI between the exact tree and the exact tree of
+    the same data with 1 % Gaussian noise, and beside the within-cluster sum of squares (the
+    quantity Ward minimises) of each partition relative to the exact one.
+    """
+    from scipy.cluster.hierarchy import fcluster, linkage
+
+    from actorsh.model.agreement import adjusted_rand_index
+
+    exact, micro = cuts[(len(labels), "exact")], cuts[(len(labels), "micro")]
+    n = len(labels)
+    points = exact["points"].astype(float)
+    noisy = points + np.random.default_rng(1).normal(0.0, 0.01 * points.std(), points.shape)
+    perturbed = linkage(noisy, method="ward")
+
+    def sse(partition: np.ndarray) -> float:
+        total = 0.0
+        for cluster in np.unique(partition):
+            members = points[partition == cluster]
+            total += float(((members - members.mean(axis=0)) ** 2).sum())
+        return total
+
+    for level, count in (("c18", 18), ("c72", 72)):
+        other = fcluster(perturbed, count, "maxclust")
+        print(f"{count}-cut at {n} walks: ARI exact vs micro {adjusted_rand_index(exact[level], micro[level]):.3f}; "
+              f"exact vs exact of data + 1 % noise {adjusted_rand_index(exact[level], other):.3f}; "
+              f"within-cluster SS micro / exact {sse(micro[level]) / sse(exact[level]):.4f}, "
+              f"noisy / exact {sse(other) / sse(exact[level]):.4f}")
 
 
 if __name__ == "__main__":

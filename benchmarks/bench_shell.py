@@ -3,8 +3,9 @@
 Run: ``.venv/bin/python benchmarks/bench_shell.py [--lines 500] [--runs 5] [--json]``
 
 * **turn** — in-process, the same :class:`actorsh.stage.Shell` the REPL uses: parse → search →
-  walk regenerated → BVH written (atomic, fsynced) + ``latest.bvh`` + log record (fsynced).
-  Targets: p95 < 20 ms.
+  walk regenerated → BVH written (atomic, fsynced) + ``latest.bvh`` + log record (fsynced);
+  once for a realistic mixed script, once for feedback only (every line a walk not shown
+  before, so no cached BVH text). Target: p95 < 20 ms.
 * **start-up** — ``actorsh --script EMPTY --json`` until it exits; ``actorsh --script - --json``
   until its first JSON line for one word; the REPL in a pseudo-terminal until its first
   prompt. Target: < 1.5 s to the first prompt.
@@ -51,7 +52,12 @@ def percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, int(round(q * (len(ordered) - 1))))]
 
 
-def bench_turns(lines: int) -> dict[str, float]:
+def feedback_only(count: int) -> list[str]:
+    """The worst case: every line presents a walk not shown before (no BVH text cached)."""
+    return [("全然違う", "ちょっと違う", "惜しい")[i % 3] for i in range(count)]
+
+
+def bench_turns(lines: int, script: list[str] | None = None) -> dict[str, float]:
     """Milliseconds per line through the in-process shell."""
     from actorsh.cli import build_parser
     from actorsh.shell_cli import build_shell
@@ -62,7 +68,7 @@ def bench_turns(lines: int) -> dict[str, float]:
         shell = build_shell(args)
         shell.run_line("うきうき")  # the first parse builds indexes (≈ 0.1 s), like a start-up cost
         times = []
-        for text in script_lines(lines):
+        for text in script if script is not None else script_lines(lines):
             started = time.perf_counter()
             shell.run_line(text)
             times.append((time.perf_counter() - started) * 1000.0)
@@ -145,13 +151,16 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    result = {"turn": bench_turns(args.lines), "startup": bench_startup(args.runs)}
+    result = {"turn": bench_turns(args.lines), "turn_new_walks": bench_turns(args.lines, feedback_only(args.lines)),
+              "startup": bench_startup(args.runs)}
     if args.json:
         print(json.dumps(result))
         return
-    turn, start = result["turn"], result["startup"]
-    print(f"turn over {turn['lines']} lines: p50 {turn['p50_ms']:.2f} ms, p95 {turn['p95_ms']:.2f} ms, "
-          f"max {turn['max_ms']:.2f} ms (target p95 < 20 ms)")
+    start = result["startup"]
+    for key, title in (("turn", "mixed script"), ("turn_new_walks", "feedback only (a new walk every line)")):
+        turn = result[key]
+        print(f"turn, {title}, {turn['lines']} lines: p50 {turn['p50_ms']:.2f} ms, p95 {turn['p95_ms']:.2f} ms, "
+              f"max {turn['max_ms']:.2f} ms (target p95 < 20 ms)")
     print(f"start-up (median of {args.runs}): empty script {start['empty_script_s']:.2f} s, "
           f"first JSON line {start['first_json_s']:.2f} s"
           + (f", first prompt in a pty {start['first_prompt_pty_s']:.2f} s" if "first_prompt_pty_s" in start else "")

@@ -52,6 +52,8 @@ class Terminal:
                     chunk = b""
                 if not chunk and self.process.poll() is not None:
                     raise AssertionError(f"exited before {text!r}:\n{self.seen.decode('utf-8', 'replace')}")
+                if b"\x1b[6n" in chunk:  # answer the cursor-position request like a terminal
+                    os.write(self.master, b"\x1b[10;1R")
                 self.seen += chunk
 
     def type(self, text: str) -> None:
@@ -81,13 +83,15 @@ class Terminal:
 def test_type_a_word_a_feedback_and_ctrl_d(tmp_path: Path) -> None:
     env = {k: v for k, v in os.environ.items() if not k.startswith(("ACTORSH", "XDG_"))}
     env.update(ACTORSH_HOME=str(tmp_path / "home"), XDG_CACHE_HOME=os.environ.get("XDG_CACHE_HOME", str(tmp_path)),
-               TERM="xterm-256color", PROMPT_TOOLKIT_NO_CPR="1", COLUMNS="80", LINES="24")
+               TERM="xterm-256color", COLUMNS="80", LINES="24")
     terminal = Terminal([str(ACTORSH), "--seed", "3", "--out", str(tmp_path / "out")], env, tmp_path)
     try:
         terminal.expect("指示>")
         terminal.type("うきうき\r")
         terminal.expect("▶")
         terminal.expect("指示>", after="▶")
+        terminal.expect("手目", after="▶")  # the bottom toolbar shows the walk and the turn
+        assert "うきうき · 喜び · 18:" in terminal.seen.decode("utf-8", "replace")
         terminal.type("全然違う\r")
         terminal.expect("▶", count=2)
         terminal.expect("指示>", after="▶")  # the next prompt is up: the terminal is in raw mode again
