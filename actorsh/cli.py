@@ -15,7 +15,7 @@ import sys
 from typing import NoReturn, Sequence
 
 from actorsh import __version__, commands
-from actorsh.errors import EXIT_INTERRUPTED, EXIT_USAGE, ActorshError
+from actorsh.errors import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_USAGE, ActorshError
 from actorsh.i18n import set_language, tr
 
 
@@ -92,3 +92,32 @@ def main(argv: Sequence[str] | None = None) -> int:
         except OSError:
             pass
         return 0
+    except Exception as exc:  # noqa: BLE001 — a bug of ours: say so plainly, keep the details
+        report = _write_crash_report()
+        print(
+            tr(
+                f"actorsh: 内部エラーが起きました（{type(exc).__name__}: {exc}）。"
+                f"詳細を {report} に保存しました。お手数ですが報告してください。",
+                f"actorsh: internal error ({type(exc).__name__}: {exc}). "
+                f"Details were saved to {report}; please report it.",
+            ),
+            file=sys.stderr,
+        )
+        return EXIT_INTERNAL
+
+
+def _write_crash_report() -> str:
+    """Save the current exception's traceback in the person's data folder; return where."""
+    import datetime
+    import traceback
+
+    from actorsh.atomic import write_text_atomic
+    from actorsh.paths import user_data_dir
+
+    stamp = datetime.datetime.now().strftime("%Y%m%dT%H%M%S")
+    target = user_data_dir() / "crash" / f"crash-{stamp}.txt"
+    try:
+        write_text_atomic(target, traceback.format_exc())
+    except Exception:  # noqa: BLE001 — the report is a courtesy; never fail because of it
+        return tr("（保存できませんでした）", "(could not be saved)")
+    return str(target)

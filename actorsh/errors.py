@@ -8,6 +8,7 @@ Exit codes (also in the README):
 2     bad usage: unknown option, bad value, unknown word
 3     a data file is missing, damaged or unreadable
 4     output could not be written (disk full, read-only, …)
+70    internal error (a bug): a one-line message, the traceback saved to a file
 130   interrupted (Ctrl-C)
 ====  =====================================================
 """
@@ -21,6 +22,7 @@ EXIT_CHECK_FAILED = 1
 EXIT_USAGE = 2
 EXIT_DATA = 3
 EXIT_OUTPUT = 4
+EXIT_INTERNAL = 70
 EXIT_INTERRUPTED = 130
 
 

@@ -46,6 +46,9 @@ def add_shell_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument("--policy", default="paper", metavar="NAME", help=tr(
         f"探索方針(既定 paper; {', '.join(sorted(POLICIES))})",
         f"search policy (default paper; {', '.join(sorted(POLICIES))})"))
+    group.add_argument("--corpus", metavar="DIR", help=tr(
+        "取り込んだ BVH ライブラリ(actorsh corpus import の出力)で動かす",
+        "run on an imported BVH library (the output of actorsh corpus import)"))
     group.add_argument("--viewer", metavar="CMD", help=tr("歩行ごとに実行するビューア", "viewer command run per walk"))
     group.add_argument("--pipe", action="store_true", help=tr(
         "BVH を標準出力へ(メッセージは標準エラー)", "BVH documents on stdout (messages on stderr)"))
@@ -113,28 +116,33 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
 
     warn = warn or sys.stderr
     lexicon = shipped_lexicon()
-    corpus = shipped_corpus()
     weighted = not args.shell_unweighted
-    if args.script is None and not shipped_source().is_cached(weighted):  # say why this start is slow
-        print(tr("感情表出モデルを作り直しています（数秒かかります）…", "rebuilding the emotion model (a few seconds)…"),
-              file=warn, flush=True)
-    model = default_model(weighted)
-    space = SearchSpace.from_corpus(model, corpus)
+    if getattr(args, "corpus", None):
+        space, render, corpus_hash, model = _library_space(args, weighted)
+    else:
+        corpus = shipped_corpus()
+        if args.script is None and not shipped_source().is_cached(weighted):  # say why this start is slow
+            print(tr("感情表出モデルを作り直しています（数秒かかります）…", "rebuilding the emotion model (a few seconds)…"),
+                  file=warn, flush=True)
+        model = default_model(weighted)
+        space = SearchSpace.from_corpus(model, corpus)
+        corpus_hash = corpus.content_hash()
+        walks = corpus.walks
+        cycles, fps = args.cycles, args.fps
+
+        def render(index: int) -> str:
+            return format_bvh(motion_to_document(walk_motion(walks[index], cycles=cycles, fps=fps)))
+
     seed = args.shell_seed if args.shell_seed is not None else random.SystemRandom().randrange(2**31)
     policy = make_policy(args.policy, space, seed)
     user = UserLexicon.load(strict=False)
     if user.problem:
         print(tr(f"警告: {user.problem}", f"warning: {user.problem}"), file=warn)
     folder = Path(args.out) if args.out else session_folder(user_data_dir() / "sessions")
-    walks = corpus.walks
-    cycles, fps = args.cycles, args.fps
-
-    def render(index: int) -> str:
-        return format_bvh(motion_to_document(walk_motion(walks[index], cycles=cycles, fps=fps)))
 
     sinks = build_sinks(args)
     stage = Stage(folder, render, sinks)
-    header = {"policy": args.policy, "weighted": weighted, "seed": seed, "corpus": corpus.content_hash(),
+    header = {"policy": args.policy, "weighted": weighted, "seed": seed, "corpus": corpus_hash,
               "model": model.content_hash, "lang": language(), "out": str(folder),
               "mode": "script" if args.script is not None else "repl"}
     try:
@@ -144,6 +152,28 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
         raise
     session = Session(space, policy, lexicon, user)
     return Shell(session, stage, log)
+
+
+def _library_space(args: argparse.Namespace, weighted: bool) -> tuple[Any, Any, str, Any]:
+    """Search space and clip renderer of an imported BVH library (``--corpus DIR``).
+
+    The clips' labels play the role of words and their mapped basic emotions (``--basic-map``
+    at import) let Japanese emotion words find them; a clip is presented as captured, trimmed
+    to whole cycles and looped ``--cycles`` times (rounded down to whole clip loops, ≥ 1).
+    """
+    from actorsh.library import load_library
+    from actorsh.search import SearchSpace
+
+    library = load_library(args.corpus)
+    model = library.model(weighted)
+    ids = library.ids
+    space = SearchSpace(model, tuple(library.labels), tuple(b or "" for b in library.basics), (1.0,) * len(ids))
+    loops = max(1, args.cycles // 4)
+
+    def render(index: int) -> str:
+        return library.clip_bvh(ids[index], loops=loops)
+
+    return space, render, f"library:{library.content_hash}", model
 
 
 # ---------------------------------------------------------------------------------------

@@ -133,7 +133,8 @@ def run_search(session: Any, user: SimulatedUser, target: Target, bank: WalkBank
             break
         turn = say(PHRASES[kind])
         if turn.walk is None or not turn.presented:
-            break  # nothing else to show: accept what is there
+            found, distance = walk, d  # nothing else to show: settle for this one
+            break
     score = satisfaction(user, distance, gave_up) if found is not None else 1
     if found is not None:
         say(f"決定 {score}")

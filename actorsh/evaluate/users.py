@@ -37,7 +37,7 @@ WEIGHT_SPREAD = 0.5
 """Standard deviation of the log personal factor on each salience."""
 NOISE_RANGE = (0.08, 0.18)
 """Range of a user's judgement noise (std of the log of the perceived/true distance ratio)."""
-ACCEPT_RANGE = (0.30, 0.40)
+ACCEPT_RANGE = (0.40, 0.52)
 """Range of a user's initial acceptance threshold."""
 FINE_FACTOR = (1.6, 2.0)
 """「惜しい」 up to ``accept × f`` (range of f)."""

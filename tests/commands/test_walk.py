@@ -117,3 +117,19 @@ def test_unwritable_output_is_an_output_error(tmp_path: Path, capsys: pytest.Cap
     blocker.write_text("not a folder")
     assert main(["walk", "-o", str(blocker / "walk.bvh")]) == 4
     assert "書き込めません" in capsys.readouterr().err
+
+
+def test_a_bug_is_reported_without_a_traceback(monkeypatch: pytest.MonkeyPatch, tmp_path: Path,
+                                               capsys: pytest.CaptureFixture[str]) -> None:
+    from actorsh.motion import gait
+
+    def broken(*args, **kwargs):  # type: ignore[no-untyped-def]
+        raise ZeroDivisionError("simulated bug")
+
+    monkeypatch.setenv("ACTORSH_HOME", str(tmp_path))
+    monkeypatch.setattr(gait, "generate", broken)
+    assert main(["walk", "-o", "-"]) == 70
+    err = capsys.readouterr().err
+    assert "simulated bug" in err and "Traceback" not in err
+    (report,) = (tmp_path / "crash").iterdir()
+    assert "ZeroDivisionError" in report.read_text()
