@@ -183,6 +183,9 @@ def run_repl(shell: Any, console: Any, prompt_session: Any, *, weighted: bool, p
     from actorsh.render import model_name
 
     console.print(welcome_text(model_name(weighted, policy), shell.session.space.n_walks))
+    folder = shell.stage.folder
+    console.print(tr(f"歩行の BVH は {folder} に書き出します（最新は latest.bvh）。",
+                     f"Walks are written to {folder} (the newest is latest.bvh)."), markup=False)
     while not shell.quit:
         try:
             text = prompt_session.prompt(prompt_message(shell.session.prompt_kind))

@@ -12,6 +12,8 @@ the script runner and the tests all use it.
 
 from __future__ import annotations
 
+from collections import OrderedDict
+
 import os
 import re
 from datetime import datetime
@@ -63,6 +65,10 @@ def _point_latest(folder: Path, target: Path, text: str) -> None:
     write_text_atomic(latest, text)
 
 
+TEXT_CACHE_WALKS = 32
+"""How many walks' BVH text a session keeps for re-presenting (undo, replay)."""
+
+
 class Stage:
     """Writes presented walks and hands them to the sinks.
 
@@ -80,7 +86,8 @@ class Stage:
         self.folder = Path(folder)
         self._render = render
         self.sinks = sinks
-        self._texts: dict[int, str] = {}
+        # Recently shown walks' text (bounded: a long session must not keep every walk).
+        self._texts: OrderedDict[int, str] = OrderedDict()
         self._number: int | None = None
 
     def text(self, walk: int) -> str:
@@ -88,6 +95,10 @@ class Stage:
         text = self._texts.get(walk)
         if text is None:
             text = self._texts[walk] = self._render(walk)
+            if len(self._texts) > TEXT_CACHE_WALKS:
+                self._texts.popitem(last=False)
+        else:
+            self._texts.move_to_end(walk)
         return text
 
     def present(self, walk: int, info: dict[str, Any]) -> Path:
