@@ -699,7 +699,10 @@ def parse_bvh(text: str, source: str = "<string>") -> BvhDocument:
         token, line = tokens.next("ROOT", "ROOT")
         if token.upper() != "ROOT":
             raise tokens.error(line, f"ROOT が必要ですが「{token}」があります", f"expected ROOT but found '{token}'")
-        _parse_joint(tokens, joints, -1, line)
+        try:
+            _parse_joint(tokens, joints, -1, line)
+        except RecursionError:  # thousands of nested joints: damaged or hostile, not a skeleton
+            raise tokens.error(line, "関節の入れ子が深すぎます", "joints are nested too deeply") from None
     if not joints:
         raise tokens.error(motion_at + 1, "ROOT がありません", "no ROOT in the HIERARCHY")
     frame_time, motion = _parse_motion(lines, motion_at + 1, sum(len(j.channels) for j in joints), source)

@@ -9,11 +9,12 @@ System I = unweighted tree, System II = weighted (the paper's names).
 
 from __future__ import annotations
 
+import math
 import statistics
 import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any, Callable, Iterable, Sequence
 
 from actorsh.i18n import tr
 from actorsh.session_log import read_log
@@ -75,10 +76,9 @@ def summarise_session(header: dict[str, Any], turns: Sequence[dict[str, Any]]) -
         last = first_accept
         while last + 1 < len(records) and records[last + 1].get("intent") == "accept":
             last += 1
-        scores = [r["satisfaction"] for r in records[first_accept:last + 1]
-                  if isinstance(r.get("satisfaction"), int)]
-        start = float(records[0].get("elapsed", 0.0))
-        end = float(records[first_accept].get("elapsed", start))
+        scores = [r["satisfaction"] for r in records[first_accept:last + 1] if _score(r.get("satisfaction"))]
+        start = _seconds(records[0].get("elapsed"), 0.0)
+        end = _seconds(records[first_accept].get("elapsed"), start)
         found.append(SearchResult(
             system=system, seconds=max(0.0, end - start), satisfaction=scores[-1] if scores else None,
             turns=first_accept + 1, walks=sum(1 for r in records[:first_accept + 1] if r.get("presented")),
@@ -86,8 +86,20 @@ def summarise_session(header: dict[str, Any], turns: Sequence[dict[str, Any]]) -
     return found, abandoned
 
 
-def summarise(paths: Iterable[Path]) -> Summary:
-    """Read every log and collect the found searches.
+def _seconds(value: Any, default: float) -> float:
+    """A finite number of seconds from a log field, else ``default`` (hand-edited or damaged logs)."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value):
+        return float(value)
+    return default
+
+
+def _score(value: Any) -> bool:
+    """Whether a log field is a satisfaction answer 1–5."""
+    return type(value) is int and 1 <= value <= 5
+
+
+def summarise(paths: Iterable[Path], warn: Callable[[str], None] | None = None) -> Summary:
+    """Read every log and collect the found searches (``warn``: lines skipped in a log).
 
     Raises
     ------
@@ -96,7 +108,7 @@ def summarise(paths: Iterable[Path]) -> Summary:
     """
     summary = Summary()
     for path in paths:
-        for header, turns in _sessions(read_log(Path(path))):
+        for header, turns in _sessions(read_log(Path(path), warn)):
             system = "II" if header.get("weighted", True) else "I"
             summary.sessions[system] += 1
             found, abandoned = summarise_session(header, turns)

@@ -23,13 +23,29 @@ from pathlib import Path
 from typing import Any, Callable, Iterator, TextIO
 
 from actorsh.errors import DataError, OutputError
+from actorsh.i18n import tr
 
 LOG_FORMAT = 1
 LOG_FILE = "session.jsonl"
+_UNICODE_BREAKS = {0x85: "\\u0085", 0x2028: "\\u2028", 0x2029: "\\u2029"}
+"""Line breaks to ``str.splitlines`` that ``ensure_ascii=False`` leaves raw: escaped in the log."""
 
 
 def _now_iso() -> str:
     return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
+
+
+def _ends_torn(path: Path) -> bool:
+    """Whether ``path`` is non-empty and its last byte is not a line feed."""
+    try:
+        with open(path, "rb") as handle:
+            handle.seek(0, os.SEEK_END)
+            if handle.tell() == 0:
+                return False
+            handle.seek(-1, os.SEEK_END)
+            return handle.read(1) != b"\n"
+    except OSError:
+        return False
 
 
 class SessionLog:
@@ -57,6 +73,8 @@ class SessionLog:
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             self._file: TextIO | None = open(self.path, "a", encoding="utf-8")
+            if _ends_torn(self.path):  # a torn last line: start ours on a line of its own
+                self._file.write("\n")
         except OSError as exc:
             raise OutputError(f"ログ {self.path} を開けません: {exc.strerror or exc}",
                               f"cannot open the log {self.path}: {exc.strerror or exc}") from exc
@@ -66,7 +84,7 @@ class SessionLog:
         """Append one record, flush and fsync it."""
         if self._file is None:
             return
-        line = json.dumps(record, ensure_ascii=False, separators=(",", ":")) + "\n"
+        line = json.dumps(record, ensure_ascii=False, separators=(",", ":")).translate(_UNICODE_BREAKS) + "\n"
         try:
             self._file.write(line)
             self._file.flush()
@@ -90,8 +108,10 @@ class SessionLog:
             self._file = None
 
 
-def read_log(path: Path) -> Iterator[dict[str, Any]]:
+def read_log(path: Path, warn: Callable[[str], None] | None = None) -> Iterator[dict[str, Any]]:
     """Records of a log file in order; blank and torn (unparsable) lines are skipped.
+
+    ``warn`` (if given) gets one line per file naming the skipped lines.
 
     Raises
     ------
@@ -103,13 +123,23 @@ def read_log(path: Path) -> Iterator[dict[str, Any]]:
     except OSError as exc:
         raise DataError(f"ログ {path} を読めません: {exc.strerror or exc}",
                         f"cannot read the log {path}: {exc.strerror or exc}") from exc
-    for raw in text.splitlines():
+    skipped: list[int] = []
+    for number, raw in enumerate(text.split("\n"), start=1):
         raw = raw.strip()
         if not raw:
             continue
         try:
             record = json.loads(raw)
         except ValueError:
+            skipped.append(number)
             continue
         if isinstance(record, dict) and "event" in record:
             yield record
+        else:
+            skipped.append(number)
+    if skipped and warn is not None:
+        shown = ", ".join(map(str, skipped[:5])) + (" …" if len(skipped) > 5 else "")
+        warn(tr(f"警告: {path} の {len(skipped)} 行（{shown} 行目）は記録として読めないので飛ばしました"
+                f"（途中で切れた最後の行なら問題ありません）。",
+                f"warning: skipped {len(skipped)} line(s) of {path} that are not log records (line {shown}); "
+                f"a torn last line after a crash is expected."))

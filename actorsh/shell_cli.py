@@ -202,6 +202,18 @@ def _script_lines(path: str) -> Iterator[str]:
         yield from handle
 
 
+_UNICODE_BREAKS = {0x85: "\\u0085", 0x2028: "\\u2028", 0x2029: "\\u2029"}
+
+
+def json_line(record: dict[str, Any]) -> str:
+    """``record`` as one JSON line ending in ``\\n``.
+
+    U+0085, U+2028 and U+2029 (line breaks to ``str.splitlines`` and to JavaScript, left
+    raw by ``ensure_ascii=False``) are escaped, so every reader sees one line per object.
+    """
+    return json.dumps(record, ensure_ascii=False).translate(_UNICODE_BREAKS) + "\n"
+
+
 def run_script(shell: Any, lines: Iterable[str], *, as_json: bool, out: TextIO, human: TextIO) -> int:
     """Run every line; JSON objects (``as_json``) or plain lines for people. Returns the exit code."""
     from actorsh.render import turn_lines
@@ -209,7 +221,7 @@ def run_script(shell: Any, lines: Iterable[str], *, as_json: bool, out: TextIO, 
     for text in lines:
         record = shell.run_line(text)
         if as_json:
-            out.write(json.dumps(record, ensure_ascii=False) + "\n")
+            out.write(json_line(record))
             out.flush()
         else:
             for line in turn_lines(record, presented=bool(shell.last and shell.last.presented)):

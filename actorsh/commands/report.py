@@ -36,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
     """Print Table 1 for the logs given."""
     from actorsh.report import format_table1, summarise, table1
 
-    table = table1(summarise(_expand(args.logs)))
+    table = table1(summarise(_expand(args.logs), warn=lambda line: print(line, file=sys.stderr)))
     if args.json:
         print(json.dumps(table, ensure_ascii=False))
     else:

@@ -73,19 +73,31 @@ class _Cloud:
     corpus: np.ndarray  # candidate → corpus index, or −1
 
 
-_CLOUDS: dict[int, tuple[SearchSpace, _Cloud]] = {}
+_CLOUDS: dict[tuple[int, str], tuple[SearchSpace, _Cloud]] = {}
 
 
-def _cloud(space: SearchSpace, seed: int = 0) -> _Cloud:
-    found = _CLOUDS.get(id(space))
+def _metric_targets(space: SearchSpace, metric: str) -> np.ndarray | None:
+    """What the metric regresses on: the model's scaled features, or standardised visible properties."""
+    if metric == "model":
+        feats = _shipped_features(space.model)
+        return None if feats is None else space.model.scaled(feats)  # type: ignore[attr-defined]
+    from actorsh.evaluate.bank import corpus_properties
+    from actorsh.model_source import shipped_corpus, shipped_source
+
+    props, _ = corpus_properties(shipped_corpus(), shipped_source().key)
+    return (props - props.mean(axis=0)) / props.std(axis=0)
+
+
+def _cloud(space: SearchSpace, metric: str = "model", seed: int = 0) -> _Cloud:
+    found = _CLOUDS.get((id(space), metric))
     if found is not None and found[0] is space:
         return found[1]
     corpus = _corpus_units(space)
-    feats = _shipped_features(space.model)
-    if corpus is None or feats is None:
+    targets = _metric_targets(space, metric)
+    if corpus is None or targets is None:
         raise ValueError("the synth policy needs the shipped corpus and its model")
     units, _ = corpus
-    b = metric_matrix(units, space.model.scaled(feats))  # type: ignore[attr-defined]
+    b = metric_matrix(units, targets)
     rng = np.random.default_rng(seed)
     basics = np.array(space.basics)
     n = units.shape[0]
@@ -96,9 +108,12 @@ def _cloud(space: SearchSpace, seed: int = 0) -> _Cloud:
         mixed.append(np.clip(units + lam * (units[partner] - units) + rng.normal(0.0, JITTER, units.shape), 0, 1))
         origin.append(np.arange(n))
     all_units = np.vstack(mixed)
-    cloud = _Cloud(all_units, all_units @ b, np.concatenate(origin),
+    # ‖(x − y) B‖ = ‖(x − y) L‖ with L Lᵀ = B Bᵀ: the same distances in P dimensions
+    values, vectors = np.linalg.eigh(b @ b.T)
+    root = vectors * np.sqrt(np.maximum(values, 0.0))
+    cloud = _Cloud(all_units, all_units @ root, np.concatenate(origin),
                    np.concatenate([np.arange(n), np.full(n * MIXES_PER_WALK, -1)]))
-    _CLOUDS[id(space)] = (space, cloud)
+    _CLOUDS[(id(space), metric)] = (space, cloud)
     return cloud
 
 
@@ -117,10 +132,11 @@ class SynthPolicy:
     """Belief over parameter space with synthesised walks (see the module docstring)."""
 
     name = "synth"
+    metric = "model"
 
     def __init__(self, space: SearchSpace, seed: int | None = None) -> None:
         self.space = space
-        self.cloud = _cloud(space)
+        self.cloud = _cloud(space, self.metric)
         corpus = _corpus_units(space)
         assert corpus is not None
         self.seeds = corpus[1]
@@ -206,7 +222,9 @@ class SynthPolicy:
         top = np.argsort(-p, kind="stable")[:TOP]
         weights = p[top] / p[top].sum()
         pts = self.cloud.points[top]
-        expected = np.array([np.linalg.norm(pts - pts[i], axis=1) @ weights for i in range(top.size)])
+        sq = np.sum(pts * pts, axis=1)
+        pair = np.sqrt(np.maximum(sq[:, None] + sq[None, :] - 2.0 * pts @ pts.T, 0.0))
+        expected = pair @ weights
         for i, candidate in enumerate(top):
             if int(candidate) in state.rejected:
                 expected[i] = np.inf
@@ -228,4 +246,17 @@ class SynthPolicy:
         return Step(walk, level)
 
 
+class SeenSynthPolicy(SynthPolicy):
+    """:class:`SynthPolicy` whose metric is what people see, not the model's features.
+
+    The regression targets are the corpus walks' visible properties
+    (:mod:`actorsh.evaluate.percept`), each standardised over the corpus and weighted
+    equally — a designer's guess of perception, not any simulated user's own weights.
+    """
+
+    name = "synth-seen"
+    metric = "seen"
+
+
 POLICIES["synth"] = SynthPolicy
+POLICIES["synth-seen"] = SeenSynthPolicy
