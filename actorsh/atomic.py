@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
+from typing import Any, BinaryIO, Callable
 
 from actorsh.errors import OutputError
 
@@ -20,11 +21,14 @@ def _current_umask() -> int:
 _UMASK = _current_umask()
 
 
-def write_text_atomic(path: str | os.PathLike[str], text: str, encoding: str = "utf-8") -> Path:
-    """Write ``text`` to ``path`` via a temporary file in the same folder and ``os.replace``.
+def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], None],
+                 what_ja: str = "", what_en: str = "") -> Path:
+    """Create ``path`` atomically: ``write(handle)`` fills a temporary file in the same folder,
+    which is flushed, fsynced and renamed over the destination.
 
-    The temporary file is flushed and fsynced before the rename, so after a crash the
-    destination holds either the old content or the complete new content.
+    After a crash the destination holds either the old content or the complete new one; on
+    an error the temporary file is removed. ``what_ja`` / ``what_en`` name the content in the
+    error message (e.g. 「モデル」 / "the model").
 
     Raises
     ------
@@ -32,14 +36,20 @@ def write_text_atomic(path: str | os.PathLike[str], text: str, encoding: str = "
         When the folder cannot be created or written (read-only, full disk, …).
     """
     target = Path(path)
+    subject_ja = f"{what_ja}を " if what_ja else ""
+    subject_en = f"{what_en} to " if what_en else ""
+
+    def failure(exc: OSError) -> OutputError:
+        return OutputError(
+            f"{subject_ja}{target} に書き込めません: {exc.strerror or exc}",
+            f"cannot write {subject_en}{target}: {exc.strerror or exc}",
+        )
+
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     except OSError as exc:
-        raise OutputError(
-            f"{target} に書き込めません: {exc.strerror or exc}",
-            f"cannot write {target}: {exc.strerror or exc}",
-        ) from exc
+        raise failure(exc) from exc
     try:
         # mkstemp creates 0600; give the file the mode a plain open() would (or keep the old one).
         try:
@@ -47,8 +57,8 @@ def write_text_atomic(path: str | os.PathLike[str], text: str, encoding: str = "
         except OSError:
             mode = 0o666 & ~_UMASK
         os.chmod(tmp_name, mode)
-        with os.fdopen(fd, "w", encoding=encoding, newline="") as handle:
-            handle.write(text)
+        with os.fdopen(fd, "wb") as handle:
+            write(handle)
             handle.flush()
             os.fsync(handle.fileno())
         os.replace(tmp_name, target)
@@ -57,8 +67,18 @@ def write_text_atomic(path: str | os.PathLike[str], text: str, encoding: str = "
             os.unlink(tmp_name)
         except OSError:
             pass
-        raise OutputError(
-            f"{target} に書き込めません: {exc.strerror or exc}",
-            f"cannot write {target}: {exc.strerror or exc}",
-        ) from exc
+        raise failure(exc) from exc
     return target
+
+
+def write_text_atomic(path: str | os.PathLike[str], text: str, encoding: str = "utf-8") -> Path:
+    """Write ``text`` to ``path`` atomically (see :func:`write_atomic`)."""
+    data = text.encode(encoding)
+    return write_atomic(path, lambda handle: handle.write(data))
+
+
+def write_npz_atomic(path: str | os.PathLike[str], what_ja: str = "", what_en: str = "", **arrays: Any) -> Path:
+    """``numpy.savez`` of ``arrays`` to ``path`` atomically (see :func:`write_atomic`)."""
+    import numpy as np
+
+    return write_atomic(path, lambda handle: np.savez(handle, **arrays), what_ja, what_en)

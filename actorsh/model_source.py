@@ -24,13 +24,13 @@ from __future__ import annotations
 import functools
 import hashlib
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
+from actorsh.atomic import write_npz_atomic
 from actorsh.errors import DataError, OutputError
 from actorsh.paths import DATA_DIR, PACKAGE_DIR
 
@@ -109,24 +109,8 @@ def compute_features(walks, progress: Callable[[int, int], None] | None = None) 
 
 def save_features(path: Path, features: np.ndarray, ids: tuple[str, ...], key: str) -> Path:
     """Write a features cache atomically (``.npz``, no pickles)."""
-    tmp_name = None
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        with os.fdopen(fd, "wb") as handle:
-            np.savez(handle, features=features, ids=np.array(ids, dtype=str), key=np.array(key),
+    write_npz_atomic(path, "特徴量", "features", features=features, ids=np.array(ids, dtype=str), key=np.array(key),
                      format=np.array(FEATURES_FORMAT))
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp_name, path)
-    except OSError as exc:
-        if tmp_name is not None:
-            try:
-                os.unlink(tmp_name)
-            except OSError:
-                pass
-        raise OutputError(f"特徴量を {path} に保存できません: {exc.strerror or exc}",
-                          f"cannot write features to {path}: {exc.strerror or exc}") from exc
     return path
 
 
@@ -266,12 +250,31 @@ def source_for(corpus, lexicon) -> ModelSource:  # type: ignore[no-untyped-def]
     return ModelSource(corpus=corpus, key=key, search_dirs=(DATA_DIR, cache), write_dir=cache)
 
 
+class ShippedDataError(DataError):
+    """A :class:`DataError` about the data installed with actorsh, with what to do about it."""
+
+
+def _shipped_hint(exc: DataError) -> DataError:
+    """``exc`` plus what a person can do when the *installed* lexicon or corpus is damaged."""
+    if isinstance(exc, ShippedDataError):
+        return exc
+    return ShippedDataError(
+        f"{exc.ja}（actorsh に同梱のデータです。actorsh を入れ直してください。コーパスは actorsh corpus build でも作り直せます）",
+        f"{exc.en} (this is data installed with actorsh: reinstall actorsh; the corpus can also be rebuilt "
+        f"with `actorsh corpus build`)",
+        exc.exit_code,
+    )
+
+
 @functools.lru_cache(maxsize=1)
 def shipped_lexicon():  # type: ignore[no-untyped-def]
     """The shipped lexicon (loaded once per process)."""
     from actorsh.vocab import load_lexicon
 
-    return load_lexicon()
+    try:
+        return load_lexicon()
+    except DataError as exc:
+        raise _shipped_hint(exc) from exc
 
 
 @functools.lru_cache(maxsize=1)
@@ -279,7 +282,10 @@ def shipped_corpus():  # type: ignore[no-untyped-def]
     """The shipped corpus (loaded once per process)."""
     from actorsh.corpus import load_corpus
 
-    return load_corpus(lexicon=shipped_lexicon())
+    try:
+        return load_corpus(lexicon=shipped_lexicon())
+    except DataError as exc:
+        raise _shipped_hint(exc) from exc
 
 
 @functools.lru_cache(maxsize=1)
@@ -291,4 +297,13 @@ def shipped_source() -> ModelSource:
 @functools.lru_cache(maxsize=2)
 def shipped_model(weighted: bool):  # type: ignore[no-untyped-def]
     """The shipped corpus's model of one variant (once per process)."""
-    return shipped_source().model(weighted)
+    source = shipped_source()
+    try:
+        return source.model(weighted)
+    except ShippedDataError:
+        raise
+    except DataError as exc:  # e.g. a corpus with too few walks or emotions to build a tree from
+        from actorsh.corpus import CORPUS_PATH
+
+        raise _shipped_hint(DataError(f"{CORPUS_PATH} からモデルを作れません: {exc.ja}",
+                                      f"cannot build the model from {CORPUS_PATH}: {exc.en}")) from exc

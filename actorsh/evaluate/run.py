@@ -48,6 +48,25 @@ def systems_for(policies: Sequence[str]) -> list[System]:
     return out
 
 
+def policy_names() -> list[str]:
+    """Policies a study can run: the shell's (:data:`actorsh.search.POLICIES`) and the synthesising ones."""
+    import actorsh.evaluate.policies  # noqa: F401 — registers "belief"
+    from actorsh.evaluate.synth import POLICIES as SYNTH
+    from actorsh.search import POLICIES
+
+    return sorted({*POLICIES, *SYNTH})
+
+
+def make_policy(name: str, space: Any, seed: int | None) -> Any:
+    """A policy by name, from the shell's registry or the synthesising ones (``KeyError`` if unknown)."""
+    import actorsh.evaluate.policies  # noqa: F401
+    from actorsh.evaluate.synth import POLICIES as SYNTH
+    from actorsh.search import POLICIES
+
+    factory = POLICIES.get(name) or SYNTH[name]
+    return factory(space, seed)
+
+
 @dataclass
 class Inputs:
     """Everything a study reads: lexicon, corpus, search spaces, walk properties."""
@@ -87,7 +106,6 @@ def run_study(inputs: Inputs, systems: Sequence[System], *, n_users: int = N_USE
               n_seeds: int = N_SEEDS, base_seed: int = BASE_SEED, max_turns: int = DEFAULT_MAX_TURNS
               ) -> StudyResult:
     """Run every search of the study (see the module docstring)."""
-    from actorsh.search import make_policy
     from actorsh.shell import Session
 
     result = StudyResult(list(systems))

@@ -16,14 +16,13 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
 
-from actorsh.atomic import write_text_atomic
+from actorsh.atomic import write_npz_atomic, write_text_atomic
 from actorsh.bvh import BvhDocument, format_bvh, read_bvh
 from actorsh.errors import DataError, OutputError, UsageError
 from actorsh.library.clips import loop_document
@@ -45,25 +44,8 @@ def library_hash(features: np.ndarray, labels: Sequence[str], ids: Sequence[str]
 
 
 def save_npz_atomic(path: Path, **arrays: np.ndarray) -> Path:
-    """``numpy.savez`` to a temporary file in the same folder, fsync, rename."""
-    tmp_name = None
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        with os.fdopen(fd, "wb") as handle:
-            np.savez(handle, **arrays)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp_name, path)
-    except OSError as exc:
-        if tmp_name is not None:
-            try:
-                os.unlink(tmp_name)
-            except OSError:
-                pass
-        raise OutputError(f"{path} に書き込めません: {exc.strerror or exc}",
-                          f"cannot write {path}: {exc.strerror or exc}") from exc
-    return path
+    """``numpy.savez`` to ``path`` atomically (temporary file, fsync, rename)."""
+    return write_npz_atomic(path, **arrays)
 
 
 def clip_paths(clip_id: str) -> dict[str, str]:

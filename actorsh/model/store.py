@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import hashlib
 import os
-import tempfile
 from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
+from actorsh.atomic import write_npz_atomic
 from actorsh.errors import DataError, OutputError
 from actorsh.model.emotion import EmotionModel, build_model
 
@@ -62,25 +62,7 @@ def save_model(model: EmotionModel, path: str | os.PathLike[str]) -> Path:
         method=np.array(model.method),
         content_hash=np.array(model.content_hash),
     )
-    tmp_name = None
-    try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-        with os.fdopen(fd, "wb") as handle:
-            np.savez(handle, **arrays)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp_name, target)
-    except OSError as exc:
-        if tmp_name is not None:
-            try:
-                os.unlink(tmp_name)
-            except OSError:
-                pass
-        raise OutputError(
-            f"モデルを {target} に保存できません: {exc.strerror or exc}",
-            f"cannot write the model to {target}: {exc.strerror or exc}",
-        ) from exc
+    write_npz_atomic(target, "モデル", "the model", **arrays)
     return target
 
 

@@ -324,7 +324,8 @@ def _upper_body(
     # Pelvis (world): amplitudes grow with speed (gait-facts.md §1.5).
     pelvis_scale = 0.45 + 0.55 * sf
     basis = fourier.HarmonicBasis(phase)
-    tilt = fourier.PELVIS_TILT.oscillation(basis) * pelvis_scale + 1.2 * values["heaviness"] * _impacts(phase)
+    impacts = _impacts(phase)
+    tilt = fourier.PELVIS_TILT.oscillation(basis) * pelvis_scale + 1.2 * values["heaviness"] * impacts
     obliquity = fourier.PELVIS_OBLIQUITY.oscillation(basis) * pelvis_scale * (0.75 + 0.25 * values["lateral_sway"])
     rotation = fourier.PELVIS_ROTATION.oscillation(basis) * pelvis_scale * values["pelvis_rotation"] * amp_noise
     pelvis = {"X": tilt, "Z": obliquity, "Y": rotation}
@@ -335,7 +336,7 @@ def _upper_body(
     spine_yaw = thorax_yaw - rotation
     lean_sway = 1.6 * values["lateral_sway"] * np.sin(2.0 * np.pi * phase)
     spine_bend = obliquity + lean_sway
-    trunk_bob = 0.8 * sf * np.cos(4.0 * np.pi * (warped - 0.05)) + 1.5 * values["heaviness"] * _impacts(phase)
+    trunk_bob = 0.8 * sf * np.cos(4.0 * np.pi * (warped - 0.05)) + 1.5 * values["heaviness"] * impacts
     lean = values["trunk_lean"]
     spine = {"X": 0.4 * lean + 0.4 * trunk_bob - tilt, "Z": 0.4 * spine_bend, "Y": 0.4 * spine_yaw}
     chest = {"X": 0.6 * lean + 0.6 * trunk_bob, "Z": 0.6 * spine_bend, "Y": 0.6 * spine_yaw}
@@ -343,7 +344,8 @@ def _upper_body(
     # Head: stabilised in the world (the neck cancels trunk motion), pitched by head_pitch.
     head_pitch = values["head_pitch"]
     neck = {"X": 0.4 * head_pitch - 0.5 * lean - trunk_bob}
-    glance = values["glance"] * _glance_curve(phase, rng)
+    # The glance curve is the last use of rng here, so skipping it at 0 changes nothing else.
+    glance = values["glance"] * _glance_curve(phase, rng) if values["glance"] > 0 else 0.0
     head = {"X": 0.6 * head_pitch - 0.2 * lean, "Y": -0.8 * thorax_yaw + glance}
 
     # Arms: swing against the legs (the left arm peaks forward at ≈48 % of the left cycle).

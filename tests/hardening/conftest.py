@@ -33,6 +33,14 @@ def _isolated_dirs(tmp_path_factory: pytest.TempPathFactory) -> Iterator[None]:
     set_language("ja")
 
 
+@pytest.fixture(autouse=True)
+def _japanese() -> Iterator[None]:
+    """Every test starts and ends with Japanese messages (``--lang en`` in-process sticks)."""
+    set_language("ja")
+    yield
+    set_language("ja")
+
+
 @pytest.fixture
 def home(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
     """A fresh ``ACTORSH_HOME`` for one test; Japanese messages."""

@@ -1,0 +1,16 @@
+"""The simulated-user study of the paper's §4: Tables 1 and 2, and better policies.
+
+Modules, one job each (method and findings in ``docs/evaluation.md``):
+
+* :mod:`~actorsh.evaluate.percept` — visible properties of a walk, measured on the motion
+* :mod:`~actorsh.evaluate.users` — simulated users: perceptual distance, phrases, satisfaction
+* :mod:`~actorsh.evaluate.targets` — target walks: fresh protocol trials; how the word is typed
+* :mod:`~actorsh.evaluate.bank` — properties of corpus walks (cached) and synthesised walks
+* :mod:`~actorsh.evaluate.timing` — the seconds-per-turn model
+* :mod:`~actorsh.evaluate.study` — one search through :class:`actorsh.shell.Session`
+* :mod:`~actorsh.evaluate.comparison` — the 44-walk comparison test
+* :mod:`~actorsh.evaluate.tables` — per-seed summaries, t intervals, Markdown tables
+* :mod:`~actorsh.evaluate.run` — the whole study over systems and seeds
+* :mod:`~actorsh.evaluate.policies` — :class:`~actorsh.evaluate.policies.BeliefPolicy` (``belief``)
+* :mod:`~actorsh.evaluate.synth` — synthesising policies (``synth``, ``synth-seen``; eval only)
+"""
