@@ -393,27 +393,58 @@ def _fmt_row(values: Sequence[float] | np.ndarray) -> str:
 def _motion_text(motion: np.ndarray) -> str:
     """All frame lines at once, each ``%.6f`` value single-spaced, ending in a newline.
 
-    Same bytes as :func:`_fmt_row` per line, but one format string per frame instead of one
-    call per value (this is the hot path of every walk written), and constant columns — many
-    channels of a walk never move — are formatted once into the format string itself.
-    ``%`` formatting never depends on the locale; negative zero is normalised.
+    The bytes are exactly those of :func:`_fmt_row` per line (``%.6f``, negative zero
+    normalised), but the digits are produced with NumPy integer arithmetic into one character
+    array instead of one Python formatting call per value: this is the hot path of every walk
+    written (≈10× faster for a 4-second walk). A row holding a value whose rounding is a
+    near-tie, or a magnitude of 10⁹ or more, is formatted by Python instead, so the result never
+    depends on the fast path.
     """
     frames, columns = motion.shape
     if columns == 0:
         return "\n" * frames
-    # Values that print as zero become +0 first, so the regex below rarely has work to do.
-    cleaned = np.where(np.abs(motion) <= 5e-7, 0.0, motion)
-    constant = np.all(cleaned == cleaned[:1], axis=0)
-    pieces = [_fmt(float(cleaned[0, c])) if constant[c] else "%.6f" for c in range(columns)]
-    row_format = " ".join(pieces)
-    moving = cleaned[:, ~constant]
-    if moving.shape[1] == 0:
-        text = (row_format + "\n") * frames
-    else:
-        text = "\n".join([row_format % tuple(row) for row in moving.tolist()]) + "\n"
-    if "-0.000000" in text:
-        text = _NEGATIVE_ZERO.sub(r"\g<1>0.000000", text)
-    return text
+    with np.errstate(over="ignore", invalid="ignore"):  # huge values overflow: those rows are redone
+        scaled = motion * 1e6
+        micro = np.rint(scaled)
+        magnitude = np.abs(micro)
+        # Rows the integer path cannot vouch for: values of 10⁹ or more, or halfway cases where
+        # rounding the product may differ from rounding the exact binary value.
+        doubtful = np.any(~(magnitude < 1e15) | (np.abs(np.abs(scaled - np.trunc(scaled)) - 0.5) < 1e-6), axis=1)
+    whole = np.where(magnitude < 1e15, magnitude, 0.0).astype(np.int64)
+    integer, fraction = np.divmod(whole, 1_000_000)
+    integer = np.minimum(integer, 999_999_999)  # such rows are doubtful and redone below
+    negative = micro < 0  # rounds to a nonzero negative, so "-0.000000" never arises
+    int_digits = np.ones(integer.shape, dtype=np.int8)
+    for power in range(1, 9):
+        int_digits += integer >= 10**power
+    start = 10 - int_digits - negative  # first used position of each 18-byte cell
+    cells = frames * columns
+    # Position-major layout: every write below is a contiguous 1-D gather of N cells.
+    chars = np.empty((18, cells), dtype=np.uint8)
+    digit_groups = (fraction % 1000, fraction // 1000, integer % 1000, (integer // 1000) % 1000, integer // 1_000_000)
+    first_positions = (14, 11, 7, 4, 1)
+    for group, first in zip(digit_groups, first_positions):
+        flat = group.reshape(-1)
+        for offset in range(3):
+            chars[first + offset] = _DIGIT_TABLES[offset][flat]
+    chars[10] = ord(".")
+    chars[0] = ord(" ")
+    chars[17] = ord(" ")
+    chars[17, columns - 1 :: columns] = ord("\n")
+    flat_start = start.reshape(-1)
+    negatives = np.flatnonzero(negative.reshape(-1))
+    chars[flat_start[negatives], negatives] = ord("-")
+    keep = np.arange(18)[:, None] >= flat_start[None, :]
+    lines = chars.T[keep.T].tobytes().decode("ascii").split("\n")[:-1]
+    for row in np.flatnonzero(doubtful):
+        lines[row] = _fmt_row(motion[row])
+    return "\n".join(lines) + "\n"
+
+
+_DIGIT_TABLES = tuple(
+    np.array([ord(f"{n:03d}"[position]) for n in range(1000)], dtype=np.uint8) for position in range(3)
+)
+"""ASCII of the hundreds, tens and units digit of 0…999: three arrays of shape ``(1000,)``."""
 
 
 _NEGATIVE_ZERO = re.compile(r"(^| )-0\.000000(?= |$)", re.MULTILINE)

@@ -618,3 +618,23 @@ def test_property_reader_ignores_layout_noise(doc: BvhDocument, newline: str, in
         noisy = re.sub(r"(ROOT|JOINT|End) ?(\S+)\n[ \t]*\{", r"\1 \2 {", noisy)
     noisy = ("\ufeff" if bom else "") + noisy.replace("\n", newline)
     assert format_bvh(parse_bvh(noisy)) == text
+
+
+# --- the fast frame-line formatter ----------------------------------------------------------
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+from actorsh.bvh import _fmt_row, _motion_text
+
+_EDGE_VALUES = [0.0, -0.0, 5e-7, -5e-7, 4.9999999e-7, 0.0000005, 1.0000005, -2.4999995, 0.1234565,
+                999_999_999.0, 1e9, -1e9, 1e12, 123456.7890125, 179.9999995, -180.0]
+
+
+@settings(max_examples=300, deadline=None)
+@given(hnp.arrays(np.float64, hnp.array_shapes(min_dims=2, max_dims=2, min_side=1, max_side=12),
+                  elements=st.one_of(st.floats(-1e10, 1e10, allow_nan=False), st.sampled_from(_EDGE_VALUES))))
+def test_fast_frame_lines_equal_plain_formatting(values: np.ndarray) -> None:
+    expected = "".join(_fmt_row(row) + "\n" for row in values)
+    assert _motion_text(values) == expected
