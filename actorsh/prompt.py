@@ -134,7 +134,8 @@ def history_for(path: Path | None):  # type: ignore[no-untyped-def]
         return InMemoryHistory()
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.touch(exist_ok=True)
+        with open(path, "ab"), open(path, "rb"):  # can be appended to and read (not a folder, …)
+            pass
         return FileHistory(str(path))
     except OSError:
         return InMemoryHistory()
@@ -175,7 +176,7 @@ def shell_info(shell: Any) -> dict[str, Any] | None:
     from actorsh.shell import motion_info
 
     current = shell.session.current
-    return None if current is None else motion_info(shell.session.space, current)
+    return None if current is None else motion_info(shell.session.space, current, shell.session.policy)
 
 
 def run_repl(shell: Any, console: Any, prompt_session: Any, *, weighted: bool, policy: str) -> int:

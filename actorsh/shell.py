@@ -26,6 +26,9 @@ from actorsh.search import Policy, SearchSpace, Step
 SATISFACTION_RANGE = (1, 5)
 """満足度: 5 大変満足, 4 満足, 3 どちらとも言えない, 2 不満, 1 大変不満 (the paper's scale)."""
 
+UNDO_LIMIT = 1000
+"""How many steps 「戻して」 can go back (each holds a policy snapshot, ≈ 1–2 kB)."""
+
 _TRAILING_DIGIT = re.compile(r"^(?P<head>.*?)[\s、,:：]*(?P<digit>[1-5])\s*[点。.!！]?$")
 _SATISFACTION_ONLY = re.compile(r"^\s*(?P<digit>[1-5])\s*[点。.!！]?\s*$")
 
@@ -284,6 +287,9 @@ class Session:
         if self.current is None:
             return self._turn(text, "accept", message=tr(
                 "まだ歩行を見せていません。まず気持ちを教えてください。", "No walk has been shown yet. Tell a feeling first."))
+        accepted = getattr(self.policy, "accepted", None)  # optional hook: a policy may learn from it
+        if callable(accepted):
+            accepted()
         if score is None:
             self.pending = _Pending("satisfaction")
             message = tr("決定しました。満足度を 1〜5 で教えてください（5 大変満足 … 1 大変不満、省略可）。",
@@ -337,6 +343,8 @@ class Session:
 
     def _remember(self) -> None:
         self.history.append((self.policy.snapshot(), self.current, self.target, self.search))
+        if len(self.history) > UNDO_LIMIT:  # a long session must not keep every snapshot
+            del self.history[0]
 
     def _target_fields(self) -> dict[str, Any]:
         if self.target is None:
@@ -348,8 +356,19 @@ class Session:
         return Turn(line=self.line, text=text, intent=intent, search=self.search, **fields)
 
 
-def motion_info(space: SearchSpace, walk: int) -> dict[str, Any]:
-    """Labels of a walk: ``id word basic cluster18 cluster72 leaf`` (leaf = rank in leaf order)."""
+def motion_info(space: SearchSpace, walk: int, policy: Any = None) -> dict[str, Any]:
+    """Labels of a walk: ``id word basic cluster18 cluster72 leaf`` (leaf = rank in leaf order).
+
+    A walk index ≥ ``space.n_walks`` was synthesised by ``policy``: its labels come from the
+    policy's ``describe(walk)`` (id ``sNNNN``, the search's word and basic emotion, the
+    clusters and leaf of the nearest corpus walk, ``synthesised: True``).
+    """
+    if walk >= space.n_walks:
+        describe = getattr(policy, "describe", None)
+        if callable(describe):
+            return dict(describe(walk))
+        return {"id": f"s{walk - space.n_walks + 1:04d}", "word": None, "basic": None, "cluster18": None,
+                "cluster72": None, "leaf": None, "synthesised": True}
     return {
         "id": str(space.model.ids[walk]),  # type: ignore[attr-defined]
         "word": space.words[walk],
@@ -360,13 +379,19 @@ def motion_info(space: SearchSpace, walk: int) -> dict[str, Any]:
     }
 
 
-def turn_json(turn: Turn, space: SearchSpace, bvh_path: str | None) -> dict[str, Any]:
-    """The DESIGN §3 ``--json`` object of a turn (``bvh_path``: where its walk was written)."""
+def turn_json(turn: Turn, space: SearchSpace, bvh_path: str | None, policy: Any = None) -> dict[str, Any]:
+    """The DESIGN §3 ``--json`` object of a turn (``bvh_path``: where its walk was written).
+
+    ``policy`` describes synthesised walks (:func:`motion_info`); their ``motion`` also
+    carries ``"synthesised": true``.
+    """
     motion = None
     if turn.walk is not None:
-        info = motion_info(space, turn.walk)
+        info = motion_info(space, turn.walk, policy)
         motion = {"id": info["id"], "word": info["word"], "basic": info["basic"],
                   "cluster18": info["cluster18"], "cluster72": info["cluster72"], "bvh": bvh_path}
+        if info.get("synthesised"):
+            motion["synthesised"] = True
     body: dict[str, Any] = {
         "line": turn.line, "input": turn.text, "intent": turn.intent, "feedback": turn.feedback,
         "word": turn.word, "basic": turn.basic, "match": turn.match, "motion": motion, "message": turn.message,

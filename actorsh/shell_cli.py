@@ -106,6 +106,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     from actorsh.corpus import walk_motion
     from actorsh.model import default_model
     from actorsh.model_source import shipped_corpus, shipped_lexicon, shipped_source
+    from actorsh.motion import gait
     from actorsh.motion.export import motion_to_document
     from actorsh.nlu.user_lexicon import UserLexicon
     from actorsh.paths import user_data_dir
@@ -131,10 +132,17 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
         cycles, fps = args.cycles, args.fps
 
         def render(index: int) -> str:
+            if index >= len(walks):  # synthesised by the policy (e.g. --policy proto / synth)
+                params, walk_seed = policy.synthesised_walk(index)
+                return format_bvh(motion_to_document(gait.generate(params, cycles=cycles, fps=fps, seed=walk_seed)))
             return format_bvh(motion_to_document(walk_motion(walks[index], cycles=cycles, fps=fps)))
 
     seed = args.shell_seed if args.shell_seed is not None else random.SystemRandom().randrange(2**31)
-    policy = make_policy(args.policy, space, seed)
+    try:
+        policy = make_policy(args.policy, space, seed)
+    except ValueError as exc:  # e.g. a synthesising policy over an imported library
+        raise UsageError(f"探索方針 {args.policy} はこのコーパスでは使えません: {exc}",
+                         f"the search policy {args.policy} cannot run on this corpus: {exc}") from exc
     user = UserLexicon.load(strict=False)
     if user.problem:
         print(tr(f"警告: {user.problem}", f"warning: {user.problem}"), file=warn)

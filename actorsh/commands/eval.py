@@ -1,7 +1,8 @@
 """``actorsh eval``: the paper's evaluation (Tables 1 and 2) with simulated users.
 
-Importing this module also registers the ``belief`` policy with the shell
-(:func:`actorsh.search.register_policy`), so ``actorsh --policy belief`` works too.
+Importing this module also registers the study's policies with the shell
+(:func:`actorsh.search.register_policy`): ``actorsh --policy belief`` (corpus walks) and the
+synthesising ``proto``, ``proto-fresh``, ``synth`` and ``synth-seen`` work there too.
 """
 
 from __future__ import annotations
@@ -13,6 +14,8 @@ import time
 from typing import Any
 
 import actorsh.evaluate.policies  # noqa: F401 — registers the "belief" policy for the shell
+import actorsh.evaluate.proto  # noqa: F401 — registers "proto" and "proto-fresh"
+import actorsh.evaluate.synth  # noqa: F401 — registers "synth" and "synth-seen"
 from actorsh.errors import EXIT_OK, UsageError
 from actorsh.i18n import language, tr
 

@@ -12,5 +12,8 @@ Modules, one job each (method and findings in ``docs/evaluation.md``):
 * :mod:`~actorsh.evaluate.tables` — per-seed summaries, t intervals, Markdown tables
 * :mod:`~actorsh.evaluate.run` — the whole study over systems and seeds
 * :mod:`~actorsh.evaluate.policies` — :class:`~actorsh.evaluate.policies.BeliefPolicy` (``belief``)
-* :mod:`~actorsh.evaluate.synth` — synthesising policies (``synth``, ``synth-seen``; eval only)
+* :mod:`~actorsh.evaluate.synth` — synthesising policies (``synth``, ``synth-seen``)
+* :mod:`~actorsh.evaluate.prior` — the protocol's prior for a word, estimated from the corpus
+* :mod:`~actorsh.evaluate.seen` — the system's view of walks: measured properties, answer bands
+* :mod:`~actorsh.evaluate.proto` — :class:`~actorsh.evaluate.proto.ProtoPolicy` (``proto``, ``proto-fresh``)
 """

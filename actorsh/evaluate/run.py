@@ -51,6 +51,7 @@ def systems_for(policies: Sequence[str]) -> list[System]:
 def policy_names() -> list[str]:
     """Policies a study can run: the shell's (:data:`actorsh.search.POLICIES`) and the synthesising ones."""
     import actorsh.evaluate.policies  # noqa: F401 — registers "belief"
+    import actorsh.evaluate.proto  # noqa: F401 — registers "proto"
     from actorsh.evaluate.synth import POLICIES as SYNTH
     from actorsh.search import POLICIES
 
@@ -60,6 +61,7 @@ def policy_names() -> list[str]:
 def make_policy(name: str, space: Any, seed: int | None) -> Any:
     """A policy by name, from the shell's registry or the synthesising ones (``KeyError`` if unknown)."""
     import actorsh.evaluate.policies  # noqa: F401
+    import actorsh.evaluate.proto  # noqa: F401
     from actorsh.evaluate.synth import POLICIES as SYNTH
     from actorsh.search import POLICIES
 

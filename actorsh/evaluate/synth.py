@@ -23,9 +23,9 @@ alone:
   (:meth:`SynthPolicy.synthesised_walk`; :meth:`SynthPolicy.anchor` is the nearest corpus
   walk, used for Table 2's "own cluster").
 
-In the shell this policy needs a hook the stage does not have yet (a walk index ≥ N must be
-rendered from :meth:`synthesised_walk` and described by ``motion_info``; see
-``docs/evaluation.md`` §6), so it is registered for ``actorsh eval`` only.
+In the shell a walk index ≥ N is rendered from :meth:`SynthPolicy.synthesised_walk` and
+described by :meth:`SynthPolicy.describe` (``docs/evaluation.md`` §6), so both policies are
+registered with the shell too (``actorsh --policy synth``).
 """
 
 from __future__ import annotations
@@ -38,13 +38,13 @@ import numpy as np
 
 from actorsh.collect import from_unit, to_unit
 from actorsh.evaluate.policies import LEVEL_OF, PRIOR_BASIC, PRIOR_OTHER, _shipped_features, answer_loglik
-from actorsh.search import FEEDBACK_KINDS, SearchSpace, Step
+from actorsh.search import FEEDBACK_KINDS, SearchSpace, Step, register_policy
 
 MIXES_PER_WALK = 6
 JITTER = 0.02
 TOP = 300
 POLICIES: dict[str, Callable[[SearchSpace, int | None], Any]] = {}
-"""Policies only ``actorsh eval`` can run (they synthesise walks)."""
+"""The synthesising policies of this module (also registered with the shell)."""
 
 
 def _corpus_units(space: SearchSpace) -> tuple[np.ndarray, np.ndarray] | None:
@@ -143,6 +143,7 @@ class SynthPolicy:
         self.state = _State()
         self.walks: dict[int, int] = {}  # presented index ≥ N → candidate
         self.index_of: dict[int, int] = {}  # candidate → presented index
+        self.labels: dict[int, tuple[str | None, str | None]] = {}  # presented index → (word, basic)
 
     @property
     def current(self) -> int | None:
@@ -171,6 +172,15 @@ class SynthPolicy:
         n = self.space.n_walks
         d = np.linalg.norm(self.cloud.points[:n] - self.cloud.points[candidate], axis=1)
         return int(np.argmin(d))
+
+    def describe(self, index: int) -> dict[str, Any]:
+        """``motion_info`` of a synthesised walk: id ``sNNNN``, the word and basic emotion of the
+        search that made it, the clusters and leaf of its anchor, ``synthesised: true``."""
+        anchor, space = self.anchor(index), self.space
+        word, basic = self.labels.get(index, (None, None))
+        return {"id": f"s{index - space.n_walks + 1:04d}", "word": word or space.words[anchor],
+                "basic": basic or space.basics[anchor], "cluster18": space.cluster18[anchor],
+                "cluster72": space.cluster72[anchor], "leaf": space.rank[anchor] + 1, "synthesised": True}
 
     # ------------------------------------------------------------------ protocol
     def start(self, word: str | None, basic: str | None, intensity: float = 1.0, *,
@@ -242,6 +252,7 @@ class SynthPolicy:
                 walk = self.space.n_walks + len(self.walks)
                 self.walks[walk] = candidate
                 self.index_of[candidate] = walk
+                self.labels[walk] = (state.word, state.basic)
         state.current = walk
         return Step(walk, level)
 
@@ -260,3 +271,5 @@ class SeenSynthPolicy(SynthPolicy):
 
 POLICIES["synth"] = SynthPolicy
 POLICIES["synth-seen"] = SeenSynthPolicy
+for _name, _factory in POLICIES.items():
+    register_policy(_name, _factory)
