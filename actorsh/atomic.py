@@ -51,13 +51,19 @@ def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], None]
     except OSError as exc:
         raise failure(exc) from exc
     try:
+        handle = os.fdopen(fd, "wb")  # owns fd from here on: closed on every path below
+    except OSError as exc:
+        os.close(fd)
+        os.unlink(tmp_name)
+        raise failure(exc) from exc
+    try:
         # mkstemp creates 0600; give the file the mode a plain open() would (or keep the old one).
         try:
             mode = target.stat().st_mode & 0o777
         except OSError:
             mode = 0o666 & ~_UMASK
-        os.chmod(tmp_name, mode)
-        with os.fdopen(fd, "wb") as handle:
+        os.fchmod(handle.fileno(), mode)
+        with handle:
             write(handle)
             handle.flush()
             os.fsync(handle.fileno())

@@ -22,6 +22,7 @@ travel. Our rest pose is a T-pose facing +Z, like a normalised VRM avatar's.
 
 from __future__ import annotations
 
+import ipaddress
 import socket
 import threading
 import time
@@ -210,6 +211,14 @@ def _bundle(group: list[object], builder_type: type, timetag: int) -> bytes:
     return data
 
 
+def _is_loopback(address: str) -> bool:
+    """Whether a resolved address is a loopback address."""
+    try:
+        return ipaddress.ip_address(address.split("%", 1)[0]).is_loopback
+    except ValueError:
+        return False
+
+
 class VmcSink:
     """Loop the current walk to a VMC receiver (a "Marionette") over UDP.
 
@@ -234,6 +243,8 @@ class VmcSink:
         self._warn_once = warn_once or (lambda key, line: None)
         family, _, _, _, self._address = socket.getaddrinfo(host, self.port, type=socket.SOCK_DGRAM)[0]
         self._socket = socket.socket(family, socket.SOCK_DGRAM)
+        if _is_loopback(self._address[0]):  # else sendto binds the wildcard: reachable from the network
+            self._socket.bind(("::1" if family == socket.AF_INET6 else "127.0.0.1", 0))
         self._slot: LatestSlot[PresentedWalk] = LatestSlot()
         self.frames_sent = 0
         self._thread = threading.Thread(target=self._run, name="actorsh-vmc", daemon=True)

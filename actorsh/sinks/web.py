@@ -38,6 +38,8 @@ DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765
 MAX_PATH = 2048
 MAX_EVENT_CLIENTS = 16
+MAX_CONNECTIONS = 64
+"""Open connections served at once (each has a thread); more are answered 503 and closed."""
 HEARTBEAT_SECONDS = 15.0
 SOCKET_TIMEOUT = 20.0
 
@@ -126,7 +128,30 @@ class _Server(ThreadingHTTPServer):
         self.check_host = check_host
         self.assets = load_assets()
         self.event_slots = threading.BoundedSemaphore(MAX_EVENT_CLIENTS)
+        self.connection_slots = threading.BoundedSemaphore(MAX_CONNECTIONS)
         super().__init__(address, _Handler)
+
+    def process_request(self, request: Any, client_address: Any) -> None:
+        """Serve in a thread while a connection slot is free; otherwise 503 and close at once."""
+        if not self.connection_slots.acquire(blocking=False):
+            try:
+                request.sendall(b"HTTP/1.1 503 Service Unavailable\r\nContent-Length: 0\r\nConnection: close\r\n\r\n")
+            except OSError:
+                pass
+            self.shutdown_request(request)
+            return
+        try:
+            super().process_request(request, client_address)
+        except Exception:
+            self.connection_slots.release()
+            raise
+
+    def process_request_thread(self, request: Any, client_address: Any) -> None:
+        """The stdlib's per-connection thread, giving the slot back at the end."""
+        try:
+            super().process_request_thread(request, client_address)
+        finally:
+            self.connection_slots.release()
 
 
 class _Handler(BaseHTTPRequestHandler):

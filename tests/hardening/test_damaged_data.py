@@ -16,6 +16,7 @@ root (root reads anything): a directory standing where the file should be plays
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import os
 import random
@@ -99,7 +100,6 @@ def _fingerprint(path: Path) -> str:
 
 def _main(argv: list[str], capsys: pytest.CaptureFixture[str], stdin: str = "") -> tuple[int, str, str]:
     """``actorsh ARGV`` in-process (any exception but the documented ones fails the test)."""
-    import io
     import sys
 
     old = sys.stdin
@@ -110,6 +110,7 @@ def _main(argv: list[str], capsys: pytest.CaptureFixture[str], stdin: str = "") 
         sys.stdin = old
     out, err = capsys.readouterr()
     assert "Traceback" not in err and "Traceback" not in out
+    assert "内部エラー" not in err and "internal error" not in err  # the last-resort handler: a bug
     return code, out, err
 
 
@@ -183,7 +184,8 @@ def test_a_corpus_too_small_for_a_tree_names_the_file(installed: Path, tmp_path:
     assert code == EXIT_DATA and "corpus.tsv" in err, err
 
 
-@pytest.mark.parametrize("damage", ["truncated", "garbled", "empty", "directory"])
+@pytest.mark.parametrize("damage", ["truncated", "directory", pytest.param("garbled", marks=pytest.mark.slow),
+                                    pytest.param("empty", marks=pytest.mark.slow)])
 def test_damaged_model_caches_are_rebuilt(installed: Path, tmp_path: Path, damage: str,
                                           capsys: pytest.CaptureFixture[str]) -> None:
     """Shipped and user caches damaged: the shell rebuilds into the user cache and answers; exit 0."""
@@ -258,8 +260,6 @@ LEXICON_DAMAGE = {
 def test_a_damaged_learned_words_file_is_never_written_over(tmp_path: Path, damage: str,
                                                             monkeypatch: pytest.MonkeyPatch) -> None:
     """Load warns; answering a question does not learn; the file stays byte-identical."""
-    import io
-
     from actorsh.cli import build_parser
     from actorsh.shell_cli import build_shell
 
@@ -481,3 +481,41 @@ def test_corpus_import_with_a_damaged_label_file(tmp_path: Path, labels: bytes |
     code, _, err = _main(["corpus", "import", str(library), "--labels", str(csv), "--out", str(tmp_path / "out")],
                          capsys)
     assert code == (EXIT_USAGE if labels == b"" else EXIT_DATA) and "labels.csv" in err, err
+
+
+# ---------------------------------------------------------------------------------------
+# The REPL's history file
+
+
+@pytest.mark.parametrize("damage", ["garbled", "directory", "nul"])
+def test_the_repl_survives_a_damaged_history_file(tmp_path: Path, damage: str) -> None:
+    """``<data dir>/history`` garbled or a folder: the REPL runs (in-memory history if need be)."""
+    from prompt_toolkit.application import create_app_session
+    from prompt_toolkit.input import create_pipe_input
+    from prompt_toolkit.output import DummyOutput
+    from rich.console import Console
+
+    from actorsh.model_source import shipped_lexicon
+    from actorsh.prompt import WordIndex, make_prompt_session, run_repl
+    from tests.hardening.conftest import make_shell
+
+    history = tmp_path / "history"
+    if damage == "directory":
+        history.mkdir()
+    else:
+        history.write_bytes(_noise(4, 3000) if damage == "garbled" else b"\x00" * 200)
+    before = _fingerprint(history)
+    shell = make_shell("--seed 1", tmp_path / "out")
+    console = Console(file=io.StringIO(), width=80, color_system=None)
+    try:
+        with create_pipe_input() as pipe:
+            pipe.send_text("うきうき\r惜しい\r\x04")
+            with create_app_session(input=pipe, output=DummyOutput()):
+                session = make_prompt_session(shell, WordIndex.from_lexicon(shipped_lexicon()), history, input=pipe,
+                                              output=DummyOutput())
+                assert run_repl(shell, console, session, weighted=True, policy="paper") == 0
+    finally:
+        shell.close()
+    assert sum(line.startswith("▶") for line in console.file.getvalue().splitlines()) == 2  # type: ignore[attr-defined]
+    if damage == "directory":
+        assert _fingerprint(history) == before
