@@ -434,8 +434,10 @@ def _motion_text(motion: np.ndarray) -> str:
     flat_start = start.reshape(-1)
     negatives = np.flatnonzero(negative.reshape(-1))
     chars[flat_start[negatives], negatives] = ord("-")
-    keep = np.arange(18)[:, None] >= flat_start[None, :]
-    lines = chars.T[keep.T].tobytes().decode("ascii").split("\n")[:-1]
+    # Back to cell-major order (one contiguous copy), then drop each cell's unused lead.
+    cell_major = np.ascontiguousarray(chars.T)
+    keep = np.arange(18)[None, :] >= flat_start[:, None]
+    lines = cell_major[keep].tobytes().decode("ascii").split("\n")[:-1]
     for row in np.flatnonzero(doubtful):
         lines[row] = _fmt_row(motion[row])
     return "\n".join(lines) + "\n"
@@ -481,16 +483,12 @@ def convention_problems(doc: BvhDocument, rotation_order: str = DEFAULT_ROTATION
     return problems
 
 
-def _check_writable(doc: BvhDocument) -> None:
-    """Raise :class:`BvhWriteError` for anything that would make an unreadable file."""
+def _check_structure(doc: BvhDocument) -> None:
+    """Raise :class:`BvhWriteError` for a hierarchy that cannot be written."""
     if not doc.joints:
         raise BvhWriteError("関節が 1 つもありません", "the document has no joints")
     if doc.n_channels == 0:
         raise BvhWriteError("チャンネルが 1 つもありません（フレームの行が空になります）", "the document has no channels (frame lines would be empty)")
-    if doc.n_frames < 1:
-        raise BvhWriteError("フレームが 0 です（1 フレーム以上必要です）", "the document has 0 frames (at least 1 is needed)")
-    if not (math.isfinite(doc.frame_time) and f"{doc.frame_time:.7f}" != "0.0000000" and doc.frame_time > 0):
-        raise BvhWriteError(f"Frame Time {doc.frame_time!r} は正の有限値でなければなりません", f"Frame Time {doc.frame_time!r} must be a positive finite number (≥ 5e-8)")
     stack: list[int] = []
     for j, joint in enumerate(doc.joints):
         if not joint.name or _TOKEN.fullmatch(joint.name) is None or joint.name in "{}":
@@ -507,6 +505,16 @@ def _check_writable(doc: BvhDocument) -> None:
         for label, vector in (("OFFSET", joint.offset), ("End Site", joint.end_site)):
             if vector is not None and not np.all(np.isfinite(vector)):
                 raise BvhWriteError(f"関節 {joint.name} の {label} に有限でない値があります", f"joint {joint.name} has a non-finite {label}")
+
+
+def _check_motion(doc: BvhDocument) -> None:
+    """Raise :class:`BvhWriteError` for frames, Frame Time or values that cannot be written."""
+    if doc.n_frames < 1:
+        raise BvhWriteError("フレームが 0 です（1 フレーム以上必要です）", "the document has 0 frames (at least 1 is needed)")
+    if not (math.isfinite(doc.frame_time) and f"{doc.frame_time:.7f}" != "0.0000000" and doc.frame_time > 0):
+        raise BvhWriteError(f"Frame Time {doc.frame_time!r} は正の有限値でなければなりません", f"Frame Time {doc.frame_time!r} must be a positive finite number (≥ 5e-8)")
+    if np.isfinite(doc.motion).all():
+        return
     bad = np.argwhere(~np.isfinite(doc.motion))
     if bad.size:
         frame, column = (int(v) for v in bad[0])
@@ -571,16 +579,39 @@ def format_bvh(doc: BvhDocument, *, strict: bool = True, rotation_order: str = D
         NaN/inf anywhere, no frames, Frame Time not > 0, names that cannot be written,
         joints not in depth-first order, or (``strict``) a layout problem.
     """
-    _check_writable(doc)
-    if strict:
-        problems = convention_problems(doc, rotation_order)
-        if problems:
-            ja, en = problems[0]
-            raise BvhWriteError(f"actorsh の BVH 形式に合いません: {ja}", f"not in actorsh's BVH layout: {en}")
-    lines = list(_hierarchy_lines(doc))
-    lines += ["MOTION", f"Frames: {doc.n_frames}", f"Frame Time: {doc.frame_time:.7f}"]
-    lines.append(_motion_text(doc.motion))
-    return "\n".join(lines)
+    hierarchy = _checked_hierarchy(doc, strict, rotation_order)
+    _check_motion(doc)
+    header = f"MOTION\nFrames: {doc.n_frames}\nFrame Time: {doc.frame_time:.7f}\n"
+    return hierarchy + header + _motion_text(doc.motion)
+
+
+_HIERARCHY_CACHE: dict[tuple, str] = {}
+"""Checked hierarchy text by skeleton structure: every walk of one skeleton shares it."""
+
+
+def _checked_hierarchy(doc: BvhDocument, strict: bool, rotation_order: str) -> str:
+    """The HIERARCHY part (ending in a newline), after the structural and layout checks.
+
+    Checking and formatting a skeleton is the same for every walk written with it, so the
+    result is kept per structure (names, parents, offsets, channels, End Sites).
+    """
+    key = (strict, rotation_order, tuple(
+        (j.name, j.parent, j.offset.tobytes(), j.channels, None if j.end_site is None else j.end_site.tobytes())
+        for j in doc.joints
+    ))
+    text = _HIERARCHY_CACHE.get(key)
+    if text is None:
+        _check_structure(doc)
+        if strict:
+            problems = convention_problems(doc, rotation_order)
+            if problems:
+                ja, en = problems[0]
+                raise BvhWriteError(f"actorsh の BVH 形式に合いません: {ja}", f"not in actorsh's BVH layout: {en}")
+        text = "\n".join(_hierarchy_lines(doc)) + "\n"
+        if len(_HIERARCHY_CACHE) > 64:  # a handful of skeletons in practice; never grow unbounded
+            _HIERARCHY_CACHE.clear()
+        _HIERARCHY_CACHE[key] = text
+    return text
 
 
 def write_bvh(

@@ -51,6 +51,14 @@ def main() -> None:
     print(row("BVH text", format_ms))
     print(row("synthesis + BVH text", total_ms))
     print(f"walks per second (synthesis + text, one core): {1000.0 / statistics.mean(total_ms):.0f}")
+    default_ms = []
+    for index in range(args.repeats):
+        start = time.perf_counter()
+        motion = gait.generate(seconds=4.0, fps=60.0, seed=index)
+        format_bvh(motion_to_document(motion))
+        default_ms.append((time.perf_counter() - start) * 1e3)
+    print(f"default parameters ({motion.n_frames} frames, {motion.n_frames / 60:.2f} s): "
+          f"synthesis + text median {statistics.median(default_ms):.2f} ms, p95 {np.percentile(default_ms, 95):.2f} ms")
 
 
 if __name__ == "__main__":
