@@ -16,7 +16,7 @@ import copy
 import random
 import statistics
 from dataclasses import dataclass, field
-from typing import Callable, Iterable, Protocol, Sequence
+from typing import Any, Callable, Iterable, Protocol, Sequence
 
 from actorsh.i18n import tr
 
@@ -150,6 +150,33 @@ class Policy(Protocol):
         """Return to a state from :meth:`snapshot`."""
 
 
+class StatePolicy:
+    """Undo plumbing shared by policies whose whole search state is one ``self.state`` object
+    with a ``current`` field: a snapshot is a copy of it.
+
+    Subclasses set :attr:`state` in ``__init__``; :attr:`deep_snapshots` says whether a
+    snapshot must copy deeply (``False`` when the state's arrays are never changed in place).
+    """
+
+    state: Any
+    deep_snapshots = True
+
+    @property
+    def current(self) -> int | None:
+        """The walk presented last (``None`` before the first)."""
+        return self.state.current
+
+    def snapshot(self) -> object:
+        """A copy of the search state (a random generator is not rewound)."""
+        return copy.deepcopy(self.state) if self.deep_snapshots else copy.copy(self.state)
+
+    def restore(self, state: object) -> None:
+        """Return to a snapshot."""
+        if not isinstance(state, type(self.state)):
+            raise TypeError(f"not a snapshot of {type(self).__name__}: {type(state).__name__}")
+        self.state = copy.deepcopy(state) if self.deep_snapshots else copy.copy(state)
+
+
 # ---------------------------------------------------------------------------------------
 # The paper's policy
 
@@ -166,7 +193,7 @@ class _State:
     rejected72: set[int] = field(default_factory=set)
 
 
-class PaperPolicy:
+class PaperPolicy(StatePolicy):
     """The search of the paper's §3, with actorsh's choices where the paper is silent.
 
     * **Start** (a word): the walks labelled with the word; when the corpus has none, the
@@ -207,20 +234,6 @@ class PaperPolicy:
         self.state = _State()
 
     # ------------------------------------------------------------------ protocol
-    @property
-    def current(self) -> int | None:
-        """The walk presented last."""
-        return self.state.current
-
-    def snapshot(self) -> object:
-        """A deep copy of the search state (the random generator is not rewound)."""
-        return copy.deepcopy(self.state)
-
-    def restore(self, state: object) -> None:
-        """Return to a snapshot."""
-        assert isinstance(state, _State)
-        self.state = copy.deepcopy(state)
-
     def start(self, word: str | None, basic: str | None, intensity: float = 1.0, *,
               reject_current: bool = False) -> Step:
         """Begin a search (see the class docstring). ``reject_current`` also bars the shown walk."""

@@ -26,13 +26,12 @@ and in ``actorsh eval --policy belief``. ``Step.level`` keeps the paper's vocabu
 
 from __future__ import annotations
 
-import copy
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from actorsh.search import FEEDBACK_KINDS, SearchSpace, Step, register_policy
+from actorsh.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step, register_policy
 
 PRIOR_BASIC = 0.25
 PRIOR_OTHER = 0.02
@@ -126,7 +125,7 @@ class _Belief:
     rejected: set[int] = field(default_factory=set)
 
 
-class BeliefPolicy:
+class BeliefPolicy(StatePolicy):
     """Feedback as constraints on a belief over corpus walks (see the module docstring).
 
     Parameters
@@ -143,20 +142,6 @@ class BeliefPolicy:
         self.space = space
         self.distances, self.ranks = _geometry(space)
         self.state = _Belief()
-
-    @property
-    def current(self) -> int | None:
-        """The walk presented last."""
-        return self.state.current
-
-    def snapshot(self) -> object:
-        """A deep copy of the belief."""
-        return copy.deepcopy(self.state)
-
-    def restore(self, state: object) -> None:
-        """Return to a snapshot."""
-        assert isinstance(state, _Belief)
-        self.state = copy.deepcopy(state)
 
     # ------------------------------------------------------------------ protocol
     def start(self, word: str | None, basic: str | None, intensity: float = 1.0, *,

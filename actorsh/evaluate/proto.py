@@ -31,7 +31,6 @@ puts it next to: nearest in the model's own scaled features, F-weighted on syste
 
 from __future__ import annotations
 
-import copy
 import zlib
 from dataclasses import dataclass, field
 from typing import Any
@@ -41,7 +40,7 @@ import numpy as np
 from actorsh.collect import from_unit, to_unit
 from actorsh.evaluate.prior import ProtocolPrior, Style, build_prior, update_style
 from actorsh.evaluate.seen import SeenGeometry, answer_loglik, build_geometry, seen_distance
-from actorsh.search import FEEDBACK_KINDS, SearchSpace, Step
+from actorsh.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step
 
 PARTICLES = 3000
 CANDIDATES = 60
@@ -134,7 +133,7 @@ class _Shown:
     basic: str | None
 
 
-class ProtoPolicy:
+class ProtoPolicy(StatePolicy):
     """Particle belief over parameter space, started at the word's prototype (module docstring).
 
     Parameters
@@ -146,6 +145,7 @@ class ProtoPolicy:
     """
 
     name = "proto"
+    deep_snapshots = False  # the particle arrays are never changed in place (answers make new weights)
     personal = True
     """Learn the person's style from the walks they accept (:meth:`accepted`)."""
 
@@ -159,23 +159,6 @@ class ProtoPolicy:
         self.style: Style = Style.unknown(self.know.prior)
 
     # ------------------------------------------------------------------ protocol
-    @property
-    def current(self) -> int | None:
-        """The walk presented last (≥ N: synthesised)."""
-        return self.state.current
-
-    def snapshot(self) -> object:
-        """A copy of the belief (presented walks stay registered).
-
-        Shallow: the particle arrays are never changed in place (an answer makes new weights).
-        """
-        return copy.copy(self.state)
-
-    def restore(self, state: object) -> None:
-        """Return to a snapshot."""
-        assert isinstance(state, _Belief)
-        self.state = copy.copy(state)
-
     def start(self, word: str | None, basic: str | None, intensity: float = 1.0, *,
               reject_current: bool = False) -> Step:
         """A new cloud from the protocol's prior for the word (or basic emotion); show its centre."""

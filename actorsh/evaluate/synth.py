@@ -30,7 +30,6 @@ registered with the shell too (``actorsh --policy synth``).
 
 from __future__ import annotations
 
-import copy
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -38,7 +37,7 @@ import numpy as np
 
 from actorsh.collect import from_unit, to_unit
 from actorsh.evaluate.policies import LEVEL_OF, PRIOR_BASIC, PRIOR_OTHER, _shipped_features, answer_loglik
-from actorsh.search import FEEDBACK_KINDS, SearchSpace, Step, register_policy
+from actorsh.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step, register_policy
 
 MIXES_PER_WALK = 6
 JITTER = 0.02
@@ -128,7 +127,7 @@ class _State:
     rejected: set[int] = field(default_factory=set)
 
 
-class SynthPolicy:
+class SynthPolicy(StatePolicy):
     """Belief over parameter space with synthesised walks (see the module docstring)."""
 
     name = "synth"
@@ -144,20 +143,6 @@ class SynthPolicy:
         self.walks: dict[int, int] = {}  # presented index ≥ N → candidate
         self.index_of: dict[int, int] = {}  # candidate → presented index
         self.labels: dict[int, tuple[str | None, str | None]] = {}  # presented index → (word, basic)
-
-    @property
-    def current(self) -> int | None:
-        """The walk presented last (≥ N for a synthesised one)."""
-        return self.state.current
-
-    def snapshot(self) -> object:
-        """A copy of the belief (synthesised walks stay registered)."""
-        return copy.deepcopy(self.state)
-
-    def restore(self, state: object) -> None:
-        """Return to a snapshot."""
-        assert isinstance(state, _State)
-        self.state = copy.deepcopy(state)
 
     def synthesised_walk(self, index: int) -> tuple[dict[str, float], int]:
         """Generator parameters and seed of a synthesised walk."""

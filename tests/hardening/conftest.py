@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import shlex
 import subprocess
 import sys
 from pathlib import Path
@@ -51,16 +50,6 @@ def home(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
     set_language("ja")
 
 
-def make_shell(options: str | list[str], out: Path):  # type: ignore[no-untyped-def]
-    """A :class:`actorsh.stage.Shell` assembled exactly as ``actorsh OPTIONS --script -`` would."""
-    from actorsh.cli import build_parser
-    from actorsh.shell_cli import build_shell
-
-    argv = shlex.split(options) if isinstance(options, str) else list(options)
-    args = build_parser().parse_args([*argv, "--out", str(out), "--script", "-"])
-    if args.lang:
-        set_language(args.lang)
-    return build_shell(args)
 
 
 def child_env(home: Path, **extra: str) -> dict[str, str]:
@@ -78,3 +67,6 @@ def run_actorsh(args: list[str], cwd: Path, *, home: Path | None = None, stdin: 
     data = stdin.encode("utf-8") if isinstance(stdin, str) else stdin
     return subprocess.run([sys.executable, "-m", "actorsh", *args], input=data, capture_output=True,
                           env=env or child_env(home or cwd / "home"), cwd=cwd, timeout=timeout)
+
+
+from tests.support import make_shell  # noqa: E402,F401 — re-exported for the tests here

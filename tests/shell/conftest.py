@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import shlex
 from pathlib import Path
 from typing import Iterator
 
@@ -35,13 +34,4 @@ def home(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
     set_language("ja")
 
 
-def make_shell(options: str | list[str], out: Path):  # type: ignore[no-untyped-def]
-    """A :class:`actorsh.stage.Shell` assembled exactly as ``actorsh OPTIONS`` would."""
-    from actorsh.cli import build_parser
-    from actorsh.shell_cli import build_shell
-
-    argv = shlex.split(options) if isinstance(options, str) else list(options)
-    args = build_parser().parse_args([*argv, "--out", str(out), "--script", "-"])
-    if args.lang:
-        set_language(args.lang)
-    return build_shell(args)
+from tests.support import make_shell  # noqa: E402,F401 — re-exported for the tests here
