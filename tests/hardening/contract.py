@@ -55,7 +55,10 @@ def check_record(record: dict[str, Any], *, line: int | None = None, text: str |
     assert isinstance(record["message"], str)
     motion = record["motion"]
     if motion is not None:
-        assert isinstance(motion, dict) and set(motion) == MOTION_KEYS, motion
+        # A synthesising policy adds "synthesised": true and ids sNNNN (README changelog).
+        assert isinstance(motion, dict) and set(motion) - {"synthesised"} == MOTION_KEYS, motion
+        if "synthesised" in motion:
+            assert motion["synthesised"] is True and motion["id"].startswith("s"), motion
         assert isinstance(motion["id"], str) and motion["id"]
         assert isinstance(motion["word"], str) and motion["word"]
         assert motion["basic"] in BASICS

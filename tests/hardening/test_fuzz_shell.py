@@ -86,8 +86,9 @@ scripts = st.one_of(
 class _Runner:
     """One shell (stage, log, learned words) reused across examples; a fresh session per example."""
 
-    def __init__(self, out: Path) -> None:
-        self.shell = make_shell("--json --seed 11", out)
+    def __init__(self, out: Path, policy: str = "paper") -> None:
+        self.policy = policy
+        self.shell = make_shell(f"--json --seed 11 --policy {policy}", out)
         self.lines = 0
         self.examples = 0
 
@@ -97,8 +98,10 @@ class _Runner:
         from actorsh.shell import Session
 
         old = self.shell.session
-        self.shell.session = Session(old.space, make_policy("paper", old.space, seed), old.lexicon,
-                                     UserLexicon.load(strict=False))
+        # A synthesising policy owns the walks it numbered (the shell renders them through it),
+        # so it is kept across examples; the paper's policy is made afresh with the example's seed.
+        policy = old.policy if self.policy != "paper" else make_policy("paper", old.space, seed)
+        self.shell.session = Session(old.space, policy, old.lexicon, UserLexicon.load(strict=False))
         self.examples += 1
         records = []
         previous: dict[str, Any] | None = None
@@ -131,6 +134,16 @@ def runner(tmp_path_factory: pytest.TempPathFactory) -> Iterator[_Runner]:
     print(f"\nfuzz: {shared.examples} scripts, {shared.lines} lines")
 
 
+@pytest.fixture(scope="module")
+def proto_runner(tmp_path_factory: pytest.TempPathFactory) -> Iterator[_Runner]:
+    """The same, searching with the synthesising ``proto`` policy."""
+    import actorsh.commands.eval  # noqa: F401 — registers the evaluation's policies, as the CLI does
+
+    shared = _Runner(tmp_path_factory.mktemp("fuzz-proto"), policy="proto")
+    yield shared
+    shared.close()
+
+
 _SETTINGS = dict(deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,
                                                        HealthCheck.data_too_large])
 
@@ -140,6 +153,14 @@ _SETTINGS = dict(deadline=None, suppress_health_check=[HealthCheck.function_scop
 def test_any_script_keeps_the_json_contract(runner: _Runner, script: list[str], seed: int) -> None:
     """≈300 scripts of random and adversarial lines: no exception, every answer well-formed."""
     runner.run(script, seed)
+
+
+@settings(max_examples=FAST_EXAMPLES // 3, **_SETTINGS)  # type: ignore[arg-type]
+@given(script=scripts, seed=st.integers(0, 2**31 - 1))
+def test_any_script_keeps_the_json_contract_with_synthesised_walks(proto_runner: _Runner, script: list[str],
+                                                                    seed: int) -> None:
+    """≈100 scripts through ``--policy proto``: synthesised walks keep the contract too."""
+    proto_runner.run(script, seed)
 
 
 @pytest.mark.slow
