@@ -168,47 +168,27 @@ class ModelSource:
 
     def features(self) -> np.ndarray:
         """Complex ``(N, 40, 4)`` features: a cache if valid, else regenerated (and cached)."""
-        for folder in self.search_dirs:
-            try:
-                return load_features(folder / FEATURES_FILE, self.key, self.ids)
-            except DataError:
-                continue
+        cached = self._first_valid(lambda folder: load_features(folder / FEATURES_FILE, self.key, self.ids))
+        if cached is not None:
+            return cached
         feats = compute_features(self.corpus.walks)  # type: ignore[attr-defined]
-        if self.write_dir is not None:
-            try:
-                save_features(self.write_dir / FEATURES_FILE, feats, self.ids, self.key)
-            except OutputError:
-                pass
+        self._keep(lambda folder: save_features(folder / FEATURES_FILE, feats, self.ids, self.key))
         return feats
 
     def is_cached(self, weighted: bool) -> bool:
         """Whether a valid cache of this variant exists (so :meth:`model` takes milliseconds)."""
-        from actorsh.model.store import load_model
-
-        for folder in self.search_dirs:
-            try:
-                load_model(folder / model_file(weighted), self.key, weighted=weighted)
-                return True
-            except DataError:
-                continue
-        return False
+        return self._cached_model(weighted) is not None
 
     def model(self, weighted: bool):  # type: ignore[no-untyped-def]
         """The model of one variant: a valid cache, else built (and cached)."""
         from actorsh.model.emotion import build_model
-        from actorsh.model.store import load_model, save_model
+        from actorsh.model.store import save_model
 
-        for folder in self.search_dirs:
-            try:
-                return load_model(folder / model_file(weighted), self.key, weighted=weighted)
-            except DataError:
-                continue
+        cached = self._cached_model(weighted)
+        if cached is not None:
+            return cached
         model = build_model(self.features(), self.labels, self.ids, weighted=weighted, content_hash=self.key)
-        if self.write_dir is not None:
-            try:
-                save_model(model, self.write_dir / model_file(weighted))
-            except OutputError:
-                pass
+        self._keep(lambda folder: save_model(model, folder / model_file(weighted)))
         return model
 
     def build_all(self, folder: Path) -> list[Path]:
@@ -226,21 +206,35 @@ class ModelSource:
         from actorsh.model.store import save_model
 
         feats = compute_features(self.corpus.walks)  # type: ignore[attr-defined]
-        if self.write_dir is not None:
-            try:
-                save_features(self.write_dir / FEATURES_FILE, feats, self.ids, self.key)
-            except OutputError:
-                pass
+        self._keep(lambda cache: save_features(cache / FEATURES_FILE, feats, self.ids, self.key))
         written = []
         for weighted in (True, False):
             model = build_model(feats, self.labels, self.ids, weighted=weighted, content_hash=self.key)
-            path = save_model(model, folder / model_file(weighted))
-            try:
-                path.chmod(0o644)  # mkstemp made it private; shipped data is for everyone
-            except OSError:
-                pass
-            written.append(path)
+            written.append(save_model(model, folder / model_file(weighted)))
         return written
+
+    # ------------------------------------------------------------------ cache plumbing
+    def _cached_model(self, weighted: bool):  # type: ignore[no-untyped-def]
+        from actorsh.model.store import load_model
+
+        return self._first_valid(lambda folder: load_model(folder / model_file(weighted), self.key, weighted=weighted))
+
+    def _first_valid(self, load: Callable[[Path], object]):  # type: ignore[no-untyped-def]
+        """What ``load`` reads from the first search folder holding a valid cache, else ``None``."""
+        for folder in self.search_dirs:
+            try:
+                return load(folder)
+            except DataError:  # missing, damaged or stale: try the next folder, or rebuild
+                continue
+        return None
+
+    def _keep(self, save: Callable[[Path], object]) -> None:
+        """Cache a result in the writable folder; a cache that cannot be written is no error."""
+        if self.write_dir is not None:
+            try:
+                save(self.write_dir)
+            except OutputError:
+                pass
 
 
 def source_for(corpus, lexicon) -> ModelSource:  # type: ignore[no-untyped-def]

@@ -18,18 +18,16 @@ search of a user who stops at the first acceptable walk can be expected to beat 
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 
-from actorsh.collect import choose_basic, choose_word, dial, from_unit, make_subjects, to_unit
+from actorsh.collect import from_unit, to_unit
 from actorsh.evaluate.comparison import comparison_score, comparison_walks
 from actorsh.evaluate.percept import visible_properties
 from actorsh.evaluate.prior import build_prior
 from actorsh.evaluate.run import BASE_SEED, N_SEEDS, N_TARGETS, N_USERS, shipped_inputs
+from actorsh.evaluate.targets import protocol_trials
 from actorsh.evaluate.users import make_users, true_distance
 from actorsh.motion import gait
-from actorsh.vocab import MAX_INTENSITY
 
 
 def main() -> None:
@@ -37,7 +35,6 @@ def main() -> None:
     inputs = shipped_inputs()
     bank, lexicon, space = inputs.bank, inputs.lexicon, inputs.spaces[True]
     prior = build_prior(inputs.corpus, lexicon)
-    situations = {s.id: s for s in lexicon.situations}
     names = ("prototype@k̄", "prototype@k", "prototype@k+style", "exact")
     wins = dict.fromkeys(names, 0.0)
     total = dict.fromkeys(names, 0)
@@ -45,36 +42,27 @@ def main() -> None:
     for s in range(N_SEEDS):
         users = make_users(N_USERS, np.random.SeedSequence([BASE_SEED, s, 1]))
         # the draws of actorsh.evaluate.targets.make_targets, keeping what made each target
-        profile_seq, trial_seq = np.random.SeedSequence([BASE_SEED, s, 2]).spawn(2)
-        subjects = [x for d in profile_seq.spawn((N_USERS + 7) // 8) for x in make_subjects(lexicon, d)]
-        for u, (user, stream) in enumerate(zip(users, trial_seq.spawn(N_USERS))):
-            subject = dataclasses.replace(subjects[u], misdial_rate=0.0)
-            rng = np.random.default_rng(stream)
-            for t in range(N_TARGETS):
-                situation = situations[subject.order[t % len(subject.order)]]
-                basic = choose_basic(situation.basic, rng)
-                word = choose_word(subject, basic, {}, rng)
-                acted = min(MAX_INTENSITY, situation.intensity * subject.gain)
-                params, _ = dial(subject, lexicon.word(word).params(acted), rng)
-                seed = int(rng.integers(0, 2**31 - 1))
-                target = visible_properties(gait.generate(params, cycles=2, fps=30.0, seed=seed))
-                typical = float(np.median(prior.intensities[basic]))
-                units = {
-                    names[0]: to_unit(lexicon.word(word).params(typical)),
-                    names[1]: to_unit(lexicon.word(word).params(acted)),
-                    names[2]: to_unit(lexicon.word(word).params(acted)) + subject.bias,
-                    names[3]: to_unit(params),
-                }
-                d_corpus = true_distance(user.weights, target, bank.properties, bank.scale)
-                home = space.cluster18[int(np.argmin(d_corpus))]
-                for name, unit in units.items():
-                    shown = visible_properties(gait.generate(from_unit(unit), cycles=2, fps=30.0, seed=seed + 1))
-                    dist[name].append(float(true_distance(user.weights, target, shown, bank.scale)))
-                    pick = np.random.default_rng(np.random.SeedSequence([BASE_SEED, s, 4, u, t]))
-                    others = comparison_walks(space.cluster18, home, None, pick)
-                    w, m = comparison_score(user, target, shown, bank.properties[others], bank.scale, pick)
-                    wins[name] += w
-                    total[name] += m
+        for trial in protocol_trials(lexicon, N_USERS, N_TARGETS, np.random.SeedSequence([BASE_SEED, s, 2])):
+            u, t, user, subject = trial.user, trial.index, users[trial.user], trial.subject
+            basic, word, acted, params, seed = trial.basic, trial.word, trial.acted, trial.params, trial.seed
+            target = visible_properties(gait.generate(params, cycles=2, fps=30.0, seed=seed))
+            typical = float(np.median(prior.intensities[basic]))
+            units = {
+                names[0]: to_unit(lexicon.word(word).params(typical)),
+                names[1]: to_unit(lexicon.word(word).params(acted)),
+                names[2]: to_unit(lexicon.word(word).params(acted)) + subject.bias,
+                names[3]: to_unit(params),
+            }
+            d_corpus = true_distance(user.weights, target, bank.properties, bank.scale)
+            home = space.cluster18[int(np.argmin(d_corpus))]
+            for name, unit in units.items():
+                shown = visible_properties(gait.generate(from_unit(unit), cycles=2, fps=30.0, seed=seed + 1))
+                dist[name].append(float(true_distance(user.weights, target, shown, bank.scale)))
+                pick = np.random.default_rng(np.random.SeedSequence([BASE_SEED, s, 4, u, t]))
+                others = comparison_walks(space.cluster18, home, None, pick)
+                w, m = comparison_score(user, target, shown, bank.properties[others], bank.scale, pick)
+                wins[name] += w
+                total[name] += m
     for name in names:
         print(f"{name:20s} comparison {100 * wins[name] / total[name]:6.2f} %   "
               f"user distance median {np.median(dist[name]):.3f}")

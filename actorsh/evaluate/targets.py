@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -55,19 +56,28 @@ class Target:
     cycle_seconds: float
 
 
-def make_targets(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: np.random.SeedSequence
-                 ) -> list[list[Target]]:
-    """``n_targets`` fresh protocol trials for each of ``n_users`` new virtual subjects.
+@dataclass(frozen=True)
+class Trial:
+    """What made one target: the protocol's draws for one situation of one subject."""
+
+    user: int
+    index: int
+    subject: Any
+    situation: Any
+    basic: str
+    word: str
+    acted: float  # intensity the subject acted at (situation intensity × personal gain)
+    params: dict[str, float]
+    seed: int
+
+
+def protocol_trials(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: np.random.SeedSequence
+                    ) -> Iterator[Trial]:
+    """The protocol's trials behind :func:`make_targets`, in ``[user][target]`` order.
 
     User ``u`` is subject ``u mod 8`` of a fresh :func:`~actorsh.collect.make_subjects` draw
-    (one draw per 8 users); situations are the subject's own presentation order.
-
-    Returns
-    -------
-    list of list of Target
-        ``[user][target]``.
+    (one draw per 8 users), without mis-dials; situations are the subject's own order.
     """
-    out: list[list[Target]] = []
     profile_seq, trial_seq = seed_sequence.spawn(2)
     draws = (n_users + 7) // 8
     subjects = [s for d in profile_seq.spawn(draws) for s in make_subjects(lexicon, d)]
@@ -75,7 +85,6 @@ def make_targets(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: 
     for user, stream_seq in zip(range(n_users), trial_seq.spawn(n_users)):
         subject = dataclasses.replace(subjects[user], misdial_rate=0.0)
         rng = np.random.default_rng(stream_seq)
-        row = []
         for index in range(n_targets):
             situation = situations[subject.order[index % len(subject.order)]]
             basic = choose_basic(situation.basic, rng)
@@ -83,10 +92,23 @@ def make_targets(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: 
             acted = min(MAX_INTENSITY, situation.intensity * subject.gain)
             params, _ = dial(subject, lexicon.word(word).params(acted), rng)
             seed = int(rng.integers(0, 2**31 - 1))
-            motion = gait.generate(params, cycles=TARGET_CYCLES, fps=TARGET_FPS, seed=seed)
-            row.append(Target(situation.id, basic, word, float(situation.intensity), params, seed,
-                              visible_properties(motion), walk_seconds(motion)))
-        out.append(row)
+            yield Trial(user, index, subject, situation, basic, word, acted, params, seed)
+
+
+def make_targets(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: np.random.SeedSequence
+                 ) -> list[list[Target]]:
+    """``n_targets`` fresh protocol trials for each of ``n_users`` new virtual subjects.
+
+    Returns
+    -------
+    list of list of Target
+        ``[user][target]`` (see :func:`protocol_trials`).
+    """
+    out: list[list[Target]] = [[] for _ in range(n_users)]
+    for trial in protocol_trials(lexicon, n_users, n_targets, seed_sequence):
+        motion = gait.generate(trial.params, cycles=TARGET_CYCLES, fps=TARGET_FPS, seed=trial.seed)
+        out[trial.user].append(Target(trial.situation.id, trial.basic, trial.word, float(trial.situation.intensity),
+                                      trial.params, trial.seed, visible_properties(motion), walk_seconds(motion)))
     return out
 
 

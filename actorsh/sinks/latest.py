@@ -75,3 +75,35 @@ class LatestSlot(Generic[T]):
         """Whether :meth:`close` was called."""
         with self._cond:
             return self._closed
+
+
+class LatestWorker:
+    """Base of sinks whose work happens on one background thread fed by a :class:`LatestSlot`.
+
+    ``present`` drops the walk into the slot (never blocks); ``close`` closes the slot, waits
+    up to 2 s for the thread and then calls :meth:`_stopped`. Subclasses implement
+    :meth:`_run` (reading ``self._slot``) and call :meth:`_start_worker` at the end of ``__init__``.
+    """
+
+    name = "worker"
+
+    def _start_worker(self) -> None:
+        self._slot: LatestSlot = LatestSlot()
+        self._thread = threading.Thread(target=self._run, name=f"actorsh-{self.name}", daemon=True)
+        self._thread.start()
+
+    def present(self, walk: object) -> None:
+        """Hand the walk to the worker thread; never blocks."""
+        self._slot.put(walk)
+
+    def close(self) -> None:
+        """Stop the worker thread, then release what the sink holds."""
+        self._slot.close()
+        self._thread.join(2.0)
+        self._stopped()
+
+    def _run(self) -> None:  # pragma: no cover - always overridden
+        raise NotImplementedError
+
+    def _stopped(self) -> None:
+        """Called once after the thread stopped (or timed out)."""

@@ -23,7 +23,6 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 from pathlib import Path
 from typing import Callable
@@ -31,7 +30,7 @@ from typing import Callable
 from actorsh.errors import UsageError
 from actorsh.i18n import tr
 from actorsh.sinks.base import PresentedWalk
-from actorsh.sinks.latest import LatestSlot
+from actorsh.sinks.latest import LatestWorker
 
 SHELL_CHARACTERS = frozenset("|&;<>$`()\n")
 """Characters that make a viewer command run through ``/bin/sh``."""
@@ -106,7 +105,7 @@ def program_of(template: str) -> str | None:
     return args[0] if args else None
 
 
-class ViewerSink:
+class ViewerSink(LatestWorker):
     """Run a viewer command for every new walk.
 
     Parameters
@@ -123,7 +122,6 @@ class ViewerSink:
         expand_command(template, "x.bvh")  # fail early on a malformed template
         self.template = template
         self._warn_once = warn_once
-        self._slot: LatestSlot[PresentedWalk] = LatestSlot()
         self._tmp: tempfile.TemporaryDirectory[str] | None = None
         self._log_path: Path | None = None
         self.processes: list[subprocess.Popen[bytes]] = []
@@ -131,17 +129,10 @@ class ViewerSink:
         program = program_of(template)
         if program is not None and shutil.which(program) is None:
             self._missing(program)
-        self._thread = threading.Thread(target=self._run, name="actorsh-viewer", daemon=True)
-        self._thread.start()
+        self._start_worker()
 
-    def present(self, walk: PresentedWalk) -> None:
-        """Hand the walk to the starter thread; never blocks."""
-        self._slot.put(walk)
-
-    def close(self) -> None:
-        """Stop the starter thread; running viewers are left alone."""
-        self._slot.close()
-        self._thread.join(2.0)
+    def _stopped(self) -> None:
+        """Running viewers are left alone; finished ones are reaped."""
         self._reap()
 
     def _run(self) -> None:

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import ipaddress
 import socket
-import threading
 import time
 from dataclasses import dataclass
 from typing import Callable
@@ -36,7 +35,7 @@ from actorsh.errors import DataError
 from actorsh.i18n import tr
 from actorsh.motion.kinematics import euler_to_matrix
 from actorsh.sinks.base import PresentedWalk
-from actorsh.sinks.latest import LatestSlot
+from actorsh.sinks.latest import LatestWorker
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 39539
@@ -219,7 +218,7 @@ def _is_loopback(address: str) -> bool:
         return False
 
 
-class VmcSink:
+class VmcSink(LatestWorker):
     """Loop the current walk to a VMC receiver (a "Marionette") over UDP.
 
     Parameters
@@ -245,19 +244,11 @@ class VmcSink:
         self._socket = socket.socket(family, socket.SOCK_DGRAM)
         if _is_loopback(self._address[0]):  # else sendto binds the wildcard: reachable from the network
             self._socket.bind(("::1" if family == socket.AF_INET6 else "127.0.0.1", 0))
-        self._slot: LatestSlot[PresentedWalk] = LatestSlot()
         self.frames_sent = 0
-        self._thread = threading.Thread(target=self._run, name="actorsh-vmc", daemon=True)
-        self._thread.start()
+        self._start_worker()
 
-    def present(self, walk: PresentedWalk) -> None:
-        """Switch the stream to ``walk`` (parsed by the sender thread; never blocks)."""
-        self._slot.put(walk)
-
-    def close(self) -> None:
-        """Stop sending."""
-        self._slot.close()
-        self._thread.join(2.0)
+    def _stopped(self) -> None:
+        """Stop sending: the socket is closed once the sender thread is gone."""
         self._socket.close()
 
     def _convert(self, walk: PresentedWalk) -> VmcFrames | None:
