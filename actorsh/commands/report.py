@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from actorsh.errors import EXIT_OK
+from actorsh.errors import EXIT_OK, DataError
 from actorsh.i18n import tr
 
 
@@ -36,7 +36,17 @@ def run(args: argparse.Namespace) -> int:
     """Print Table 1 for the logs given."""
     from actorsh.report import format_table1, summarise, table1
 
-    table = table1(summarise(_expand(args.logs), warn=lambda line: print(line, file=sys.stderr)))
+    paths = _expand(args.logs)
+    summary = summarise(paths, warn=lambda line: print(line, file=sys.stderr))
+    if not any(summary.sessions.values()):
+        names = ", ".join(args.logs)
+        raise DataError(
+            f"{names} にセッションの記録がありません。actorsh のセッションフォルダ（既定はデータフォルダの sessions/）"
+            "か、その中の session.jsonl を指定してください。",
+            f"no session records in {names}; give actorsh session folders (default: the data folder's sessions/) "
+            "or their session.jsonl files.",
+        )
+    table = table1(summary)
     if args.json:
         print(json.dumps(table, ensure_ascii=False))
     else:

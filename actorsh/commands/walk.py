@@ -117,12 +117,13 @@ def find_word(text: str) -> "Word":
     key = fold(text)
     if key in spellings:
         return lexicon.word(spellings[key])
-    near = difflib.get_close_matches(key, list(spellings), n=5, cutoff=0.5)
-    hint_ja = f" 近い語: {'、'.join(spellings[n] for n in near)}" if near else ""
-    hint_en = f" Close: {', '.join(spellings[n] for n in near)}" if near else ""
+    near = difflib.get_close_matches(key, list(spellings), n=12, cutoff=0.5)
+    suggestions = list(dict.fromkeys(spellings[n] for n in near))[:5]  # one entry per headword
+    hint_ja = f"近い語: {'、'.join(suggestions)}。" if suggestions else ""
+    hint_en = f" Close: {', '.join(suggestions)}." if suggestions else ""
     raise UsageError(
-        f"「{text}」は語彙にありません。{hint_ja}（一覧: actorsh lookup で確認できます）",
-        f"'{text}' is not in the lexicon.{hint_en}",
+        f"「{text}」は語彙にありません。{hint_ja}語の一覧は lexicon/words.tsv（docs/lexicon.md）にあります。",
+        f"'{text}' is not in the lexicon.{hint_en} The words are listed in lexicon/words.tsv (docs/lexicon.md).",
     )
 
 

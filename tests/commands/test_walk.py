@@ -70,8 +70,11 @@ def test_set_overrides_the_word(capsys: pytest.CaptureFixture[str]) -> None:
 def test_intensity_scales_the_manner(capsys: pytest.CaptureFixture[str]) -> None:
     weak = parse_bvh(_walk_text(capsys, ["--word", "しょんぼり", "--intensity", "0.2"]))
     strong = parse_bvh(_walk_text(capsys, ["--word", "しょんぼり", "--intensity", "1.0"]))
-    head = weak.joint_index("Head")
-    assert np.abs(strong.rotations_deg()[:, head]).mean() != pytest.approx(np.abs(weak.rotations_deg()[:, head]).mean())
+    # しょんぼり hangs the head: the stronger the manner, the more the head and neck flex (+X).
+    def head_down(document) -> float:  # type: ignore[no-untyped-def]
+        angles = document.rotations_deg()
+        return float(angles[:, document.joint_index("Head"), 1].mean() + angles[:, document.joint_index("Neck"), 1].mean())
+    assert head_down(strong) > head_down(weak) + 3.0
 
 
 @pytest.mark.parametrize(
@@ -93,6 +96,12 @@ def test_bad_input_is_a_clear_usage_error(arguments: list[str], needle: str, cap
     captured = capsys.readouterr()
     assert needle in captured.err
     assert "Traceback" not in captured.err and captured.out == ""
+
+
+def test_near_matches_are_listed_once(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["walk", "--word", "ぷんぷんぷん", "-o", "-"]) == EXIT_USAGE
+    err = capsys.readouterr().err
+    assert "ぷんぷん" in err and "ぷんぷん、ぷんぷん" not in err
 
 
 def test_english_messages() -> None:

@@ -368,10 +368,15 @@ def test_a_session_appended_after_a_torn_line_is_not_lost(tmp_path: Path, capsys
 ], ids=["garbled", "nul", "odd-types", "non-finite", "utf16"])
 def test_report_on_a_damaged_log_warns_and_exits_0(tmp_path: Path, content: bytes,
                                                    capsys: pytest.CaptureFixture[str]) -> None:
-    """Garbage or odd values in a log: no traceback, a warning naming the file, a table."""
+    """Garbage or odd values in a log: no traceback, a warning naming the file, a table — or,
+    when not one session record survives, exit 3 saying so (an empty table would mislead)."""
     path = tmp_path / "session.jsonl"
     path.write_bytes(content)
     code, out, err = _main(["report", str(path), "--json"], capsys)
+    assert "Traceback" not in err
+    if b'"event":"start"' not in content:
+        assert code == EXIT_DATA and out == "" and "session.jsonl" in err
+        return
     assert code == EXIT_OK
     table = json.loads(out)
     for system in ("I", "II"):
@@ -383,14 +388,14 @@ def test_report_on_a_damaged_log_warns_and_exits_0(tmp_path: Path, content: byte
 
 @pytest.mark.parametrize("damage", ["missing", "directory-of-nothing"])
 def test_report_on_a_missing_log(tmp_path: Path, damage: str, capsys: pytest.CaptureFixture[str]) -> None:
-    """A missing log is exit 3 naming it; a folder without logs is an empty table."""
+    """A missing log, or a folder without logs, is exit 3 naming it."""
     if damage == "missing":
         code, _, err = _main(["report", str(tmp_path / "nothing.jsonl")], capsys)
         assert code == EXIT_DATA and "nothing.jsonl" in err
     else:
         (tmp_path / "empty").mkdir()
-        code, out, _ = _main(["report", str(tmp_path / "empty"), "--json"], capsys)
-        assert code == EXIT_OK and json.loads(out)["II"]["sessions"] == 0
+        code, out, err = _main(["report", str(tmp_path / "empty"), "--json"], capsys)
+        assert code == EXIT_DATA and out == "" and "empty" in err
 
 
 # ---------------------------------------------------------------------------------------

@@ -98,10 +98,13 @@ def test_loop_is_seamless() -> None:
         steps = np.abs(np.diff(motion.euler, axis=0)).max(axis=(1, 2))
         wrap = np.abs(motion.euler[0] - motion.euler[-1]).max()
         assert wrap <= 1.5 * steps.max()
-        # The root keeps going: its speed across the wrap matches the mean speed.
-        travelled = motion.root_positions[-1, 2] - motion.root_positions[0, 2]
-        per_frame = travelled / (motion.n_frames - 1)
-        assert per_frame > 0
+        # The root keeps going: one loop covers exactly `cycles` strides, so the step from the
+        # last frame to the next loop's first is an ordinary forward step.
+        loop_cm = motion.timing.stride_length * 100.0 * cycles
+        wrap_step = loop_cm - (motion.root_positions[-1, 2] - motion.root_positions[0, 2])
+        steps = np.diff(motion.root_positions[:, 2])
+        assert steps.min() > 0
+        assert 0.8 * steps.min() <= wrap_step <= 1.2 * steps.max()
 
 
 def test_length_options() -> None:
