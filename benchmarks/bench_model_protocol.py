@@ -7,9 +7,11 @@ virtual subjects × 60 situations → 450 walks — until the wanted size is rea
 shipped corpus (:func:`actorsh.model_source.compute_features`), in 2 worker processes, and
 cached in ``--cache`` so the timing runs can be repeated.
 
-Then, each in a fresh subprocess (so that peak RSS is its own): the weighted model built by
-the exact Ward tree and by the micro-cluster tree, and the adjusted Rand index between their
-18- and 72-cuts.
+Then, each in a fresh subprocess (so that peak RSS is its own): the weighted model built
+with ``method="auto"`` at every size (SciPy's exact Ward up to 8 000 walks, the matrix-free
+exact tree of :mod:`actorsh.model.rnn` above), and at the agreement size (20 000) also
+SciPy's exact Ward and the k-means micro-cluster approximation, with the adjusted Rand index
+of each one's 18- and 72-cuts against SciPy's.
 
 Usage::
 
@@ -99,7 +101,7 @@ def main() -> None:
     print("|---|---|---|---|")
     cuts = {}
     for n in sorted(set(args.sizes)):
-        methods = ["exact", "micro"] if n == args.agreement_at else ["auto"]
+        methods = ["exact", "rnn", "micro"] if n == args.agreement_at else ["auto"]
         # Each child reads only its own walks, so its peak memory is the model's, not the cache's.
         feature_file = args.cache / f"features-{n}.npz"
         np.savez(feature_file, features=features[:n], labels=np.array(labels[:n]))
@@ -118,19 +120,18 @@ def main() -> None:
 
 
 def _agreement(labels: list[str], cuts: dict) -> None:
-    """ARI exact vs micro, next to the exact tree's own stability and Ward's objective.
+    """ARI of each method's cuts against SciPy's exact Ward, beside Ward's objective.
 
-    Exact Ward is itself unstable on protocol corpora (a continuum of walks, not separated
-    groups), so the ARI is printed beside the ARI between the exact tree and the exact tree of
-    the same data with 1 % Gaussian noise, and beside the within-cluster sum of squares (the
-    quantity Ward minimises) of each partition relative to the exact one.
+    For scale, also the ARI between SciPy's tree and SciPy's tree of the same data with 1 %
+    Gaussian noise (protocol corpora are a continuum, so Ward's cuts move with the data), and
+    the within-cluster sum of squares (the quantity Ward minimises) relative to SciPy's.
     """
     from scipy.cluster.hierarchy import fcluster, linkage
 
     from actorsh.model.agreement import adjusted_rand_index
 
-    exact, micro = cuts[(len(labels), "exact")], cuts[(len(labels), "micro")]
     n = len(labels)
+    exact = cuts[(n, "exact")]
     points = exact["points"].astype(float)
     noisy = points + np.random.default_rng(1).normal(0.0, 0.01 * points.std(), points.shape)
     perturbed = linkage(noisy, method="ward")
@@ -144,10 +145,14 @@ def _agreement(labels: list[str], cuts: dict) -> None:
 
     for level, count in (("c18", 18), ("c72", 72)):
         other = fcluster(perturbed, count, "maxclust")
-        print(f"{count}-cut at {n} walks: ARI exact vs micro {adjusted_rand_index(exact[level], micro[level]):.3f}; "
-              f"exact vs exact of data + 1 % noise {adjusted_rand_index(exact[level], other):.3f}; "
-              f"within-cluster SS micro / exact {sse(micro[level]) / sse(exact[level]):.4f}, "
-              f"noisy / exact {sse(other) / sse(exact[level]):.4f}")
+        line = [f"{count}-cut at {n} walks, ARI vs SciPy exact:"]
+        for method in ("rnn", "micro"):
+            mine = cuts[(n, method)][level]
+            line.append(f"{method} {adjusted_rand_index(exact[level], mine):.3f} "
+                        f"(within-cluster SS / exact {sse(mine) / sse(exact[level]):.4f});")
+        line.append(f"exact of data + 1 % noise {adjusted_rand_index(exact[level], other):.3f} "
+                    f"(SS {sse(other) / sse(exact[level]):.4f})")
+        print(" ".join(line))
 
 
 if __name__ == "__main__":

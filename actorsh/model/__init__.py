@@ -4,7 +4,8 @@ Modules, one job each:
 
 * :mod:`~actorsh.model.weights` — standardisation and the variance ratio ``F_k``
 * :mod:`~actorsh.model.tree` — exact Ward, cuts, leaf-order numbering, the tree above a cut
-* :mod:`~actorsh.model.scale` — Ward over k-means micro-clusters for very large corpora
+* :mod:`~actorsh.model.rnn` — the exact Ward tree without a distance matrix (large corpora)
+* :mod:`~actorsh.model.scale` — Ward over weighted points; the k-means micro-cluster approximation
 * :mod:`~actorsh.model.labels` — class letters and the paper's 2/3–1/3 label rule
 * :mod:`~actorsh.model.emotion` — :class:`EmotionModel` and :func:`build_model`
 * :mod:`~actorsh.model.store` — the ``.npz`` cache

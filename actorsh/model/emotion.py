@@ -10,7 +10,7 @@ import numpy as np
 from actorsh.errors import DataError
 from actorsh.features import N_HARMONICS, as_real
 from actorsh.model import labels as lab
-from actorsh.model import scale, tree, weights
+from actorsh.model import rnn, scale, tree, weights
 
 LEVELS: tuple[int, int] = (18, 72)
 """The paper's two cuts: 「全然違う」 searches among 18 clusters, 「ちょっと違う」 among 72."""
@@ -44,7 +44,7 @@ class EmotionModel:
     cluster18, cluster72
         Shape ``(N,)``: cluster id ``1 … c`` of every motion, numbered in leaf order.
     method
-        ``"exact"`` or ``"micro"``.
+        ``"exact"`` (SciPy), ``"rnn"`` (the same tree without a distance matrix) or ``"micro"``.
     content_hash
         Tag of the inputs the model was built from (``""`` if not given).
     """
@@ -202,9 +202,10 @@ def build_model(features: np.ndarray, labels: Sequence[str], ids: Sequence[str],
     weighted
         Weight each DOF's squared distance by ``F_k`` (the paper's System II).
     method
-        ``"exact"`` (SciPy Ward), ``"micro"`` (Ward over k-means micro-clusters, see
-        :mod:`actorsh.model.scale`) or ``"auto"``: exact up to
-        :data:`~actorsh.model.scale.EXACT_MAX_MOTIONS` motions, micro above.
+        ``"exact"`` (SciPy Ward), ``"rnn"`` (exact Ward without the distance matrix, see
+        :mod:`actorsh.model.rnn`), ``"micro"`` (Ward over k-means micro-clusters, an
+        approximation, see :mod:`actorsh.model.scale`) or ``"auto"``: SciPy up to
+        :data:`~actorsh.model.scale.EXACT_MAX_MOTIONS` motions, ``"rnn"`` above.
     content_hash
         Stored with the model (see :mod:`actorsh.model.store`).
     seed
@@ -232,9 +233,9 @@ def build_model(features: np.ndarray, labels: Sequence[str], ids: Sequence[str],
     if points.shape[1] == 0:  # every motion identical (or every weight 0): all distances 0
         points = np.zeros((n, 1))
     if method == "auto":
-        method = "micro" if n > scale.EXACT_MAX_MOTIONS else "exact"
-    if method == "exact":
-        link = tree.ward_linkage(points)
+        method = "rnn" if n > scale.EXACT_MAX_MOTIONS else "exact"
+    if method in ("exact", "rnn"):
+        link = tree.ward_linkage(points) if method == "exact" else rnn.rnn_ward_linkage(points)[0]
         unit = np.arange(n)
         unit_order = tree.leaf_order(link, n)
         motion_order = unit_order

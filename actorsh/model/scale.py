@@ -1,8 +1,9 @@
-"""A Ward tree for very many walks: exact Ward over k-means micro-clusters.
+"""Ward over weighted points, and an approximate tree over k-means micro-clusters.
 
 SciPy's exact Ward needs the ``N(N−1)/2`` distance matrix: ≈ 0.6 GB and 6 s at 8 000 walks,
-≈ 3 GB and 110 s at 20 000, beyond 24 GB at 100 000. Above :data:`EXACT_MAX_MOTIONS` the
-model is built instead by
+≈ 3 GB and 50 s at 20 000, beyond 24 GB at 100 000. Above :data:`EXACT_MAX_MOTIONS`
+``build_model`` uses the same exact tree built without the matrix (:mod:`actorsh.model.rnn`,
+which ends with :func:`weighted_ward` here). ``method="micro"`` is a faster approximation:
 
 1. **micro-clustering** the scaled feature vectors with Lloyd's k-means (``m`` ≤ 4 000
    centroids, BLAS distance blocks in float32, random distinct points as seeds, empty
@@ -29,7 +30,8 @@ import scipy.sparse
 from scipy.cluster.hierarchy import leaves_list, linkage
 
 EXACT_MAX_MOTIONS = 8000
-"""Above this many motions the micro-cluster tree is used (exact Ward: ≈ 6 s, 0.6 GB here)."""
+"""Above this many motions ``method="auto"`` builds the exact tree with :mod:`actorsh.model.rnn`
+instead of SciPy (SciPy at 8 000: ≈ 6 s, 0.6 GB here)."""
 MAX_MICRO_CLUSTERS = 4000
 MOTIONS_PER_MICRO = 5
 """Target mean micro-cluster size below ``MAX_MICRO_CLUSTERS · MOTIONS_PER_MICRO`` motions."""
@@ -174,10 +176,10 @@ def weighted_ward(centroids: np.ndarray, sizes: np.ndarray) -> np.ndarray:
             merges.append((a, b, height))
         else:
             chain.append(b)
-    return _to_linkage(merges, m)
+    return linkage_from_merges(merges, m)
 
 
-def _to_linkage(merges: list[tuple[int, int, float]], m: int) -> np.ndarray:
+def linkage_from_merges(merges: list[tuple[int, int, float]], m: int) -> np.ndarray:
     """Merges between representative leaves → SciPy linkage (sorted by height, stable)."""
     order = sorted(range(len(merges)), key=lambda i: merges[i][2])
     parent = np.arange(m)
