@@ -88,3 +88,37 @@ def write_npz_atomic(path: str | os.PathLike[str], what_ja: str = "", what_en: s
     import numpy as np
 
     return write_atomic(path, lambda handle: np.savez(handle, **arrays), what_ja, what_en)
+
+
+STALE_AFTER_S = 3600.0
+"""A temporary file this old was left by a writer that was killed (a live write takes < 1 s)."""
+
+
+def remove_stale_temporaries(folder: str | os.PathLike[str], older_than_s: float = STALE_AFTER_S) -> int:
+    """Delete the temporary files :func:`write_atomic` leaves when its process is killed.
+
+    Only files named like its temporaries (``.NAME.XXXXXXXX.tmp``) and last modified more
+    than ``older_than_s`` ago, so a write in progress is never touched. Errors are ignored
+    (a folder that does not exist or cannot be listed has nothing to clean).
+
+    Returns
+    -------
+    int
+        How many files were removed.
+    """
+    import time
+
+    removed = 0
+    cutoff = time.time() - older_than_s
+    try:
+        candidates = list(Path(folder).glob(".*.tmp"))
+    except OSError:
+        return 0
+    for candidate in candidates:
+        try:
+            if candidate.is_file() and not candidate.is_symlink() and candidate.stat().st_mtime < cutoff:
+                candidate.unlink()
+                removed += 1
+        except OSError:
+            continue
+    return removed

@@ -102,6 +102,7 @@ def _check_args(args: argparse.Namespace) -> None:
 
 def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     """Corpus, model, policy, lexicons, output folder, sinks and log → a :class:`~actorsh.stage.Shell`."""
+    from actorsh.atomic import remove_stale_temporaries
     from actorsh.bvh import format_bvh
     from actorsh.corpus import walk_motion
     from actorsh.model import default_model
@@ -147,6 +148,8 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     if user.problem:
         print(tr(f"警告: {user.problem}", f"warning: {user.problem}"), file=warn)
     folder = Path(args.out) if args.out else session_folder(user_data_dir() / "sessions")
+    for place in (folder, user_data_dir()):  # leftovers of a killed earlier run
+        remove_stale_temporaries(place)
 
     sinks = build_sinks(args)
     stage = Stage(folder, render, sinks)

@@ -83,6 +83,20 @@ def test_near_ties_are_redone_exactly(small_blocks: None) -> None:
     _same_tree(points, z)
 
 
+def test_many_near_ties_fall_back_to_a_float64_search(small_blocks: None, monkeypatch: pytest.MonkeyPatch) -> None:
+    """More near-equal neighbours than the list holds: the whole row is searched in float64."""
+    calls = []
+    real = rnn._exact_nearest
+    monkeypatch.setattr(rnn, "_exact_nearest", lambda *args: calls.append(1) or real(*args))
+    rng = np.random.default_rng(12)
+    base = rng.normal(0.0, 1.0, (40, 6)) * 1000.0
+    satellites = [base + np.eye(6)[axis] * (1.0 + axis * 1e-8) for axis in range(6)]
+    points = np.concatenate([base, *satellites])
+    z, _ = rnn.rnn_ward_linkage(points, handover=2, keep=1)
+    assert calls
+    _same_tree(points, z)
+
+
 @pytest.mark.parametrize("kind", ["duplicates", "grid"])
 def test_exact_ties_still_give_a_ward_tree(small_blocks: None, kind: str) -> None:
     """With tied costs any greedy order is Ward; the merge costs always sum to the total SS."""

@@ -15,9 +15,10 @@ the same (this is what makes SciPy's nearest-neighbour chain exact). So:
    ``|c_i|²`` added afterwards); columns are grouped by cluster size so that the size factor
    is applied to few entries, and each group is dealt into chunks whose minima point to the
    only places the cheapest entries can be (:func:`_cheapest`);
-2. **certify** the float32 winner: the runner-up must trail it by more than a bound on the
-   float32 error, else the row is redone exactly in float64 (rare near-ties). Each row also
-   keeps a certified lower bound on the cost of every cluster not in its list;
+2. **certify** the float32 winner: the runner-up must trail it by more than the rigorous
+   bound on the float32 error; else (near-ties) the picks are re-ranked with exact float64
+   costs, and if even that cannot decide the row is searched in float64. Each row also keeps
+   a certified lower bound on the cost of every cluster not in its list;
 3. merge all reciprocal pairs at once;
 4. re-search only what changed. A row whose neighbour was merged recomputes the exact costs
    of the clusters its list now points to; if the cheapest is within its bound it is the new
@@ -28,7 +29,7 @@ the same (this is what makes SciPy's nearest-neighbour chain exact). So:
    nearest-neighbour chain over the weighted centroids
    (:func:`actorsh.model.scale.weighted_ward`, exact for any sizes).
 
-Memory is ``O(N·D + BLOCK·N)`` (≈ 1.5 GB at 100 000 walks). The result is SciPy's Ward
+Memory is ``O(N·D + BLOCK·N)`` (≈ 1.3 GB at 100 000 walks; 78 s on 2 cores). The result is SciPy's Ward
 tree up to rounding: the tests compare heights and cuts with ``linkage(points, "ward")``, and
 on 20 000 protocol walks the 18- and 72-cuts are identical (``docs/model.md`` §6).
 """
@@ -50,6 +51,8 @@ KEEP = 4
 another remembered one usually stays provably nearest, which saves searching the row again."""
 CHUNK = 128
 """Columns per chunk when picking a row's cheapest clusters (see :func:`_cheapest`)."""
+WIDE = 2
+"""A cluster size held by more than ``WIDE × (KEEP + 1)`` clusters gets its own column group."""
 UNIT_ROUNDOFF32 = 2.0 ** -24
 """float32 unit roundoff: a ``D``-term dot product errs by at most ``(D + 2)·u·Σ|x_k·y_k|``
 in any summation order, so the certificate in :func:`_nearest` holds for every BLAS."""
@@ -162,9 +165,13 @@ def _cheapest(clusters: _Clusters, products: np.ndarray, row_sq: np.ndarray, row
             found_cols.append(cols)
             found_costs.append(factor * (row_sq[:, None] + products[:, lo:hi]))
             continue
-        if width <= take * CHUNK:
+        if width <= take:
             cols = np.broadcast_to(np.arange(lo, hi), (count, width))
             values = products[:, lo:hi]
+        elif width <= take * CHUNK:
+            part = np.argpartition(products[:, lo:hi], take - 1, axis=1)[:, :take]
+            cols = lo + part
+            values = np.take_along_axis(products[:, lo:hi], part, axis=1)
         else:
             # chunk c holds columns lo + c, lo + c + n, lo + c + 2n, … (n chunks): the minimum
             # over the middle axis runs along contiguous rows, which vectorises well
@@ -178,8 +185,11 @@ def _cheapest(clusters: _Clusters, products: np.ndarray, row_sq: np.ndarray, row
             cols = (lo + chunks)[:, :, None] + n_chunks * np.arange(stripes + 1)
             outside = cols >= hi  # the short last stripe
             cols = np.where(outside, hi - 1, cols).reshape(count, -1)
-            values = products[line[:, None], cols]
+            values = np.take(products.ravel(), cols + (line * products.shape[1])[:, None])
             values[outside.reshape(count, -1)] = np.inf
+            part = np.argpartition(values, take - 1, axis=1)[:, :take]
+            cols = np.take_along_axis(cols, part, axis=1)
+            values = np.take_along_axis(values, part, axis=1)
         found_cols.append(cols)
         found_costs.append(_weight(row_size, size_group)[:, None] * (row_sq[:, None] + values))
     cols = np.concatenate(found_cols, axis=1)
@@ -232,7 +242,18 @@ def _nearest(clusters: _Clusters, rows: np.ndarray, keep: int) -> tuple[np.ndarr
         block_bound = costs[:, keep] * (1.0 - 2.0 * tol) - slack
         doubtful = np.flatnonzero(~(runner_low > costs[:, 0] * (1.0 + 2.0 * tol) + slack))
         if doubtful.size:
-            block_lists[doubtful], block_bound[doubtful] = _exact_nearest(clusters, block_rows[doubtful], keep)
+            # Re-rank the keep + 1 picks exactly: everything else costs ≥ the bound, so if the
+            # exact winner is below it the list is right. Otherwise search the row in float64.
+            picked = clusters.by_size[np.minimum(picks[doubtful], clusters.sizes.size - 1)]
+            picked[~np.isfinite(costs[doubtful])] = -1
+            ranked, exact = _exact_costs(clusters, block_rows[doubtful], picked)
+            settled = exact[:, 0] < block_bound[doubtful]
+            rows_settled = doubtful[settled]
+            block_lists[rows_settled] = ranked[settled, :keep]
+            block_bound[rows_settled] = np.minimum(block_bound[rows_settled], exact[settled, keep])
+            unsettled = doubtful[~settled]
+            if unsettled.size:
+                block_lists[unsettled], block_bound[unsettled] = _exact_nearest(clusters, block_rows[unsettled], keep)
         return block_lists, block_bound, int(doubtful.size)
 
     # (Two blocks in flight on two threads was measured 10 % slower: the matrix products
@@ -244,8 +265,8 @@ def _nearest(clusters: _Clusters, rows: np.ndarray, keep: int) -> tuple[np.ndarr
             sum(r[2] for r in results))
 
 
-def _exact_costs(clusters: _Clusters, rows: np.ndarray, entries: np.ndarray, keep: int,
-                 dedupe: bool = False):
+def _exact_costs(clusters: _Clusters, rows: np.ndarray, entries: np.ndarray,
+                 dedupe: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Exact costs of the clusters ``entries`` (``-1``: none) point to, cheapest first.
 
     Parameters
@@ -253,21 +274,22 @@ def _exact_costs(clusters: _Clusters, rows: np.ndarray, entries: np.ndarray, kee
     rows
         Shape ``(R,)``.
     entries
-        Shape ``(R, E)``, ``E ≥ keep``.
+        Shape ``(R, E)``.
+    dedupe
+        Blank repeated entries (``-1``, cost ``inf``).
 
     Returns
     -------
-    lists : np.ndarray
-        ``(R, keep)``: the ``keep`` cheapest entries (duplicates removed when ``dedupe``).
-    cheapest : np.ndarray
-        ``(R,)``: cost of the first (``inf`` if none).
-    dropped : np.ndarray
-        ``(R,)``: cost of the cheapest entry left out (``inf`` if none); only with ``dedupe``.
+    entries, costs : np.ndarray
+        Shape ``(R, E)`` each, sorted by cost; ``-1`` / ``inf`` at the end for no entry.
     """
     valid = entries >= 0
     safe = np.where(valid, entries, 0)
-    diff = clusters.centroids[rows][:, None, :] - clusters.centroids[safe]
-    cost = np.einsum("rkd,rkd->rk", diff, diff) * _weight(clusters.sizes[rows][:, None], clusters.sizes[safe])
+    # |c_i − c_j|² = |c_i|² + |c_j|² − 2c_i·c_j in float64 (≈ 1e-16 of the norms, far inside
+    # the float32 bounds it is compared with); batched products beat forming the differences
+    dots = np.matmul(clusters.centroids[safe], clusters.centroids[rows][:, :, None])[:, :, 0]
+    d2 = np.maximum(clusters.sq[rows][:, None] + clusters.sq[safe] - 2.0 * dots, 0.0)
+    cost = d2 * _weight(clusters.sizes[rows][:, None], clusters.sizes[safe])
     cost[~valid] = np.inf
     order = np.argsort(cost, axis=1, kind="stable")
     entries = np.take_along_axis(entries, order, axis=1)
@@ -276,15 +298,11 @@ def _exact_costs(clusters: _Clusters, rows: np.ndarray, entries: np.ndarray, kee
         repeat = np.zeros_like(valid)
         repeat[:, 1:] = entries[:, 1:] == entries[:, :-1]
         cost[repeat] = np.inf
-        entries[repeat] = -1
         order = np.argsort(cost, axis=1, kind="stable")
         entries = np.take_along_axis(entries, order, axis=1)
         cost = np.take_along_axis(cost, order, axis=1)
     entries[~np.isfinite(cost)] = -1
-    if dedupe:
-        dropped = cost[:, keep] if cost.shape[1] > keep else np.full(rows.size, np.inf)
-        return entries[:, :keep], cost[:, 0], dropped
-    return entries[:, :keep], cost[:, 0]
+    return entries, cost
 
 
 @dataclass(frozen=True)
@@ -327,7 +345,7 @@ def rnn_ward_linkage(points: np.ndarray, handover: int = HANDOVER, keep: int = K
     bound = np.zeros(n)  # Δ(i, k) ≥ bound[i] for every k not in lists[i]
     stale = np.ones(n, dtype=bool)  # rows whose neighbours must be searched
     while clusters.sizes.size > handover:
-        clusters.prepare(wide=(keep + 1) * CHUNK)
+        clusters.prepare(wide=WIDE * (keep + 1))
         rows = np.flatnonzero(stale)
         lists[rows], bound[rows], doubtful = _nearest(clusters, rows, keep)
         searched += rows.size
@@ -353,15 +371,19 @@ def rnn_ward_linkage(points: np.ndarray, handover: int = HANDOVER, keep: int = K
         # outside the list was made only of clusters that cost ≥ the bound, so it costs ≥ the
         # bound too (reducibility).
         stale = np.zeros(m, dtype=bool)
-        moved = np.flatnonzero(~merged[:m] & merged[lists[:, 0]])
-        lists[moved], cheapest = _exact_costs(clusters, moved, lists[moved], keep)
-        stale[moved[cheapest > bound[moved]]] = True
+        gone = np.zeros(m, dtype=bool)
+        gone[second] = True
+        moved = np.flatnonzero(~merged[:m] & ~gone & merged[lists[:, 0]])
+        ranked, cost = _exact_costs(clusters, moved, lists[moved])
+        lists[moved] = ranked
+        stale[moved[cost[:, 0] > bound[moved]]] = True
         # A merged cluster a∪b inherits both lists; by Lance–Williams any other cluster k
         # costs ≥ ((s_a+s_k)·L_a + (s_b+s_k)·L_b − s_k·Δ_ab)/(s_a+s_b+s_k), monotone in s_k.
         inherited = np.concatenate([lists[first], lists[second]], axis=1)
         inherited[inherited == first[:, None]] = -1
-        joined, cheapest, dropped = _exact_costs(clusters, first, inherited, keep, dedupe=True)
-        lists[first] = joined
+        ranked, cost = _exact_costs(clusters, first, inherited, dedupe=True)
+        lists[first] = ranked[:, :keep]
+        cheapest, dropped = cost[:, 0], cost[:, keep]
         size_a, size_b = clusters.sizes[first] - size_second, size_second
         spread = bound[first] + bound[second] - delta
         inherit_bound = np.minimum(
@@ -410,5 +432,6 @@ def _merge(clusters: _Clusters, first: np.ndarray,
                                  + size_b[:, None] * clusters.centroids[second]) / total[:, None]
     clusters.sizes[first] = total
     clusters.height[first] = height
+    clusters.sq[first] = np.einsum("ij,ij->i", clusters.centroids[first], clusters.centroids[first])
     return list(zip(clusters.representative[first].tolist(), clusters.representative[second].tolist(),
                     height.tolist())), delta
