@@ -164,3 +164,14 @@ def test_auto_builds_the_matrix_free_tree_above_the_threshold(monkeypatch: pytes
     assert build_model(feats, labels, ids, method="auto").method == "rnn"
     monkeypatch.setattr(scale, "EXACT_MAX_MOTIONS", 300)
     assert build_model(feats, labels, ids, method="auto").method == "exact"
+
+
+def test_rnn_model_survives_the_cache(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from actorsh.model.store import load_model, save_model
+
+    feats, labels, ids = _features(200, 13)
+    model = build_model(feats, labels, ids, method="rnn", content_hash="h")
+    loaded = load_model(save_model(model, tmp_path / "m.npz"), "h")
+    assert loaded.method == "rnn"
+    np.testing.assert_array_equal(loaded.cluster18, model.cluster18)
+    np.testing.assert_array_equal(loaded.leaf_order, model.leaf_order)
