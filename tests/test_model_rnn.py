@@ -175,3 +175,19 @@ def test_rnn_model_survives_the_cache(tmp_path) -> None:  # type: ignore[no-unty
     assert loaded.method == "rnn"
     np.testing.assert_array_equal(loaded.cluster18, model.cluster18)
     np.testing.assert_array_equal(loaded.leaf_order, model.leaf_order)
+
+
+@pytest.mark.parametrize("distinct", [1, 3, 700])
+def test_many_identical_points_merge_first_at_height_zero(distinct: int) -> None:
+    """Thousands of copies: duplicates collapse up front instead of tying every round."""
+    rng = np.random.default_rng(14)
+    points = np.repeat(rng.normal(0.0, 1.0, (distinct, 4)), -(-3000 // distinct), axis=0)[:3000]
+    distinct = np.unique(points, axis=0).shape[0]
+    z, stats = rnn.rnn_ward_linkage(points, handover=50)
+    assert is_valid_linkage(z)
+    assert int(np.count_nonzero(z[:, 2] == 0.0)) == 3000 - distinct
+    for clusters in range(1, min(distinct, 5) + 1):
+        flat = fcluster(z, clusters, "maxclust")
+        assert len(set(flat.tolist())) == clusters
+    np.testing.assert_allclose(z[:, 2], np.sort(linkage(points, method="ward")[:, 2]), atol=1e-9)
+    assert stats.rows_searched <= 10 * distinct

@@ -8,7 +8,9 @@ within-cluster sum of squares) and SciPy reports the height ``sqrt(2Δ)``.
 Ward is *reducible*: ``Δ(i, a∪b) ≥ min(Δ(i, a), Δ(i, b))``. Hence two clusters that are each
 other's nearest neighbour (a reciprocal pair) are merged by the greedy algorithm sooner or
 later whatever else happens, and all reciprocal pairs can be merged at once — the tree is
-the same (this is what makes SciPy's nearest-neighbour chain exact). So:
+the same (this is what makes SciPy's nearest-neighbour chain exact). Identical points are
+merged first, at height 0, as SciPy does (many copies would otherwise tie everywhere and merge
+one pair per round). Then:
 
 1. search every cluster's :data:`KEEP` Ward-cheapest clusters — blocks of rows against all
    clusters, one float32 matrix product each (``|c_j|² − 2 c_i·c_j`` in one GEMM, the row's
@@ -29,8 +31,8 @@ the same (this is what makes SciPy's nearest-neighbour chain exact). So:
    nearest-neighbour chain over the weighted centroids
    (:func:`actorsh.model.scale.weighted_ward`, exact for any sizes).
 
-Memory is ``O(N·D + BLOCK·N)`` (≈ 1.3 GB at 100 000 walks; 78 s on 2 cores). The result is SciPy's Ward
-tree up to rounding: the tests compare heights and cuts with ``linkage(points, "ward")``, and
+Memory is ``O(N·D + BLOCK·N)`` (≈ 1.3 GB at 100 000 walks; 78 s on 2 cores). The result
+is SciPy's Ward tree up to rounding: the tests compare heights and cuts with ``linkage(points, "ward")``, and
 on 20 000 protocol walks the 18- and 72-cuts are identical (``docs/model.md`` §6).
 """
 
@@ -338,12 +340,12 @@ def rnn_ward_linkage(points: np.ndarray, handover: int = HANDOVER, keep: int = K
     if n < 2:
         return np.empty((0, 4)), RnnStats(0, 0, 0, n)
     handover = max(2, handover)
-    clusters = _Clusters(points - points.mean(axis=0), np.ones(n), np.arange(n), np.zeros(n))
-    merges: list[tuple[int, int, float]] = []
+    merges, clusters = _merge_duplicates(points)
+    m = clusters.sizes.size
     rounds = searched = redone = 0
-    lists = np.full((n, keep), -1, dtype=np.int64)  # cheapest known clusters, nearest first
-    bound = np.zeros(n)  # Δ(i, k) ≥ bound[i] for every k not in lists[i]
-    stale = np.ones(n, dtype=bool)  # rows whose neighbours must be searched
+    lists = np.full((m, keep), -1, dtype=np.int64)  # cheapest known clusters, nearest first
+    bound = np.zeros(m)  # Δ(i, k) ≥ bound[i] for every k not in lists[i]
+    stale = np.ones(m, dtype=bool)  # rows whose neighbours must be searched
     while clusters.sizes.size > handover:
         clusters.prepare(wide=WIDE * (keep + 1))
         rows = np.flatnonzero(stale)
@@ -405,6 +407,24 @@ def rnn_ward_linkage(points: np.ndarray, handover: int = HANDOVER, keep: int = K
         merges.append((left, right, float(height)))
         node_leaf.append(left)
     return linkage_from_merges(merges, n), RnnStats(rounds, searched, redone, int(clusters.sizes.size))
+
+
+def _merge_duplicates(points: np.ndarray) -> tuple[list[tuple[int, int, float]], _Clusters]:
+    """Identical points merge first, at height 0 (as in SciPy); the rest start as clusters.
+
+    Without this, many identical points would tie everywhere and merge one pair per round.
+    """
+    unique, first_index, inverse, counts = np.unique(points, axis=0, return_index=True,
+                                                     return_inverse=True, return_counts=True)
+    by_group = np.argsort(inverse.reshape(-1), kind="stable")
+    ends = np.cumsum(counts)
+    merges: list[tuple[int, int, float]] = []
+    for group in np.flatnonzero(counts > 1):
+        members = by_group[ends[group] - counts[group]:ends[group]]
+        merges.extend((int(members[0]), int(other), 0.0) for other in members[1:])
+    clusters = _Clusters(unique - points.mean(axis=0), counts.astype(float), first_index,
+                         np.zeros(unique.shape[0]))
+    return merges, clusters
 
 
 def _cheapest_pair(clusters: _Clusters, nearest: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
