@@ -6,6 +6,8 @@ the comparison test as if the user had accepted it at once:
 
 * ``prototype@k̄``: the word's prototype at the median recovered intensity (what ``proto``
   shows first, without any answer);
+* ``prototype@k̄+style``: at the median intensity plus the true subject style (what a
+  policy that knew the person's habits, but not this walk's intensity, could show first);
 * ``prototype@k``: at the target's true acted intensity;
 * ``prototype@k+style``: at the true intensity plus the true subject style (bias);
 * ``exact``: the target's own parameters (another generator seed).
@@ -35,7 +37,7 @@ def main() -> None:
     inputs = shipped_inputs()
     bank, lexicon, space = inputs.bank, inputs.lexicon, inputs.spaces[True]
     prior = build_prior(inputs.corpus, lexicon)
-    names = ("prototype@k̄", "prototype@k", "prototype@k+style", "exact")
+    names = ("prototype@k̄", "prototype@k̄+style", "prototype@k", "prototype@k+style", "exact")
     wins = dict.fromkeys(names, 0.0)
     total = dict.fromkeys(names, 0)
     dist: dict[str, list[float]] = {n: [] for n in names}
@@ -49,9 +51,10 @@ def main() -> None:
             typical = float(np.median(prior.intensities[basic]))
             units = {
                 names[0]: to_unit(lexicon.word(word).params(typical)),
-                names[1]: to_unit(lexicon.word(word).params(acted)),
-                names[2]: to_unit(lexicon.word(word).params(acted)) + subject.bias,
-                names[3]: to_unit(params),
+                names[1]: to_unit(lexicon.word(word).params(typical)) + subject.bias,
+                names[2]: to_unit(lexicon.word(word).params(acted)),
+                names[3]: to_unit(lexicon.word(word).params(acted)) + subject.bias,
+                names[4]: to_unit(params),
             }
             d_corpus = true_distance(user.weights, target, bank.properties, bank.scale)
             home = space.cluster18[int(np.argmin(d_corpus))]
