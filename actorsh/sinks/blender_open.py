@@ -5,8 +5,9 @@ Runs *inside* Blender's own Python, so it imports nothing from actorsh. Usage::
     blender --python /path/to/blender_open.py -- walk.bvh
     blender -b --factory-startup --python blender_open.py -- walk.bvh --report out.json
 
-(``python -m actorsh.sinks.viewer`` prints the first line with the real path, and
-``actorsh --viewer blender`` uses it for every walk.)
+(``python -m actorsh.sinks.viewer`` prints the preset's command line with the real path;
+``actorsh --viewer blender`` runs it once, with ``--follow``, on the file it keeps the newest
+walk in.)
 
 What it does:
 
@@ -19,6 +20,11 @@ What it does:
    (looping). In background mode (``-b``) with ``--report FILE`` it writes a JSON summary
    (bone names, frame range, fps, world positions of the joints at two frames) and quits;
    the test suite compares that with actorsh's own forward kinematics.
+4. With ``--follow`` it keeps watching the file (twice a second) and, whenever it is
+   replaced, swaps the character for the new walk and plays on — so ``actorsh --viewer
+   blender`` keeps one Blender window for the whole session. ``--then NEW.bvh`` (for tests,
+   in background mode) replaces the file by ``NEW.bvh`` once and reloads as the watcher
+   would, before ``--report``.
 """
 
 from __future__ import annotations
@@ -118,17 +124,73 @@ def play(armature) -> None:  # noqa: ANN001
     bpy.app.timers.register(lambda: start() and None, first_interval=0.5)
 
 
+def _stamp(path: str) -> tuple[int, int] | None:
+    """What identifies one version of the file (it is replaced atomically, never edited)."""
+    try:
+        info = os.stat(path)
+    except OSError:
+        return None
+    return info.st_mtime_ns, info.st_ino
+
+
+class Follower:
+    """Reload the walk whenever the followed file is replaced."""
+
+    def __init__(self, path: str, armature) -> None:  # noqa: ANN001
+        self.path = path
+        self.armature = armature
+        self.stamp = _stamp(path)
+
+    def poll(self) -> float:
+        """Timer callback: reload on a new version; seconds until the next look."""
+        stamp = _stamp(self.path)
+        if stamp is not None and stamp != self.stamp:
+            self.stamp = stamp
+            try:
+                new = import_walk(self.path)
+            except (RuntimeError, OSError) as exc:  # keep the old walk and keep watching
+                print(f"actorsh: could not load {self.path}: {exc}", file=sys.stderr)
+                return 0.5
+            old, self.armature = self.armature, new
+            _remove(old)
+            if not bpy.app.background:
+                play(new)
+        return 0.5
+
+
+def _remove(armature) -> None:  # noqa: ANN001
+    """Delete an imported walk: its object, armature data and action."""
+    action = armature.animation_data.action if armature.animation_data else None
+    data = armature.data
+    bpy.data.objects.remove(armature, do_unlink=True)
+    if data is not None and data.users == 0:
+        bpy.data.armatures.remove(data)
+    if action is not None and action.users == 0:
+        bpy.data.actions.remove(action)
+
+
 def main(argv: list[str]) -> None:
     """Entry point: ``argv`` are the arguments after Blender's ``--``."""
     if not argv:
-        raise SystemExit("usage: blender --python blender_open.py -- FILE.bvh [--report OUT.json]")
+        raise SystemExit("usage: blender --python blender_open.py -- FILE.bvh [--follow] [--report OUT.json]")
     path, rest = argv[0], argv[1:]
     armature = import_walk(path)
+    follower = Follower(path, armature)
+    if "--then" in rest:  # tests: one replacement, reloaded as the timer would
+        replacement = rest[rest.index("--then") + 1]
+        partial = path + ".part"
+        with open(replacement, "rb") as src, open(partial, "wb") as dst:
+            dst.write(src.read())
+        os.replace(partial, path)
+        follower.poll()
+        armature = follower.armature
     if "--report" in rest:
         report(armature, rest[rest.index("--report") + 1])
     if bpy.app.background:
         return
     play(armature)
+    if "--follow" in rest:
+        bpy.app.timers.register(follower.poll, first_interval=0.5, persistent=True)
 
 
 if __name__ == "__main__":

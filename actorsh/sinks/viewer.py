@@ -8,7 +8,10 @@ argument, e.g. ``--file={}``); without ``{}`` the path is appended as the last a
 - A command that uses shell syntax (``|``, ``&``, ``;``, ``<``, ``>``, ``$``, backquote,
   parentheses) runs through ``/bin/sh -c`` with the path quoted by :func:`shlex.quote`.
 - ``blender`` alone is a preset: Blender with :mod:`actorsh.sinks.blender_open`, which
-  imports the walk (with the fix Debian's Blender 3.4 needs) and plays it.
+  imports the walk (with the fix Debian's Blender 3.4 needs) and plays it. One Blender
+  window serves the whole session: actorsh keeps the newest walk in one file
+  (:data:`FOLLOW_FILE`, replaced atomically) which the script watches and reloads; a new
+  window opens only if the person has closed the last one.
 
 The viewer is started from a background thread, in its own session (Ctrl-C at the prompt
 does not reach it), with stdin and stdout detached so it can neither read the person's
@@ -27,7 +30,8 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from actorsh.errors import UsageError
+from actorsh.atomic import write_text_atomic
+from actorsh.errors import OutputError, UsageError
 from actorsh.i18n import tr
 from actorsh.sinks.base import PresentedWalk
 from actorsh.sinks.latest import LatestWorker
@@ -36,6 +40,8 @@ SHELL_CHARACTERS = frozenset("|&;<>$`()\n")
 """Characters that make a viewer command run through ``/bin/sh``."""
 
 BLENDER_PRESET = "blender"
+FOLLOW_FILE = "current.bvh"
+"""The file the Blender preset follows, in the viewer's temporary folder."""
 EARLY_EXIT_SECONDS = 3.0
 """A viewer that exits with an error within this time is reported (once)."""
 
@@ -46,8 +52,8 @@ def blender_script() -> Path:
 
 
 def blender_command(blender: str = "blender") -> list[str]:
-    """The ``--viewer blender`` preset as a template: opens and plays ``{}`` in Blender."""
-    return [blender, "--python", str(blender_script()), "--", "{}"]
+    """The ``--viewer blender`` preset as a template: opens, plays and follows ``{}`` in Blender."""
+    return [blender, "--python", str(blender_script()), "--", "{}", "--follow"]
 
 
 def needs_shell(template: str) -> bool:
@@ -126,6 +132,7 @@ class ViewerSink(LatestWorker):
         self._log_path: Path | None = None
         self.processes: list[subprocess.Popen[bytes]] = []
         self._count = 0
+        self.follows = template.strip() == BLENDER_PRESET  # one window that reloads the newest walk
         program = program_of(template)
         if program is not None and shutil.which(program) is None:
             self._missing(program)
@@ -151,7 +158,16 @@ class ViewerSink(LatestWorker):
         self._reap()
         self._count += 1
         path = walk.path
-        if path is None:
+        if self.follows:
+            path = self._workdir() / FOLLOW_FILE
+            try:
+                write_text_atomic(path, walk.bvh_text)
+            except OutputError as exc:
+                self._warn_once("viewer:write", tr(f"警告: {exc.ja}", f"warning: {exc.en}"))
+                return
+            if self.processes:  # the open window reloads the file by itself
+                return
+        elif path is None:
             path = self._workdir() / f"walk-{self._count:04d}.bvh"
             path.write_text(walk.bvh_text, encoding="utf-8", newline="\n")
         command, shell = expand_command(self.template, Path(path).resolve())

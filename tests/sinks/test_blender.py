@@ -119,3 +119,56 @@ def test_blender_window_opens_and_plays(blender: str, tmp_path: Path) -> None:
     assert report["playing"] is True
     assert "MESH" not in report["objects"] and "ARMATURE" in report["objects"]  # start-up cube removed
     assert report["range"] == [1, read_bvh(path).n_frames]
+
+
+def test_blender_follow_reloads_a_replaced_file(blender: str, tmp_path: Path) -> None:
+    """``--follow``'s reload (run once by ``--then``): one armature, the new walk's frames and bones."""
+    followed = _walk(tmp_path, "current.bvh", cycles=1, fps=30.0, seed=1)
+    newer = _walk(tmp_path, "newer.bvh", params={"speed": 0.8, "head_pitch": 25}, cycles=2, fps=60.0, seed=2)
+    expected = newer.read_text()
+    out = tmp_path / "report.json"
+    done = subprocess.run([blender, *BACKGROUND, "--python", str(blender_script()), "--", str(followed),
+                           "--then", str(newer), "--report", str(out)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    assert followed.read_text() == expected
+    _check(json.loads(out.read_text()), newer)
+
+
+FOLLOW_PROBE = """
+import bpy, json, os, sys
+out, newer, followed = sys.argv[-1], sys.argv[-2], sys.argv[-4]
+def replace():
+    with open(newer) as src, open(followed + ".part", "w") as dst:
+        dst.write(src.read())
+    os.replace(followed + ".part", followed)
+def probe():
+    screen = bpy.context.window_manager.windows[0].screen
+    json.dump({"playing": screen.is_animation_playing,
+               "armatures": [o.name for o in bpy.data.objects if o.type == "ARMATURE"],
+               "actions": len(bpy.data.actions),
+               "range": [bpy.context.scene.frame_start, bpy.context.scene.frame_end]}, open(out, "w"))
+    bpy.ops.wm.quit_blender()
+bpy.app.timers.register(replace, first_interval=3.0)
+bpy.app.timers.register(probe, first_interval=6.0)
+"""
+
+
+def test_blender_window_follows_the_newest_walk(blender: str, tmp_path: Path) -> None:
+    """The GUI path of ``--follow``: a replaced file is swapped in by the window's own timer."""
+    xvfb = shutil.which("xvfb-run")
+    if xvfb is None:
+        pytest.skip("xvfb-run not installed (apt-get install xvfb); only the background reload is checked")
+    followed = _walk(tmp_path, "current.bvh", cycles=1, fps=30.0, seed=1)
+    newer = _walk(tmp_path, "newer.bvh", cycles=2, fps=30.0, seed=3)
+    first_frames = read_bvh(followed).n_frames
+    probe, out = tmp_path / "probe.py", tmp_path / "probe.json"
+    probe.write_text(FOLLOW_PROBE)
+    done = subprocess.run([xvfb, "-a", "-s", "-screen 0 1280x800x24", blender, "--factory-startup",
+                           "--python", str(blender_script()), "--python", str(probe), "--",
+                           str(followed), "--follow", str(newer), str(out)],
+                          capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert out.exists(), done.stdout[-2000:] + done.stderr[-2000:]
+    report = json.loads(out.read_text())
+    assert report["playing"] is True
+    assert len(report["armatures"]) == 1 and report["actions"] == 1  # the old walk is gone
+    assert report["range"] == [1, read_bvh(newer).n_frames] != [1, first_frames]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import shlex
 import sys
 import time
@@ -37,7 +38,7 @@ def test_expand_command_forms(tmp_path: Path) -> None:
     assert shell and command == f"cat {shlex.quote(str(walk))} | head -1 > /dev/null"
     assert needs_shell("a && b") and not needs_shell("blender --python x.py -- {}")
     preset, shell = expand_command("blender", walk)
-    assert not shell and preset == ["blender", "--python", str(blender_script()), "--", str(walk)]
+    assert not shell and preset == ["blender", "--python", str(blender_script()), "--", str(walk), "--follow"]
     for bad in ("", "   ", "viewer 'unclosed"):
         with pytest.raises(UsageError):
             expand_command(bad, walk)
@@ -100,3 +101,73 @@ def test_failing_viewer_is_reported_once(tmp_path: Path) -> None:
         time.sleep(0.05)
     sinks.close()
     assert len(warnings) == 1 and "3" in warnings[0]
+
+
+FAKE_BLENDER = """#!{python}
+import json, sys, time
+with open({log!r}, "a") as log:
+    log.write(json.dumps(sys.argv[1:]) + "\\n")
+time.sleep(float({alive!r}))
+"""
+
+
+def _fake_blender(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, alive: float) -> Path:
+    """A ``blender`` on PATH that logs its arguments and stays open ``alive`` seconds."""
+    folder = tmp_path / "bin"
+    folder.mkdir()
+    log = tmp_path / "starts.jsonl"
+    fake = folder / "blender"
+    fake.write_text(FAKE_BLENDER.format(python=sys.executable, log=str(log), alive=alive))
+    fake.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{folder}:{os.environ.get('PATH', '')}")
+    return log
+
+
+def _starts(log: Path) -> list[list[str]]:
+    return [json.loads(line) for line in log.read_text().splitlines()] if log.exists() else []
+
+
+def test_blender_preset_keeps_one_window_that_follows_the_newest_walk(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    log = _fake_blender(tmp_path, monkeypatch, alive=30.0)
+    sink = ViewerSink("blender", SinkSet().warn_once)
+    texts = [walk_text(seed=seed) for seed in (1, 2, 3)]
+    try:
+        sink.present(presented(texts[0]))
+        wait_for(log)
+        for text in texts[1:]:
+            sink.present(presented(text))
+        deadline = time.monotonic() + 10
+        followed = None
+        while time.monotonic() < deadline:
+            starts = _starts(log)
+            followed = Path(starts[0][starts[0].index("--") + 1])
+            if followed.read_text() == texts[-1]:
+                break
+            time.sleep(0.05)
+        starts = _starts(log)
+        assert len(starts) == 1  # one window for three walks
+        assert starts[0][:2] == ["--python", str(blender_script())] and starts[0][-1] == "--follow"
+        assert followed is not None and followed.read_text() == texts[-1]
+    finally:
+        for process in sink.processes:
+            process.kill()
+        sink.close()
+
+
+def test_blender_preset_opens_a_new_window_once_the_last_is_closed(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    log = _fake_blender(tmp_path, monkeypatch, alive=0.0)
+    sink = ViewerSink("blender", SinkSet().warn_once)
+    try:
+        sink.present(presented(walk_text(seed=1)))
+        wait_for(log)
+        deadline = time.monotonic() + 10
+        while sink.processes and any(p.poll() is None for p in sink.processes) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        sink.present(presented(walk_text(seed=2)))
+        while len(_starts(log)) < 2 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert len(_starts(log)) == 2
+    finally:
+        sink.close()
