@@ -120,9 +120,9 @@ def _exact_nearest(clusters: _Clusters, rows: np.ndarray, keep: int) -> tuple[np
     cost[line, rows] = np.inf
     take = min(keep + 1, cost.shape[1] - 1)
     part = np.argpartition(cost, take - 1, axis=1)[:, :take]
-    order = np.argsort(cost[line[:, None], part], axis=1)
+    # cheapest first; exact ties by index (keeps reciprocal pairs among tied points)
+    order = np.lexsort((part, cost[line[:, None], part]), axis=1)
     part = part[line[:, None], order]
-    part[:, 0] = cost.argmin(axis=1)  # exact ties go to the lowest index
     lists = np.full((rows.size, keep), -1, dtype=np.int64)
     width = min(keep, take)
     lists[:, :width] = part[:, :width]
