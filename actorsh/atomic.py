@@ -122,3 +122,4 @@ def remove_stale_temporaries(folder: str | os.PathLike[str], older_than_s: float
         except OSError:
             continue
     return removed
+

@@ -114,7 +114,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     from actorsh.search import SearchSpace, make_policy
     from actorsh.session_log import LOG_FILE, SessionLog
     from actorsh.shell import Session
-    from actorsh.stage import Shell, Stage, session_folder
+    from actorsh.stage import Shell, Stage, recent_session_folders, session_folder
 
     warn = warn or sys.stderr
     lexicon = shipped_lexicon()
@@ -148,8 +148,8 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     if user.problem:
         print(tr(f"警告: {user.problem}", f"warning: {user.problem}"), file=warn)
     folder = Path(args.out) if args.out else session_folder(user_data_dir() / "sessions")
-    for place in (folder, user_data_dir()):  # leftovers of a killed earlier run
-        remove_stale_temporaries(place)
+    for place in (folder, user_data_dir(), *recent_session_folders(user_data_dir() / "sessions")):
+        remove_stale_temporaries(place)  # leftovers of a killed earlier run
 
     sinks = build_sinks(args)
     stage = Stage(folder, render, sinks)

@@ -39,6 +39,16 @@ def session_folder(root: Path, now: datetime | None = None) -> Path:
     return folder
 
 
+def recent_session_folders(root: str | os.PathLike[str], count: int = 20) -> list[Path]:
+    """The ``count`` newest folders under ``root`` by name (session folders are timestamps)."""
+    try:
+        names = sorted((entry.name for entry in os.scandir(root) if entry.is_dir(follow_symlinks=False)),
+                       reverse=True)
+    except OSError:
+        return []
+    return [Path(root) / name for name in names[:count]]
+
+
 def next_number(folder: Path) -> int:
     """One more than the highest ``NNNN.bvh`` already in ``folder`` (1 for a new folder)."""
     try:

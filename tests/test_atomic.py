@@ -54,3 +54,21 @@ def test_the_shell_cleans_its_folders_on_start(tmp_path: Path, monkeypatch: pyte
         assert not stale.exists() and not stale_home.exists()
     finally:
         shell.close()
+
+
+def test_recent_session_folders_are_cleaned_too(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from actorsh.stage import recent_session_folders
+    from tests.support import make_shell
+
+    home = tmp_path / "home"
+    monkeypatch.setenv("ACTORSH_HOME", str(home))
+    killed = home / "sessions" / "2026-12-13T07-10-00"
+    killed.mkdir(parents=True)
+    stale = _make(killed / ".0002.bvh.m1n2b3v4.tmp", 2 * 3600)
+    assert recent_session_folders(home / "sessions") == [killed]
+    assert recent_session_folders(tmp_path / "none") == []
+    shell = make_shell("", tmp_path / "out")
+    try:
+        assert not stale.exists()
+    finally:
+        shell.close()
