@@ -152,7 +152,10 @@ class Follower:
                 print(f"actorsh: could not load {self.path}: {exc}", file=sys.stderr)
                 return 0.5
             old, self.armature = self.armature, new
-            _remove(old)
+            try:
+                _remove(old)
+            except ReferenceError:  # the person deleted it already
+                pass
             if not bpy.app.background:
                 play(new)
         return 0.5
