@@ -100,6 +100,30 @@ def _is_noise(token: Token) -> bool:
     return token.unknown and bool(_NOISE_RE.match(token.surface))
 
 
+_KANA_RE = re.compile(r"^[\u3041-\u3096\u30a1-\u30fa\u30fcー]+$")
+
+
+def _fragmented_reduplication(tokens: tuple[Token, ...], i: int, skip: frozenset[int]) -> int | None:
+    """End (exclusive) of a reduplicated kana word the tokenizer broke into pieces, or None.
+
+    Mimetic walking words are reduplications (ぴょこぴょこ, のそのそ …). One UniDic lacks may
+    come out as single-kana fragments (ぴょろぴょろ → ぴ ょ ろ ぴ ょ ろ); read as one word,
+    it can be asked about and learned. Only spans with a one-kana fragment: words UniDic
+    knows (とぼとぼ とぼとぼ, のし|のし) stay as they are.
+    """
+    best = None
+    text = ""
+    for j in range(i, len(tokens)):
+        if j in skip or not _KANA_RE.match(tokens[j].surface):
+            break
+        text += tokens[j].surface
+        half = len(text) // 2
+        if (j > i and len(text) % 2 == 0 and half >= 2 and text[:half] == text[half:]
+                and any(len(t.surface) == 1 for t in tokens[i:j + 1])):
+            best = j + 1
+    return best
+
+
 def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset()) -> Analysis:
     """Content units and degree words of ``tokens``, ignoring positions in ``skip``.
 
@@ -118,6 +142,12 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset()) -> An
         if i in skip or _is_boundary(token):
             clause += 1
             i += 1
+            continue
+        end = _fragmented_reduplication(tokens, i, skip)
+        if end is not None:
+            surface = "".join(t.surface for t in tokens[i:end])
+            result.units.append(Unit(to_hiragana(surface), surface, to_hiragana(surface), "副詞", i, end - 1, clause))
+            i = end
             continue
         degree = _degree(tokens, i)
         if degree is not None and not any(j in skip for j in range(i, i + degree[1])):

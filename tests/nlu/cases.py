@@ -326,6 +326,11 @@ CASES: list[tuple[str, dict[str, object]]] = [
     ("ぴょこぴょこ", {"intent": Q, "basic": None}),
     ("眠い", {"intent": Q, "basic": None}),
     ("ふにゃふにゃ歩いて", {"intent": Q, "basic": None}),
+    # unidic-lite breaks these into one-kana pieces (ぴ ょ ろ …): still one word to ask about;
+    # a repetition it reads as known words stays those words
+    ("ぴょろぴょろ", {"intent": Q, "basic": None, "unknown_word": "ぴょろぴょろ", "choices": ["joy", "sad", "angry", "fear"]}),
+    ("ぴょろぴょろと歩いて", {"intent": Q, "basic": None, "unknown_word": "ぴょろぴょろ"}),
+    ("とぼとぼとぼとぼとぼとぼ", {"intent": "emotion", "basic": "sad"}),
     ("全然違う、てくてく", {"intent": F, "feedback": "coarse", "basic": None, "unknown_word": "てくてく"}),
     # --- unclear or mixed: ask ---
     ("嬉しいけど悲しい", {"intent": Q, "basic": None}),
