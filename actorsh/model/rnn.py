@@ -31,9 +31,10 @@ one pair per round). Then:
    nearest-neighbour chain over the weighted centroids
    (:func:`actorsh.model.scale.weighted_ward`, exact for any sizes).
 
-Memory is ``O(N·D + BLOCK·N)`` (≈ 1.3 GB at 100 000 walks; 78 s on 2 cores). The result
-is SciPy's Ward tree up to rounding: the tests compare heights and cuts with ``linkage(points, "ward")``, and
-on 20 000 protocol walks the 18- and 72-cuts are identical (``docs/model.md`` §6).
+Memory is ``O(N·D + BLOCK·N)`` (1.4 GB and 73 s at 100 000 walks on 2 cores,
+``benchmarks/rnn_stats.py``). The result is SciPy's Ward tree up to rounding: the tests
+compare heights and cuts with ``linkage(points, "ward")``, and on 20 000 protocol walks the
+18- and 72-cuts are identical (``docs/model.md`` §6).
 """
 
 from __future__ import annotations
