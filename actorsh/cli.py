@@ -57,7 +57,7 @@ def build_parser() -> Parser:
 def _shell_module():  # type: ignore[no-untyped-def]
     """The interactive shell's option hook, once the shell exists."""
     try:
-        return importlib.import_module("actorsh.shell_cli")
+        return importlib.import_module("actorsh.shell.main")
     except ModuleNotFoundError:
         return None
 

@@ -1,4 +1,10 @@
-"""Where actorsh keeps its files: shipped data inside the package, user data per person."""
+"""Where actorsh keeps its files: shipped data beside the package, user data per person.
+
+The shipped lexicon and data live at the top of the repository (``lexicon/``, ``data/``, as
+the design card fixes). A wheel installs them inside the package as ``actorsh/lexicon`` and
+``actorsh/data`` (``pyproject.toml`` maps the folders there), so both layouts are looked up:
+the installed one first, then the source checkout's (also what an editable install sees).
+"""
 
 from __future__ import annotations
 
@@ -6,9 +12,19 @@ import os
 from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
-LEXICON_DIR = PACKAGE_DIR / "lexicon"
+
+
+def _shipped(name: str) -> Path:
+    """``actorsh/<name>`` in an installed wheel, else ``<checkout>/<name>``."""
+    installed = PACKAGE_DIR / name
+    if installed.is_dir():
+        return installed
+    return PACKAGE_DIR.parent / name
+
+
+LEXICON_DIR = _shipped("lexicon")
 """Shipped lexicon files (installed with the package)."""
-DATA_DIR = PACKAGE_DIR / "data"
+DATA_DIR = _shipped("data")
 """Shipped corpus and model cache (installed with the package)."""
 
 

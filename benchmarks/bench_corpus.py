@@ -20,8 +20,8 @@ from pathlib import Path
 from typing import Callable
 
 from actorsh.cli import main as actorsh_main
-from actorsh.collect import CHECK_CYCLES, CHECK_FPS, physical_check, run_protocol
-from actorsh.corpus import corpus_cues
+from actorsh.corpus.protocol import CHECK_CYCLES, CHECK_FPS, physical_check, run_protocol
+from actorsh.corpus.cues import corpus_cues
 from actorsh.motion import gait
 
 

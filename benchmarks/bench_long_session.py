@@ -2,7 +2,7 @@
 
 Runs a realistic mixed script (emotion words, the three feedback phrases, degree words,
 決定 with satisfaction, undo, replay, unknown words and their answers, help, noise) through
-:meth:`actorsh.stage.Shell.run_line` — the core of ``actorsh --script FILE --json`` —
+:meth:`actorsh.shell.stage.Shell.run_line` — the core of ``actorsh --script FILE --json`` —
 writing walks and the session log into a temporary folder, exactly as the CLI does.
 
 Reports, per block of 1,000 turns: RSS at the block's end (``/proc/self/status`` VmRSS,
@@ -74,7 +74,7 @@ def build(out: Path, home: Path) -> Any:
     """A shell assembled exactly as ``actorsh --script - --json --seed 1 --out OUT`` would."""
     os.environ["ACTORSH_HOME"] = str(home)
     from actorsh.cli import build_parser
-    from actorsh.shell_cli import build_shell
+    from actorsh.shell.main import build_shell
 
     args = build_parser().parse_args(["--script", "-", "--json", "--seed", "1", "--out", str(out)])
     return build_shell(args)

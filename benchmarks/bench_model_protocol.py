@@ -1,10 +1,10 @@
 """Model build time, memory and exact-vs-micro agreement on corpora from the protocol.
 
 Large corpora are made the way the shipped one is: the collection protocol
-(:func:`actorsh.collect.run_protocol`) run again with other seeds — each run is 8 new
+(:func:`actorsh.corpus.protocol.run_protocol`) run again with other seeds — each run is 8 new
 virtual subjects × 60 situations → 450 walks — until the wanted size is reached (20 000 walks
 ≈ 45 runs = 360 subjects). Features are computed from the generated walks exactly as for the
-shipped corpus (:func:`actorsh.model_source.compute_features`), in 2 worker processes, and
+shipped corpus (:func:`actorsh.model.source.compute_features`), in 2 worker processes, and
 cached in ``--cache`` so the timing runs can be repeated.
 
 Then, each in a fresh subprocess (so that peak RSS is its own): the weighted model built
@@ -35,8 +35,8 @@ RUN_SIZE = 450
 
 
 def _one_run(seed: int) -> tuple[np.ndarray, list[str]]:
-    from actorsh.collect import run_protocol
-    from actorsh.model_source import compute_features
+    from actorsh.corpus.protocol import run_protocol
+    from actorsh.model.source import compute_features
 
     corpus = run_protocol(seed=seed).corpus
     return compute_features(corpus.walks), [walk.basic for walk in corpus.walks]

@@ -13,7 +13,7 @@ import time
 
 from actorsh.nlu.instruction import parse_instruction
 from actorsh.nlu.tokenize import tokenize
-from actorsh.vocab import load_lexicon
+from actorsh.corpus.lexicon import load_lexicon
 
 SENTENCES = [
     "うきうき歩いて", "とぼとぼ", "全然違う", "ちょっと違う", "惜しい", "もっと怒って",

@@ -2,7 +2,7 @@
 
 Run: ``.venv/bin/python benchmarks/bench_shell.py [--lines 500] [--runs 5] [--json]``
 
-* **turn** — in-process, the same :class:`actorsh.stage.Shell` the REPL uses: parse → search →
+* **turn** — in-process, the same :class:`actorsh.shell.stage.Shell` the REPL uses: parse → search →
   walk regenerated → BVH written (atomic, fsynced) + ``latest.bvh`` + log record (fsynced);
   once for a realistic mixed script, once for feedback only (every line a walk not shown
   before, so no cached BVH text). Target: p95 < 20 ms.
@@ -60,7 +60,7 @@ def feedback_only(count: int) -> list[str]:
 def bench_turns(lines: int, script: list[str] | None = None) -> dict[str, float]:
     """Milliseconds per line through the in-process shell."""
     from actorsh.cli import build_parser
-    from actorsh.shell_cli import build_shell
+    from actorsh.shell.main import build_shell
 
     with tempfile.TemporaryDirectory() as tmp:
         os.environ["ACTORSH_HOME"] = str(Path(tmp) / "home")

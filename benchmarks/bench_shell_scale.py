@@ -3,8 +3,8 @@
 For the shipped corpus (450 walks) and protocol corpora of 5 000, 20 000 and 100 000 walks
 (the features ``bench_model_protocol.py`` caches in ``.bench-cache/``; each walk gets a word
 of its basic emotion, drawn with a fixed seed, since the cache keeps only the emotion), this
-builds the weighted model (``method="auto"``), the :class:`actorsh.search.SearchSpace` and a
-:class:`actorsh.shell.Session` with the paper's policy, then times ``Session.handle`` — parse,
+builds the weighted model (``method="auto"``), the :class:`actorsh.shell.search.SearchSpace` and a
+:class:`actorsh.shell.session.Session` with the paper's policy, then times ``Session.handle`` — parse,
 search, answer; what every REPL turn does before its walk is rendered — over the same
 500-line mixed script as ``bench_shell.py``. Rendering and writing the walk cost the same at
 every corpus size (≈ 5 ms, ``bench_walk.py``) and are left out.
@@ -34,8 +34,8 @@ from bench_shell import script_lines  # noqa: E402
 def _space(n: int, cache: Path):  # type: ignore[no-untyped-def]
     """Model and search space of ``n`` walks, with the seconds each took to build."""
     from actorsh.model import build_model, default_model
-    from actorsh.model_source import shipped_corpus, shipped_lexicon
-    from actorsh.search import SearchSpace
+    from actorsh.model.source import shipped_corpus, shipped_lexicon
+    from actorsh.shell.search import SearchSpace
 
     if n == 450:
         started = time.perf_counter()
@@ -65,10 +65,10 @@ def main() -> None:
     parser.add_argument("--lines", type=int, default=500)
     args = parser.parse_args()
     os.environ["ACTORSH_HOME"] = tempfile.mkdtemp(prefix="actorsh-bench-")
-    from actorsh.model_source import shipped_lexicon
+    from actorsh.model.source import shipped_lexicon
     from actorsh.nlu.user_lexicon import UserLexicon
-    from actorsh.search import make_policy
-    from actorsh.shell import Session
+    from actorsh.shell.search import make_policy
+    from actorsh.shell.session import Session
 
     lines = script_lines(args.lines)
     print(f"machine: {os.cpu_count()} cores; Python {sys.version.split()[0]}; {len(lines)} lines, paper policy")

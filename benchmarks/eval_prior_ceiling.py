@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from actorsh.collect import from_unit, to_unit
+from actorsh.corpus.subjects import from_unit, to_unit
 from actorsh.evaluate.comparison import comparison_score, comparison_walks
 from actorsh.evaluate.percept import visible_properties
 from actorsh.evaluate.prior import build_prior

@@ -34,7 +34,7 @@ from typing import Sequence
 
 import numpy as np
 
-from actorsh.features import as_real
+from actorsh.model.features import as_real
 from actorsh.library import load_library
 from actorsh.library.importer import import_library
 from actorsh.model import build_model

@@ -22,7 +22,7 @@ import numpy as np
 
 def scaled_points(n: int, cache: Path) -> np.ndarray:
     """The weighted model's scaled feature vectors of the first ``n`` cached walks."""
-    from actorsh.features import as_real
+    from actorsh.model.features import as_real
     from actorsh.model import weights
 
     data = np.load(cache / f"features-{n}.npz")

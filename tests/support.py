@@ -9,9 +9,9 @@ from actorsh.i18n import set_language
 
 
 def make_shell(options: str | list[str], out: Path):  # type: ignore[no-untyped-def]
-    """A :class:`actorsh.stage.Shell` assembled exactly as ``actorsh OPTIONS --script -`` would."""
+    """A :class:`actorsh.shell.stage.Shell` assembled exactly as ``actorsh OPTIONS --script -`` would."""
     from actorsh.cli import build_parser
-    from actorsh.shell_cli import build_shell
+    from actorsh.shell.main import build_shell
 
     argv = shlex.split(options) if isinstance(options, str) else list(options)
     args = build_parser().parse_args([*argv, "--out", str(out), "--script", "-"])

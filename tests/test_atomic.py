@@ -57,7 +57,7 @@ def test_the_shell_cleans_its_folders_on_start(tmp_path: Path, monkeypatch: pyte
 
 
 def test_recent_session_folders_are_cleaned_too(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    from actorsh.stage import recent_session_folders
+    from actorsh.shell.stage import recent_session_folders
     from tests.support import make_shell
 
     home = tmp_path / "home"

@@ -7,7 +7,7 @@ Examples::
 
 The person's walks go to ``<user data>/collect/<subject>.tsv`` (same format as the shipped
 ``corpus.tsv``); the walk being tuned is rewritten to ``latest.bvh`` beside it after every
-change. Rerunning resumes with the next situation. See :mod:`actorsh.collect_tui`.
+change. Rerunning resumes with the next situation. See :mod:`actorsh.corpus.collect_tui`.
 """
 
 from __future__ import annotations
@@ -48,8 +48,9 @@ def _login_name() -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Run the interactive protocol."""
-    from actorsh.collect_tui import check_subject, default_out, run_session
-    from actorsh.vocab import load_lexicon
+    from actorsh.corpus.collect_tui import run_session
+    from actorsh.corpus.collect import check_subject, default_out
+    from actorsh.corpus.lexicon import load_lexicon
 
     if not (sys.stdin.isatty() and sys.stdout.isatty()):
         raise UsageError("actorsh collect は端末で実行してください", "actorsh collect needs a terminal")

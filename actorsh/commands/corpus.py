@@ -2,7 +2,7 @@
 
 Examples::
 
-    actorsh corpus build                 # regenerate actorsh/data/corpus.tsv (seed 0)
+    actorsh corpus build                 # regenerate data/corpus.tsv (seed 0)
     actorsh corpus build --seed 3 --out /tmp/c
     actorsh corpus info                  # counts of the shipped corpus
     actorsh corpus info ~/.local/share/actorsh/collect/taro.tsv --cues
@@ -23,7 +23,7 @@ from actorsh.i18n import tr
 from actorsh.paths import DATA_DIR
 
 if TYPE_CHECKING:
-    from actorsh.corpus import Corpus
+    from actorsh.corpus.walks import Corpus
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -60,8 +60,8 @@ def _no_action(parser: argparse.ArgumentParser) -> int:
 
 
 def _build(args: argparse.Namespace) -> int:
-    from actorsh.collect import TARGET_WALKS, run_protocol
-    from actorsh.corpus import CORPUS_FILE, save_corpus
+    from actorsh.corpus.protocol import TARGET_WALKS, run_protocol
+    from actorsh.corpus.walks import CORPUS_FILE, save_corpus
 
     if args.seed < 0:
         raise UsageError(f"--seed は 0 以上の整数です（{args.seed}）", f"--seed must be a non-negative integer, not {args.seed}")
@@ -90,7 +90,7 @@ def _build(args: argparse.Namespace) -> int:
 
 def summary(corpus: "Corpus") -> dict[str, Any]:
     """Counts of a corpus as a JSON-ready dict."""
-    from actorsh.vocab import BASIC_EMOTIONS
+    from actorsh.corpus.lexicon import BASIC_EMOTIONS
 
     walks = corpus.walks
     basics = Counter(walk.basic for walk in walks)
@@ -105,7 +105,8 @@ def summary(corpus: "Corpus") -> dict[str, Any]:
 
 
 def _info(args: argparse.Namespace) -> int:
-    from actorsh.corpus import cue_table, format_cue_table, load_corpus
+    from actorsh.corpus.walks import load_corpus
+    from actorsh.corpus.cues import cue_table, format_cue_table
 
     corpus = load_corpus(args.file, free_words=args.file is not None)
     counts = summary(corpus)

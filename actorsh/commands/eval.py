@@ -1,7 +1,7 @@
 """``actorsh eval``: the paper's evaluation (Tables 1 and 2) with simulated users.
 
 Importing this module also registers the study's policies with the shell
-(:func:`actorsh.search.register_policy`): ``actorsh --policy belief`` (corpus walks) and the
+(:func:`actorsh.shell.search.register_policy`): ``actorsh --policy belief`` (corpus walks) and the
 synthesising ``proto``, ``proto-fresh``, ``synth`` and ``synth-seen`` work there too.
 """
 

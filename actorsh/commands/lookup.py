@@ -30,7 +30,7 @@ def run(args: argparse.Namespace) -> int:
     """Parse ``args.text`` with the shipped lexicon and the person's learned words."""
     from actorsh.nlu.instruction import parse_instruction
     from actorsh.nlu.user_lexicon import UserLexicon
-    from actorsh.vocab import load_lexicon
+    from actorsh.corpus.lexicon import load_lexicon
 
     lexicon = load_lexicon()
     user = UserLexicon.load(strict=False)

@@ -46,7 +46,7 @@ def _build(args: argparse.Namespace) -> int:
     import time
     from pathlib import Path
 
-    from actorsh.model_source import shipped_source
+    from actorsh.model.source import shipped_source
     from actorsh.paths import DATA_DIR
 
     started = time.perf_counter()

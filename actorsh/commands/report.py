@@ -23,7 +23,7 @@ def register(subparsers: Any) -> None:
 
 
 def _expand(paths: list[str]) -> list[Path]:
-    from actorsh.session_log import LOG_FILE
+    from actorsh.shell.log import LOG_FILE
 
     out: list[Path] = []
     for raw in paths:
@@ -34,7 +34,7 @@ def _expand(paths: list[str]) -> list[Path]:
 
 def run(args: argparse.Namespace) -> int:
     """Print Table 1 for the logs given."""
-    from actorsh.report import format_table1, summarise, table1
+    from actorsh.shell.report import format_table1, summarise, table1
 
     paths = _expand(args.logs)
     summary = summarise(paths, warn=lambda line: print(line, file=sys.stderr))

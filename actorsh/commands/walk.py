@@ -23,7 +23,7 @@ from actorsh.motion.params import PARAM_SPECS, make_params, parse_assignments
 from actorsh.atomic import write_text_atomic
 
 if TYPE_CHECKING:
-    from actorsh.vocab import Word
+    from actorsh.corpus.lexicon import Word
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -101,7 +101,7 @@ def find_word(text: str) -> "Word":
 
     import jaconv
 
-    from actorsh.vocab import load_lexicon
+    from actorsh.corpus.lexicon import load_lexicon
 
     lexicon = load_lexicon()
 

@@ -15,7 +15,7 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from actorsh.corpus import walk_motion
+from actorsh.corpus.walks import walk_motion
 from actorsh.evaluate.percept import PROPERTIES, property_scale, visible_properties, walk_seconds
 from actorsh.motion import gait
 
@@ -64,14 +64,14 @@ def corpus_properties(corpus: Any, key: str | None = None, cache_dir: Path | Non
     Parameters
     ----------
     corpus
-        The :class:`~actorsh.corpus.Corpus`.
+        The :class:`~actorsh.corpus.walks.Corpus`.
     key
         Cache key (``None``: no disk cache).
     cache_dir
         Folder of the cache (default: the person's cache folder).
     """
     if key is not None:
-        from actorsh.model_source import user_cache_dir
+        from actorsh.model.source import user_cache_dir
 
         path = (cache_dir or user_cache_dir()) / CACHE_FILE
         cached = _load(path, key + ":" + ",".join(PROPERTIES), len(corpus.walks))

@@ -8,7 +8,7 @@ from the generator parameters:
 =================  ======  ===================================================================
 property           unit    measured as
 =================  ======  ===================================================================
-``speed``          m/s     :func:`actorsh.corpus.kinematic_cues` (root's forward slope)
+``speed``          m/s     :func:`actorsh.corpus.cues.kinematic_cues` (root's forward slope)
 ``stride``         m       forward travel per gait cycle
 ``cadence``        1/min   steps per minute (2 per gait cycle)
 ``head_pitch``     deg     mean world pitch of the head (down +)
@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from actorsh.corpus import kinematic_cues
+from actorsh.corpus.cues import kinematic_cues
 from actorsh.motion import gait, skeleton
 from actorsh.motion.quality import world_positions
 

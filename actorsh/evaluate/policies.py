@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from actorsh.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step, register_policy
+from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step, register_policy
 
 PRIOR_BASIC = 0.25
 PRIOR_OTHER = 0.02
@@ -70,7 +70,7 @@ def model_distances(space: SearchSpace) -> np.ndarray:
 
 def _shipped_features(model: Any) -> np.ndarray | None:
     try:
-        from actorsh.model_source import shipped_source
+        from actorsh.model.source import shipped_source
 
         source = shipped_source()
         if tuple(source.ids) != tuple(model.ids) or (model.content_hash and model.content_hash != source.key):

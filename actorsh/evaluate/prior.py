@@ -1,6 +1,6 @@
 """The protocol's prior: where the walk a person imagines for a word lies in parameter space.
 
-The collection protocol (:mod:`actorsh.collect`) dials a word's walk as *the word's gait
+The collection protocol (:mod:`actorsh.corpus.protocol`) dials a word's walk as *the word's gait
 prototype at some intensity* + *a personal style bias* + *dialing noise*. A person at the
 shell who types the word imagines a walk made the same way, so the best prior for it is the
 same recipe — with the unknowns (intensity, bias, noise) **estimated from the corpus walks**,
@@ -24,7 +24,7 @@ never read from the protocol's constants or from any simulated user:
   the emotion's words.
 
 Everything here is a pure function of the corpus and the lexicon (units: fractions of each
-parameter's range, :func:`actorsh.collect.to_unit`).
+parameter's range, :func:`actorsh.corpus.subjects.to_unit`).
 """
 
 from __future__ import annotations
@@ -34,8 +34,8 @@ from typing import Any
 
 import numpy as np
 
-from actorsh.collect import to_unit
-from actorsh.vocab import BASIC_EMOTIONS, MAX_INTENSITY
+from actorsh.corpus.subjects import to_unit
+from actorsh.corpus.lexicon import BASIC_EMOTIONS, MAX_INTENSITY
 
 SMOOTHING = 0.5
 """Gaussian jitter added to a resampled residual, as a fraction of the residuals' spread."""

@@ -37,10 +37,10 @@ from typing import Any
 
 import numpy as np
 
-from actorsh.collect import from_unit, to_unit
+from actorsh.corpus.subjects import from_unit, to_unit
 from actorsh.evaluate.prior import ProtocolPrior, Style, build_prior, update_style
 from actorsh.evaluate.seen import SeenGeometry, answer_loglik, build_geometry, seen_distance
-from actorsh.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step
+from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step
 
 PARTICLES = 3000
 CANDIDATES = 60
@@ -72,7 +72,7 @@ def knowledge(space: SearchSpace) -> Knowledge:
         return found[1]
     from actorsh.evaluate.bank import corpus_properties
     from actorsh.evaluate.policies import _shipped_features
-    from actorsh.model_source import shipped_corpus, shipped_lexicon, shipped_source
+    from actorsh.model.source import shipped_corpus, shipped_lexicon, shipped_source
 
     corpus = shipped_corpus()
     feats = _shipped_features(space.model)
@@ -89,7 +89,7 @@ def knowledge(space: SearchSpace) -> Knowledge:
 
 def model_anchor(space: SearchSpace, model_points: np.ndarray, motion: Any) -> int:
     """The corpus walk nearest a generated walk in the model's own scaled features."""
-    from actorsh.features import cycle_starts_from_phase, gait_features
+    from actorsh.model.features import cycle_starts_from_phase, gait_features
 
     feats = gait_features(motion.dof_angles(), cycle_starts_from_phase(motion.phase), periodic=True)
     point = space.model.scaled(feats[None])[0]  # type: ignore[attr-defined]
@@ -290,7 +290,7 @@ class FreshProtoPolicy(ProtoPolicy):
 
 def register() -> None:
     """Make ``proto`` and ``proto-fresh`` selectable with ``--policy`` (shell and ``actorsh eval``)."""
-    from actorsh.search import register_policy
+    from actorsh.shell.search import register_policy
 
     register_policy("proto", ProtoPolicy)
     register_policy("proto-fresh", FreshProtoPolicy)

@@ -49,11 +49,11 @@ def systems_for(policies: Sequence[str]) -> list[System]:
 
 
 def policy_names() -> list[str]:
-    """Policies a study can run: the shell's (:data:`actorsh.search.POLICIES`) and the synthesising ones."""
+    """Policies a study can run: the shell's (:data:`actorsh.shell.search.POLICIES`) and the synthesising ones."""
     import actorsh.evaluate.policies  # noqa: F401 — registers "belief"
     import actorsh.evaluate.proto  # noqa: F401 — registers "proto"
     from actorsh.evaluate.synth import POLICIES as SYNTH
-    from actorsh.search import POLICIES
+    from actorsh.shell.search import POLICIES
 
     return sorted({*POLICIES, *SYNTH})
 
@@ -63,7 +63,7 @@ def make_policy(name: str, space: Any, seed: int | None) -> Any:
     import actorsh.evaluate.policies  # noqa: F401
     import actorsh.evaluate.proto  # noqa: F401
     from actorsh.evaluate.synth import POLICIES as SYNTH
-    from actorsh.search import POLICIES
+    from actorsh.shell.search import POLICIES
 
     factory = POLICIES.get(name) or SYNTH[name]
     return factory(space, seed)
@@ -82,8 +82,8 @@ class Inputs:
 def shipped_inputs() -> Inputs:
     """The shipped lexicon, corpus and both models (properties cached on disk)."""
     from actorsh.model import default_model
-    from actorsh.model_source import shipped_corpus, shipped_lexicon, shipped_source
-    from actorsh.search import SearchSpace
+    from actorsh.model.source import shipped_corpus, shipped_lexicon, shipped_source
+    from actorsh.shell.search import SearchSpace
 
     corpus, lexicon = shipped_corpus(), shipped_lexicon()
     spaces = {w: SearchSpace.from_corpus(default_model(w), corpus) for w in (False, True)}
@@ -108,7 +108,7 @@ def run_study(inputs: Inputs, systems: Sequence[System], *, n_users: int = N_USE
               n_seeds: int = N_SEEDS, base_seed: int = BASE_SEED, max_turns: int = DEFAULT_MAX_TURNS
               ) -> StudyResult:
     """Run every search of the study (see the module docstring)."""
-    from actorsh.shell import Session
+    from actorsh.shell.session import Session
 
     result = StudyResult(list(systems))
     for system in systems:

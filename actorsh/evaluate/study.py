@@ -1,6 +1,6 @@
 """One simulated user searching for one target walk, through the real shell core.
 
-Every input goes through :meth:`actorsh.shell.Session.handle` — the same parser, the same
+Every input goes through :meth:`actorsh.shell.session.Session.handle` — the same parser, the same
 policy and the same conversation state a person at the shell gets. The user types their word
 (:func:`~actorsh.evaluate.targets.typed_word`), answers a question about the basic emotion
 when the shell asks one (「1」…「4」), then looks at each walk shown and types 「全然違う」,
@@ -72,7 +72,7 @@ class SearchRecord:
 def run_search(session: Any, user: SimulatedUser, target: Target, bank: WalkBank, lexicon: Any,
                rng: np.random.Generator, max_turns: int = DEFAULT_MAX_TURNS,
                synthesised: Callable[[int], tuple[Any, int]] | None = None) -> SearchRecord:
-    """Let ``user`` search for ``target`` through ``session`` (a :class:`~actorsh.shell.Session`).
+    """Let ``user`` search for ``target`` through ``session`` (a :class:`~actorsh.shell.session.Session`).
 
     Parameters
     ----------
@@ -107,7 +107,7 @@ def run_search(session: Any, user: SimulatedUser, target: Target, bank: WalkBank
         if session.prompt_kind == "basic":
             turn = say(str(BASICS.index(target.basic) + 1))
         else:
-            from actorsh.vocab import BASIC_JA
+            from actorsh.corpus.lexicon import BASIC_JA
 
             turn = say(BASIC_JA[target.basic])
     walks: list[int] = []

@@ -35,9 +35,9 @@ from typing import Any, Callable
 
 import numpy as np
 
-from actorsh.collect import from_unit, to_unit
+from actorsh.corpus.subjects import from_unit, to_unit
 from actorsh.evaluate.policies import LEVEL_OF, PRIOR_BASIC, PRIOR_OTHER, _shipped_features, answer_loglik
-from actorsh.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step, register_policy
+from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step, register_policy
 
 MIXES_PER_WALK = 6
 JITTER = 0.02
@@ -48,7 +48,7 @@ POLICIES: dict[str, Callable[[SearchSpace, int | None], Any]] = {}
 
 def _corpus_units(space: SearchSpace) -> tuple[np.ndarray, np.ndarray] | None:
     """Parameter units ``(N, P)`` and seeds ``(N,)`` of the shipped corpus walks behind ``space``."""
-    from actorsh.model_source import shipped_corpus
+    from actorsh.model.source import shipped_corpus
 
     corpus = shipped_corpus()
     if tuple(w.id for w in corpus.walks) != tuple(space.model.ids):  # type: ignore[attr-defined]
@@ -81,7 +81,7 @@ def _metric_targets(space: SearchSpace, metric: str) -> np.ndarray | None:
         feats = _shipped_features(space.model)
         return None if feats is None else space.model.scaled(feats)  # type: ignore[attr-defined]
     from actorsh.evaluate.bank import corpus_properties
-    from actorsh.model_source import shipped_corpus, shipped_source
+    from actorsh.model.source import shipped_corpus, shipped_source
 
     props, _ = corpus_properties(shipped_corpus(), shipped_source().key)
     return (props - props.mean(axis=0)) / props.std(axis=0)

@@ -1,10 +1,10 @@
 """Target walks: what each simulated user has in mind, drawn fresh from the collection protocol.
 
-A target is a new trial of the protocol of :mod:`actorsh.collect` — a **new virtual subject**
-(:func:`~actorsh.collect.make_subjects` with a study seed, not the corpus's) facing a presented
-situation, picking a basic emotion (:func:`~actorsh.collect.choose_basic`) and a word of their
-vocabulary (:func:`~actorsh.collect.choose_word`), and dialing the generator
-(:func:`~actorsh.collect.dial`, without mis-dials: an imagined walk is never a failed one).
+A target is a new trial of the protocol of :mod:`actorsh.corpus.protocol` — a **new virtual subject**
+(:func:`~actorsh.corpus.subjects.make_subjects` with a study seed, not the corpus's) facing a presented
+situation, picking a basic emotion (:func:`~actorsh.corpus.subjects.choose_basic`) and a word of their
+vocabulary (:func:`~actorsh.corpus.subjects.choose_word`), and dialing the generator
+(:func:`~actorsh.corpus.subjects.dial`, without mis-dials: an imagined walk is never a failed one).
 The walk is generated once (2 cycles at 30 fps) and its visible properties measured. It is
 never a corpus walk: new subject biases, new dial noise, a new generator seed.
 
@@ -21,10 +21,10 @@ from typing import Any, Iterator
 
 import numpy as np
 
-from actorsh.collect import choose_basic, choose_word, dial, make_subjects
+from actorsh.corpus.subjects import choose_basic, choose_word, dial, make_subjects
 from actorsh.evaluate.percept import visible_properties, walk_seconds
 from actorsh.motion import gait
-from actorsh.vocab import BASIC_JA, MAX_INTENSITY, Lexicon
+from actorsh.corpus.lexicon import BASIC_JA, MAX_INTENSITY, Lexicon
 
 TARGET_CYCLES = 2
 TARGET_FPS = 30.0
@@ -75,7 +75,7 @@ def protocol_trials(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequenc
                     ) -> Iterator[Trial]:
     """The protocol's trials behind :func:`make_targets`, in ``[user][target]`` order.
 
-    User ``u`` is subject ``u mod 8`` of a fresh :func:`~actorsh.collect.make_subjects` draw
+    User ``u`` is subject ``u mod 8`` of a fresh :func:`~actorsh.corpus.subjects.make_subjects` draw
     (one draw per 8 users), without mis-dials; situations are the subject's own order.
     """
     profile_seq, trial_seq = seed_sequence.spawn(2)

@@ -5,7 +5,7 @@ The rule (also in ``docs/library.md``):
 1. **Contact height** of a foot per frame: the lower of its ankle (``Foot``) and toe
    (``ToeBase``) joint heights, so a heel strike and a toe-first landing both count.
 2. **Contact onsets** (swing → stance) of the *left* foot with
-   :func:`actorsh.features.find_cycle_starts` (smoothing, percentile hysteresis thresholds,
+   :func:`actorsh.model.features.find_cycle_starts` (smoothing, percentile hysteresis thresholds,
    the onset moved to the frame the foot reaches that stance's floor level). When the left
    foot gives fewer than two onsets the right foot is used.
 3. Consecutive onsets delimit **cycles**. A cycle is *regular* when its duration is within
@@ -27,7 +27,7 @@ from typing import Callable
 
 import numpy as np
 
-from actorsh.features import find_cycle_starts
+from actorsh.model.features import find_cycle_starts
 
 DURATION_RANGE = (0.75, 1.33)
 """Allowed cycle duration relative to the median cycle."""

@@ -17,7 +17,7 @@ import numpy as np
 
 from actorsh.bvh import BvhDocument, document_from_arrays, read_bvh
 from actorsh.errors import DataError, UsageError
-from actorsh.features import gait_features
+from actorsh.model.features import gait_features
 from actorsh.i18n import tr
 from actorsh.library import labels as lab
 from actorsh.library.clips import Clip, angle_deg, close_loop, normalise_clip, safe_name

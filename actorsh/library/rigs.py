@@ -8,7 +8,7 @@ in priority order: the first one present in a file is used (``Chest → Spine2``
 Names are matched exactly first, then without a namespace prefix (``mixamorig:Hips`` ~
 ``Hips``), so one file also covers exports that renamed or dropped the namespace.
 
-Shipped rigs live in ``actorsh/rigs/*.tsv``; a rig is auto-detected by how many of our joints
+Shipped rigs live in ``actorsh/library/rigs/*.tsv``; a rig is auto-detected by how many of our joints
 it resolves in a file, then by how many of its names match exactly, then by how many of
 the file's joints it names at all.
 """
@@ -23,7 +23,7 @@ from typing import Iterable, Sequence
 from actorsh.errors import DataError, UsageError
 from actorsh.motion.skeleton import JOINT_NAMES
 
-RIG_DIR = Path(__file__).resolve().parents[1] / "rigs"
+RIG_DIR = Path(__file__).resolve().parent / "rigs"
 """Folder of the shipped mapping files."""
 
 

@@ -11,7 +11,7 @@ Modules, one job each:
 * :mod:`~actorsh.model.store` — the ``.npz`` cache
 * :mod:`~actorsh.model.render` — text / SVG / JSON views used by ``actorsh model``
 
-Features come from :mod:`actorsh.features`.
+Features come from :mod:`actorsh.model.features`.
 """
 
 from __future__ import annotations
@@ -29,15 +29,15 @@ def default_model(weighted: bool) -> EmotionModel:
     """The model of the shipped corpus (weighted = System II, unweighted = System I).
 
     Every command obtains the shipped model through this one function. It is read from the
-    cache shipped in ``actorsh/data/`` (≈ 1 ms) or the person's cache folder; a missing,
+    cache shipped in ``data/`` (≈ 1 ms) or the person's cache folder; a missing,
     damaged or stale cache is rebuilt (≈ 1.5 s) into the person's cache folder
-    (:mod:`actorsh.model_source`). Memoised per process.
+    (:mod:`actorsh.model.source`). Memoised per process.
 
     Raises
     ------
     DataError
         When the shipped corpus or lexicon is missing or damaged.
     """
-    from actorsh.model_source import shipped_model
+    from actorsh.model.source import shipped_model
 
     return shipped_model(bool(weighted))

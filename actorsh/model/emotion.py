@@ -8,7 +8,7 @@ from typing import Sequence
 import numpy as np
 
 from actorsh.errors import DataError
-from actorsh.features import N_HARMONICS, as_real
+from actorsh.model.features import N_HARMONICS, as_real
 from actorsh.model import labels as lab
 from actorsh.model import rnn, scale, tree, weights
 
@@ -194,7 +194,7 @@ def build_model(features: np.ndarray, labels: Sequence[str], ids: Sequence[str],
     Parameters
     ----------
     features
-        Complex, shape ``(N, K, 4)``: :func:`actorsh.features.gait_features` per motion.
+        Complex, shape ``(N, K, 4)``: :func:`actorsh.model.features.gait_features` per motion.
     labels
         ``N`` class labels (``joy``/``sad``/``angry``/``fear`` or any other strings).
     ids

@@ -2,7 +2,7 @@
 
 Definitions (also in ``docs/model.md``):
 
-* **Standardisation.** Each real feature column ``c`` (see :func:`actorsh.features.as_real`)
+* **Standardisation.** Each real feature column ``c`` (see :func:`actorsh.model.features.as_real`)
   is centred on its corpus mean and divided by its corpus standard deviation ``s_c``
   (population, ``ddof=0``). A column whose spread is ≤ ``1e-12 · (1 + |mean|)`` — e.g. the
   imaginary part of every DC term, which is 0 by construction — is *constant*: its scale is

@@ -1,7 +1,7 @@
 """The four basic emotions as the NLU names them, and how a person's answer names one.
 
-Kept here (not imported from :mod:`actorsh.vocab`) so that understanding text depends on a
-:class:`~actorsh.vocab.Lexicon` object only, never on data loaded at import time.
+Kept here (not imported from :mod:`actorsh.corpus.lexicon`) so that understanding text depends on a
+:class:`~actorsh.corpus.lexicon.Lexicon` object only, never on data loaded at import time.
 """
 
 from __future__ import annotations

@@ -249,7 +249,7 @@ def parse_instruction(
     text
         Any Unicode text (never raises on it).
     lexicon
-        The shipped lexicon (:func:`actorsh.vocab.load_lexicon`), or any object with
+        The shipped lexicon (:func:`actorsh.corpus.lexicon.load_lexicon`), or any object with
         ``words`` (``headword``, ``reading``, ``basic``) and ``aliases``.
     user_lexicon
         The person's learned words, consulted after the lexicon and before ML-Ask.

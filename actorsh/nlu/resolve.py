@@ -41,7 +41,7 @@ MIN_READING_CHARS = 3
 
 
 class WordLike(Protocol):
-    """What the resolver needs from :class:`actorsh.vocab.Word`."""
+    """What the resolver needs from :class:`actorsh.corpus.lexicon.Word`."""
 
     headword: str
     reading: str
@@ -49,7 +49,7 @@ class WordLike(Protocol):
 
 
 class LexiconLike(Protocol):
-    """What the resolver needs from :class:`actorsh.vocab.Lexicon`."""
+    """What the resolver needs from :class:`actorsh.corpus.lexicon.Lexicon`."""
 
     words: Sequence[WordLike]
     aliases: Any  # Mapping[str, str]: variant -> headword

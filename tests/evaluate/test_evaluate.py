@@ -113,8 +113,8 @@ class _CountingSession:
 
 
 def test_every_input_goes_through_session_handle(inputs) -> None:  # type: ignore[no-untyped-def]
-    from actorsh.search import make_policy
-    from actorsh.shell import Session
+    from actorsh.shell.search import make_policy
+    from actorsh.shell.session import Session
 
     space = inputs.spaces[True]
     session = _CountingSession(Session(space, make_policy("paper", space, 3), inputs.lexicon, None))

@@ -36,7 +36,7 @@ def test_policy_modules_import_nothing_of_the_users() -> None:
 
 
 def test_policy_never_reads_the_user_or_the_target(inputs, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    from actorsh.shell import Session
+    from actorsh.shell.session import Session
 
     touched: list[str] = []
     policy_modules = {f"actorsh.evaluate.{m}" for m in POLICY_MODULES}
@@ -74,7 +74,7 @@ def test_policy_never_reads_the_user_or_the_target(inputs, monkeypatch) -> None:
 
 
 def test_first_walk_is_the_prototype_at_a_typical_intensity(inputs) -> None:  # type: ignore[no-untyped-def]
-    from actorsh.collect import to_unit
+    from actorsh.corpus.subjects import to_unit
 
     space = inputs.spaces[True]
     policy = make_policy("proto", space, 0)
@@ -130,7 +130,7 @@ def test_accepting_teaches_the_style(inputs) -> None:  # type: ignore[no-untyped
 
 def test_selectable_and_deterministic(inputs) -> None:  # type: ignore[no-untyped-def]
     import actorsh.commands.eval  # noqa: F401 — what the CLI loads
-    from actorsh.search import POLICIES
+    from actorsh.shell.search import POLICIES
 
     assert {"proto", "proto-fresh", "synth", "synth-seen", "belief"} <= set(POLICIES)
     assert {"proto", "proto-fresh"} <= set(policy_names())

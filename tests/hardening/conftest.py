@@ -1,4 +1,7 @@
-"""Fixtures for the hardening tests: an isolated home and cache, shells built like the CLI's."""
+"""Fixtures for the hardening tests: a fresh home per test, shells built like the CLI's.
+
+The isolated cache and data folders of the whole run are in ``tests/conftest.py``.
+"""
 
 from __future__ import annotations
 
@@ -13,31 +16,6 @@ import pytest
 from actorsh.i18n import set_language
 
 REPO = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="session", autouse=True)
-def _isolated_dirs(tmp_path_factory: pytest.TempPathFactory) -> Iterator[None]:
-    """Model caches and the person's data folder live in temporary folders for the whole run."""
-    saved = {name: os.environ.get(name) for name in ("XDG_CACHE_HOME", "ACTORSH_HOME", "ACTORSH_LANG")}
-    os.environ["XDG_CACHE_HOME"] = str(tmp_path_factory.mktemp("cache"))
-    os.environ["ACTORSH_HOME"] = str(tmp_path_factory.mktemp("home"))
-    os.environ.pop("ACTORSH_LANG", None)
-    set_language("ja")
-    yield
-    for name, value in saved.items():
-        if value is None:
-            os.environ.pop(name, None)
-        else:
-            os.environ[name] = value
-    set_language("ja")
-
-
-@pytest.fixture(autouse=True)
-def _japanese() -> Iterator[None]:
-    """Every test starts and ends with Japanese messages (``--lang en`` in-process sticks)."""
-    set_language("ja")
-    yield
-    set_language("ja")
 
 
 @pytest.fixture

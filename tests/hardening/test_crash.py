@@ -61,7 +61,7 @@ def _write_atomic(folder: Path, done: Callable[[], None]) -> None:
 
 
 def _write_stage(folder: Path, done: Callable[[], None]) -> None:
-    from actorsh.stage import Stage
+    from actorsh.shell.stage import Stage
 
     stage = Stage(folder, lambda walk: TEXTS[walk % len(TEXTS)], None)
     walk = 0
@@ -72,7 +72,7 @@ def _write_stage(folder: Path, done: Callable[[], None]) -> None:
 
 
 def _write_log(folder: Path, done: Callable[[], None]) -> None:
-    from actorsh.session_log import SessionLog
+    from actorsh.shell.log import SessionLog
 
     rng = random.Random(os.getpid())
     log = SessionLog(folder / "session.jsonl", {"weighted": True, "seed": os.getpid()})
@@ -131,7 +131,7 @@ def _check(kind: str, folder: Path, confirmed: int, previous: int) -> int:
         assert len(numbered) >= previous + confirmed
         return len(numbered)
     if kind == "log":
-        from actorsh.session_log import read_log
+        from actorsh.shell.log import read_log
 
         data = (folder / "session.jsonl").read_bytes()
         lines = data.split(b"\n")
@@ -225,7 +225,7 @@ def test_killing_the_real_shell_mid_session(tmp_path: Path) -> None:
     """``actorsh --script - --json`` fed continuously and SIGKILLed, 4 times in the same folder."""
     from actorsh.bvh import validate_bvh_text
     from actorsh.nlu.user_lexicon import UserLexicon
-    from actorsh.session_log import read_log
+    from actorsh.shell.log import read_log
 
     env = child_env(tmp_path / "home")
     out = tmp_path / "out"

@@ -5,7 +5,7 @@ do), the documented exit code and no traceback; caches rebuild themselves; a dam
 file of the person's (learned words) is never written over.
 
 Paths are redirected to copies in ``tmp_path``: the installed lexicon and corpus through
-``actorsh.vocab.LEXICON_DIR`` / ``actorsh.corpus.CORPUS_PATH`` / ``actorsh.model_source.DATA_DIR``
+``actorsh.corpus.lexicon.LEXICON_DIR`` / ``actorsh.corpus.walks.CORPUS_PATH`` / ``actorsh.model.source.DATA_DIR``
 (in-process, memoised loaders cleared), the person's files through ``ACTORSH_HOME`` and
 ``XDG_CACHE_HOME``, logs and BVH files by their command-line paths. A few cases run the
 real program on a copy of the package. Permission cases (chmod 000) cannot be tested as
@@ -120,9 +120,10 @@ def _main(argv: list[str], capsys: pytest.CaptureFixture[str], stdin: str = "") 
 
 @pytest.fixture
 def installed(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
-    """A copy of ``actorsh/lexicon`` and ``actorsh/data`` used as the installed data."""
-    from actorsh import corpus, model_source, vocab
-
+    """A copy of the shipped ``lexicon/`` and ``data/`` used as the installed data."""
+    from actorsh.corpus import walks as corpus
+    from actorsh.model import source as model_source
+    from actorsh.corpus import lexicon as vocab
     root = tmp_path / "pkg"
     shutil.copytree(LEXICON_DIR, root / "lexicon")
     shutil.copytree(DATA_DIR, root / "data")
@@ -190,7 +191,7 @@ def test_damaged_model_caches_are_rebuilt(installed: Path, tmp_path: Path, damag
                                           capsys: pytest.CaptureFixture[str]) -> None:
     """Shipped and user caches damaged: the shell rebuilds into the user cache and answers; exit 0."""
     from actorsh.model.store import load_model
-    from actorsh.model_source import FEATURES_FILE, shipped_source
+    from actorsh.model.source import FEATURES_FILE, shipped_source
 
     cache = tmp_path / "cache" / "actorsh"
     cache.mkdir(parents=True)
@@ -223,16 +224,19 @@ def test_a_cache_folder_that_cannot_be_written_is_not_an_error(installed: Path, 
 
 
 def test_the_real_program_on_a_damaged_package(tmp_path: Path) -> None:
-    """End to end, on a copy of the package: damaged lexicon → exit 3; damaged cache → rebuilt."""
+    """End to end, on a copy laid out as installed (lexicon and data inside the package):
+    damaged lexicon → exit 3; damaged cache → rebuilt."""
     package = tmp_path / "site" / "actorsh"
     shutil.copytree(REPO / "actorsh", package, ignore=shutil.ignore_patterns("__pycache__"))
+    for shipped in ("lexicon", "data"):
+        shutil.copytree(REPO / shipped, package / shipped)
     env = child_env(tmp_path / "home", PYTHONPATH=str(tmp_path / "site"), XDG_CACHE_HOME=str(tmp_path / "cache"))
     _garble(package / "lexicon" / "aliases.tsv")
     done = run_actorsh(["--script", "-", "--json", "--out", "o"], tmp_path, env=env, stdin="うきうき\n")
     assert done.returncode == EXIT_DATA and done.stdout == b""
     err = done.stderr.decode("utf-8")
     assert "aliases.tsv" in err and "Traceback" not in err and err.count("\n") == 1, err
-    shutil.copy(REPO / "actorsh" / "lexicon" / "aliases.tsv", package / "lexicon" / "aliases.tsv")
+    shutil.copy(REPO / "lexicon" / "aliases.tsv", package / "lexicon" / "aliases.tsv")
     _truncate(package / "data" / "model-weighted.npz")
     done = run_actorsh(["--script", "-", "--json", "--out", "o"], tmp_path, env=env, stdin="うきうき\n")
     assert done.returncode == EXIT_OK and done.stderr == b"", done.stderr.decode()
@@ -261,7 +265,7 @@ def test_a_damaged_learned_words_file_is_never_written_over(tmp_path: Path, dama
                                                             monkeypatch: pytest.MonkeyPatch) -> None:
     """Load warns; answering a question does not learn; the file stays byte-identical."""
     from actorsh.cli import build_parser
-    from actorsh.shell_cli import build_shell
+    from actorsh.shell.main import build_shell
 
     home = tmp_path / "home"
     home.mkdir()
@@ -322,7 +326,7 @@ def test_an_unreadable_learned_words_file_is_reported(tmp_path: Path) -> None:
 
 
 def _log(tmp_path: Path) -> Path:
-    from actorsh.session_log import SessionLog
+    from actorsh.shell.log import SessionLog
 
     clock = iter([0.0, 1.0, 5.0])
     log = SessionLog(tmp_path / "session.jsonl", {"weighted": True}, clock=lambda: next(clock))
@@ -345,7 +349,7 @@ def test_report_skips_a_torn_last_line_with_a_warning(tmp_path: Path, capsys: py
 
 def test_a_session_appended_after_a_torn_line_is_not_lost(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """A crash leaves a torn line; the next run in the same folder starts its log on a new line."""
-    from actorsh.session_log import SessionLog, read_log
+    from actorsh.shell.log import SessionLog, read_log
 
     path = _log(tmp_path)
     with open(path, "ab") as handle:
@@ -500,8 +504,8 @@ def test_the_repl_survives_a_damaged_history_file(tmp_path: Path, damage: str) -
     from prompt_toolkit.output import DummyOutput
     from rich.console import Console
 
-    from actorsh.model_source import shipped_lexicon
-    from actorsh.prompt import WordIndex, make_prompt_session, run_repl
+    from actorsh.model.source import shipped_lexicon
+    from actorsh.shell.repl import WordIndex, make_prompt_session, run_repl
     from tests.hardening.conftest import make_shell
 
     history = tmp_path / "history"

@@ -90,7 +90,7 @@ def test_a_full_disk_mid_session_is_answered_and_the_web_view_still_gets_the_wal
     assert after["motion"]["bvh"] is not None and Path(after["motion"]["bvh"]).is_file()
     assert shell.output_failed
     assert status == 200 and json.loads(body)["seq"] == 4  # every presented walk reached the web view
-    from actorsh.session_log import read_log
+    from actorsh.shell.log import read_log
 
     inputs = [r["input"] for r in read_log(out / "session.jsonl") if r["event"] == "turn"]
     assert inputs[0] == "うきうき" and inputs[-1] == "惜しい"  # the log goes on once there is room again
@@ -101,8 +101,7 @@ def test_a_full_disk_through_the_script_runner_exits_4(tmp_path: Path, home: Pat
                                                        monkeypatch: pytest.MonkeyPatch,
                                                        capsys: pytest.CaptureFixture[str]) -> None:
     """``actorsh --script - --json`` with the disk full after the start: every line answered, exit 4."""
-    from actorsh import stage
-
+    from actorsh.shell import stage
     real_present = stage.Stage.present
 
     def present(self: Any, walk: int, info: dict[str, Any]) -> Path:

@@ -1,8 +1,8 @@
 """Fuzzing the shell core: no line of any kind raises, and every answer keeps the ``--json`` contract.
 
 Every example is a short script (1–8 lines) run through the same core as
-``actorsh --script - --json`` — :meth:`actorsh.stage.Shell.run_line`, which writes walks,
-the session log and learned words for real — in a fresh :class:`~actorsh.shell.Session`.
+``actorsh --script - --json`` — :meth:`actorsh.shell.stage.Shell.run_line`, which writes walks,
+the session log and learned words for real — in a fresh :class:`~actorsh.shell.session.Session`.
 The default run tries ≈300 scripts; ``pytest -m slow`` tries 10,000. A subprocess test
 feeds a few hundred random lines (invalid UTF-8 included) to the real ``actorsh`` and
 checks stdout carries exactly one JSON object per line and nothing else.
@@ -94,8 +94,8 @@ class _Runner:
 
     def run(self, script: list[str], seed: int) -> list[dict[str, Any]]:
         from actorsh.nlu.user_lexicon import UserLexicon
-        from actorsh.search import make_policy
-        from actorsh.shell import Session
+        from actorsh.shell.search import make_policy
+        from actorsh.shell.session import Session
 
         old = self.shell.session
         # A synthesising policy owns the walks it numbered (the shell renders them through it),

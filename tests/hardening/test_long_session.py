@@ -2,7 +2,7 @@
 
 The full 10,000-turn figures come from ``benchmarks/bench_long_session.py`` (see
 ``docs/reliability.md``); this is the lighter guard: 2,000 turns of the same realistic
-script through :meth:`actorsh.stage.Shell.run_line`.
+script through :meth:`actorsh.shell.stage.Shell.run_line`.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ def _bench() -> ModuleType:
 
 def test_two_thousand_turns_keep_memory_and_latency_flat(tmp_path: Path, home: Path) -> None:
     """RSS grows < 20 MB after warm-up; the last block's median latency ≤ 2× the first's."""
-    from actorsh.shell import UNDO_LIMIT
+    from actorsh.shell.session import UNDO_LIMIT
 
     bench = _bench()
     shell = bench.build(tmp_path / "out", home)
@@ -67,7 +67,7 @@ def test_two_thousand_turns_keep_memory_and_latency_flat(tmp_path: Path, home: P
 def test_undo_history_is_bounded_but_undo_keeps_working(tmp_path: Path, home: Path,
                                                         monkeypatch: pytest.MonkeyPatch) -> None:
     """With a small limit: history never exceeds it, and 戻して walks back through it to the end."""
-    from actorsh import shell as shell_module
+    from actorsh.shell import session as shell_module
     from tests.hardening.conftest import make_shell
 
     monkeypatch.setattr(shell_module, "UNDO_LIMIT", 5)

@@ -1,7 +1,7 @@
 """The NLU table: input → expected fields of the Instruction (pinned to unidic-lite).
 
 Each row is ``(text, expected)``; only the keys given are checked. Rows are grouped by what
-they exercise. Against the shipped lexicon (``actorsh/lexicon``).
+they exercise. Against the shipped lexicon (``lexicon/``).
 """
 
 from __future__ import annotations

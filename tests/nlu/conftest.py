@@ -11,7 +11,7 @@ import pytest
 
 @dataclass(frozen=True)
 class MiniWord:
-    """The fields of :class:`actorsh.vocab.Word` the resolver reads."""
+    """The fields of :class:`actorsh.corpus.lexicon.Word` the resolver reads."""
 
     headword: str
     reading: str
@@ -66,5 +66,5 @@ def mini_lexicon() -> MiniLexicon:
 @pytest.fixture(scope="session")
 def lexicon():  # type: ignore[no-untyped-def]
     """The shipped lexicon (220 words)."""
-    vocab = pytest.importorskip("actorsh.vocab")
+    vocab = pytest.importorskip("actorsh.corpus.lexicon")
     return vocab.load_lexicon()

@@ -97,7 +97,7 @@ def test_output_that_cannot_be_written_exits_4(tmp_path: Path) -> None:
 
 def test_output_failing_mid_run_still_answers_every_line(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
                                                          capsys: pytest.CaptureFixture[str]) -> None:
-    from actorsh import stage
+    from actorsh.shell import stage
     from actorsh.errors import OutputError
 
     def refuse(*_args, **_kwargs):  # type: ignore[no-untyped-def]
@@ -112,8 +112,7 @@ def test_output_failing_mid_run_still_answers_every_line(tmp_path: Path, monkeyp
 
 
 def test_damaged_data_exits_3(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    from actorsh import model_source
-
+    from actorsh.model import source as model_source
     def damaged():  # type: ignore[no-untyped-def]
         raise DataError("コーパスが壊れています", "the corpus is damaged")
 

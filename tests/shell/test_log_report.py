@@ -12,8 +12,8 @@ from pathlib import Path
 import pytest
 
 from actorsh import cli
-from actorsh.report import summarise, table1
-from actorsh.session_log import SessionLog, read_log
+from actorsh.shell.report import summarise, table1
+from actorsh.shell.log import SessionLog, read_log
 
 
 def test_killing_the_process_loses_no_completed_turn(tmp_path: Path) -> None:

@@ -13,11 +13,11 @@ from prompt_toolkit.input import create_pipe_input
 from prompt_toolkit.output import DummyOutput
 from rich.console import Console
 
-from actorsh.model_source import shipped_lexicon
-from actorsh.prompt import (WordIndex, current_fragment, make_completer, make_prompt_session, prompt_message,
+from actorsh.model.source import shipped_lexicon
+from actorsh.shell.repl import (WordIndex, current_fragment, make_completer, make_prompt_session, prompt_message,
                             run_repl)
-from actorsh.render import toolbar_text
-from actorsh.session_log import read_log
+from actorsh.shell.render import toolbar_text
+from actorsh.shell.log import read_log
 from tests.shell.conftest import make_shell
 
 
@@ -105,8 +105,8 @@ def _columns(text: str) -> int:
 @pytest.mark.parametrize("lang", ["ja", "en"])
 def test_help_and_welcome_fit_80_columns(lang: str) -> None:
     from actorsh.i18n import set_language
-    from actorsh.render import model_name, welcome_text
-    from actorsh.shell import help_text
+    from actorsh.shell.render import model_name, welcome_text
+    from actorsh.shell.session import help_text
 
     set_language(lang)
     for weighted in (True, False):
@@ -115,7 +115,7 @@ def test_help_and_welcome_fit_80_columns(lang: str) -> None:
 
 
 def test_a_learned_word_is_completed_at_once(tmp_path: Path) -> None:
-    from actorsh.prompt import learning_index
+    from actorsh.shell.repl import learning_index
 
     shell = make_shell("--seed 1", tmp_path / "out")
     try:

@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from actorsh.model import build_model
-from actorsh.search import POLICIES, PaperPolicy, SearchSpace, make_policy, register_policy
-from tests.test_model import synthetic
+from actorsh.shell.search import POLICIES, SearchSpace, make_policy, register_policy
+from actorsh.shell.paper import PaperPolicy
+from tests.model.test_model import synthetic
 
 
 @pytest.fixture(scope="module")

@@ -56,8 +56,8 @@ def test_same_seed_same_synthesised_walks(tmp_path: Path, capsys: pytest.Capture
 
 
 def test_toolbar_describes_a_synthesised_walk(tmp_path: Path) -> None:
-    from actorsh.prompt import shell_info
-    from actorsh.render import toolbar_text
+    from actorsh.shell.repl import shell_info
+    from actorsh.shell.render import toolbar_text
     from tests.shell.conftest import make_shell
 
     shell = make_shell("--policy proto --seed 2", tmp_path)
@@ -72,9 +72,9 @@ def test_toolbar_describes_a_synthesised_walk(tmp_path: Path) -> None:
 
 def test_motion_info_without_a_describing_policy_never_fails() -> None:
     from actorsh.model import default_model
-    from actorsh.model_source import shipped_corpus
-    from actorsh.search import SearchSpace
-    from actorsh.shell import motion_info
+    from actorsh.model.source import shipped_corpus
+    from actorsh.shell.search import SearchSpace
+    from actorsh.shell.session import motion_info
 
     space = SearchSpace.from_corpus(default_model(True), shipped_corpus())
     info = motion_info(space, space.n_walks + 2)

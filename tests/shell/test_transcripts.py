@@ -10,7 +10,7 @@ import pytest
 from tests.shell.conftest import make_shell
 from tests.shell.transcript import check_holds, parse_transcript
 
-TRANSCRIPTS = sorted((Path(__file__).resolve().parents[1] / "transcripts").glob("*.txt"))
+TRANSCRIPTS = sorted((Path(__file__).resolve().parent / "transcripts").glob("*.txt"))
 
 
 def replay(path: Path, out: Path) -> list[dict]:

@@ -1,0 +1,205 @@
+"""Virtual subjects of the collection protocol: vocabulary, style, noise, how they dial.
+
+Each virtual subject is a small model of a person at the walking generator (paper §2.1):
+
+* a **personal vocabulary** — a subset of the 220 lexicon words, overlapping with the other
+  subjects' (every word belongs to at least two vocabularies), with favourite words weighted up;
+* a **style bias** — a personal offset in (normalised) parameter space: a habitual speed,
+  posture and arm swing that colours every walk they dial;
+* a **noise level** — how precisely they dial; an **expressiveness** gain on the intensity;
+* a **mis-dial rate** — how often a trial is an obvious failure (a parameter turned the wrong
+  way or knocked to a random value).
+
+:mod:`actorsh.corpus.protocol` runs the trials with them; the evaluation's targets
+(:mod:`actorsh.evaluate.targets`) are fresh subjects of the same kind.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping
+
+import numpy as np
+
+from actorsh.corpus.lexicon import BASIC_EMOTIONS, Lexicon
+from actorsh.corpus.walks import round_params
+from actorsh.motion.params import DEFAULTS, PARAM_NAMES, PARAM_SPECS
+
+N_SUBJECTS = 8
+
+CONFUSION: dict[str, dict[str, float]] = {
+    # situation's intended emotion → probability of the emotion the subject picks
+    "joy":   {"joy": 0.90, "sad": 0.02, "angry": 0.05, "fear": 0.03},
+    "sad":   {"joy": 0.02, "sad": 0.86, "angry": 0.04, "fear": 0.08},
+    "angry": {"joy": 0.03, "sad": 0.05, "angry": 0.86, "fear": 0.06},
+    "fear":  {"joy": 0.03, "sad": 0.08, "angry": 0.05, "fear": 0.84},
+}
+"""Basic-emotion choice given the situation's intended emotion.
+
+Confusions follow the affective neighbours of the circumplex: joy ↔ anger share high arousal
+(an exciting scene read as 気合い), sadness ↔ fear share negative valence and low dominance
+(a lonely night read as 不安), anger ↔ fear share negative, aroused states; joy ↔ sadness is
+rare. Columns sum so that each emotion receives about a quarter of the trials.
+"""
+
+MISDIAL_PARAMS = 3
+"""How many parameters one mis-dial spoils."""
+HABIT_PARAMS: tuple[str, ...] = ("speed", "walk_ratio", "arm_swing", "trunk_lean", "head_pitch")
+"""Parameters that carry a subject's habitual style (larger personal bias)."""
+HABIT_BIAS_STD = 0.05
+BIAS_STD = 0.015
+"""Standard deviations of the personal bias, in units of each parameter's range."""
+NOISE_RANGE = (0.015, 0.05)
+GAIN_RANGE = (0.85, 1.15)
+MISDIAL_RANGE = (0.03, 0.07)
+VOCAB_EXTRA_RANGE = (0.15, 0.35)
+"""Probability range of a word (beyond the two guaranteed owners) joining a vocabulary."""
+POPULARITY_STD = 0.8
+FAVOURITE_STD = 0.8
+FAVOURITE_POWER = 1.0
+
+_LOW = np.array([spec.low for spec in PARAM_SPECS])
+_SPAN = np.array([spec.high - spec.low for spec in PARAM_SPECS])
+_DEFAULT_U = (np.array([DEFAULTS[name] for name in PARAM_NAMES]) - _LOW) / _SPAN
+
+
+@dataclass(frozen=True)
+class VirtualSubject:
+    """One virtual subject of the protocol.
+
+    ``vocabulary`` maps a basic emotion to the headwords this subject uses for it; ``weights``
+    gives each of those words its (unnormalised) preference. ``bias`` has shape ``(P,)`` in
+    units of each parameter's range, :data:`PARAM_NAMES` order.
+    """
+
+    name: str
+    vocabulary: Mapping[str, tuple[str, ...]] = field(hash=False)
+    weights: Mapping[str, float] = field(hash=False)
+    bias: np.ndarray = field(hash=False, compare=False)
+    noise: float
+    gain: float
+    misdial_rate: float
+    order: tuple[str, ...]
+    """The subject's presentation order of the 60 situation ids."""
+
+
+# ---------------------------------------------------------------------------------------
+# Parameters in normalised units
+
+
+def to_unit(params: Mapping[str, float]) -> np.ndarray:
+    """Parameters as fractions of their ranges, shape ``(P,)``."""
+    return (np.array([params[name] for name in PARAM_NAMES]) - _LOW) / _SPAN
+
+
+def from_unit(units: np.ndarray) -> dict[str, float]:
+    """Fractions of ranges (clipped to [0, 1]) → parameter values rounded as in the file."""
+    values = _LOW + np.clip(units, 0.0, 1.0) * _SPAN
+    return round_params(dict(zip(PARAM_NAMES, values.tolist())))
+
+
+# ---------------------------------------------------------------------------------------
+# Subjects
+
+
+def make_subjects(lexicon: Lexicon, seed_sequence: np.random.SeedSequence) -> tuple[VirtualSubject, ...]:
+    """The 8 virtual subjects: vocabularies, favourites, style, noise, mis-dial rate, order.
+
+    Vocabularies: every word is first given to two distinct subjects chosen at random, so
+    that every word can be used and vocabularies overlap; then each subject adds every other
+    word with probability ``p_s · popularity`` (``p_s`` drawn from :data:`VOCAB_EXTRA_RANGE`,
+    popularity log-normal, shared between subjects: common words are common to many).
+    Preference weight of a word = (popularity × personal liking)^:data:`FAVOURITE_POWER`,
+    personal liking log-normal, so each subject has a few favourites.
+    """
+    shared_seq, *subject_seqs = seed_sequence.spawn(N_SUBJECTS + 1)
+    shared = np.random.default_rng(shared_seq)
+    headwords = [word.headword for word in lexicon.words]
+    popularity = np.exp(shared.normal(0.0, POPULARITY_STD, len(headwords)))
+    popularity /= popularity.mean()
+    owners = np.zeros((N_SUBJECTS, len(headwords)), dtype=bool)
+    for column in range(len(headwords)):
+        owners[shared.choice(N_SUBJECTS, size=2, replace=False), column] = True
+    situation_ids = [situation.id for situation in lexicon.situations]
+    subjects = []
+    for number, sequence in enumerate(subject_seqs, start=1):
+        rng = np.random.default_rng(sequence)
+        extra = rng.uniform(*VOCAB_EXTRA_RANGE)
+        joins = rng.random(len(headwords)) < np.minimum(1.0, extra * popularity)
+        member = owners[number - 1] | joins
+        liking = np.exp(rng.normal(0.0, FAVOURITE_STD, len(headwords)))
+        weights = {headwords[i]: float((popularity[i] * liking[i]) ** FAVOURITE_POWER)
+                   for i in np.flatnonzero(member)}
+        vocabulary = {
+            basic: tuple(word.headword for word in lexicon.words_of(basic) if word.headword in weights)
+            for basic in BASIC_EMOTIONS
+        }
+        bias = rng.normal(0.0, BIAS_STD, len(PARAM_NAMES))
+        for name in HABIT_PARAMS:
+            bias[PARAM_NAMES.index(name)] = rng.normal(0.0, HABIT_BIAS_STD)
+        subjects.append(VirtualSubject(
+            name=f"s{number}",
+            vocabulary=vocabulary,
+            weights=weights,
+            bias=bias,
+            noise=float(rng.uniform(*NOISE_RANGE)),
+            gain=float(rng.uniform(*GAIN_RANGE)),
+            misdial_rate=float(rng.uniform(*MISDIAL_RANGE)),
+            order=tuple(situation_ids[i] for i in rng.permutation(len(situation_ids))),
+        ))
+    return tuple(subjects)
+
+
+# ---------------------------------------------------------------------------------------
+# One trial
+
+
+def choose_basic(intended: str, rng: np.random.Generator) -> str:
+    """The basic emotion a subject picks for a situation written for ``intended``."""
+    row = CONFUSION[intended]
+    return str(BASIC_EMOTIONS[int(rng.choice(len(BASIC_EMOTIONS), p=[row[b] for b in BASIC_EMOTIONS]))])
+
+
+def choose_word(subject: VirtualSubject, basic: str, covered: Mapping[str, int], rng: np.random.Generator) -> str:
+    """A word of ``basic`` from the subject's vocabulary.
+
+    Words that no earnest, physically valid walk carries yet (``covered[w] == 0``) are
+    chosen first, among themselves by preference; once all of the subject's words of this
+    emotion are covered, any of them by preference (favourites recur).
+    """
+    candidates = subject.vocabulary[basic]
+    uncovered = [word for word in candidates if covered.get(word, 0) == 0]
+    pool = uncovered or list(candidates)
+    weights = np.array([subject.weights[word] for word in pool])
+    return pool[int(rng.choice(len(pool), p=weights / weights.sum()))]
+
+
+def dial(
+    subject: VirtualSubject, target: Mapping[str, float], rng: np.random.Generator
+) -> tuple[dict[str, float], str | None]:
+    """What the subject sets on the generator for a target walk.
+
+    ``target`` (from ``Word.params``) + personal bias + Gaussian noise (``subject.noise``),
+    in units of each range, clipped and rounded. With probability ``subject.misdial_rate``
+    the trial is a mis-dial: either ``"reversed"`` — the :data:`MISDIAL_PARAMS` parameters
+    that the target moves most from neutral are turned the other way, 1.5× as far — or
+    ``"slip"`` — that many random parameters take uniformly random values.
+
+    Returns
+    -------
+    params, misdial
+        The rounded parameters and the kind of mis-dial (``None`` for an earnest dial).
+    """
+    units = to_unit(target) + subject.bias + rng.normal(0.0, subject.noise, len(PARAM_NAMES))
+    misdial: str | None = None
+    if rng.random() < subject.misdial_rate:
+        if rng.random() < 0.5:
+            misdial = "reversed"
+            offset = to_unit(target) - _DEFAULT_U
+            spoiled = np.argsort(-np.abs(offset), kind="stable")[:MISDIAL_PARAMS]
+            units[spoiled] = _DEFAULT_U[spoiled] - 1.5 * offset[spoiled]
+        else:
+            misdial = "slip"
+            spoiled = rng.choice(len(PARAM_NAMES), size=MISDIAL_PARAMS, replace=False)
+            units[spoiled] = rng.random(MISDIAL_PARAMS)
+    return from_unit(units), misdial

@@ -1,0 +1,70 @@
+"""The shipped model: cache keys, fallback to the person's cache, rebuild, load time."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from actorsh.corpus.walks import Corpus
+from actorsh.model import default_model
+from actorsh.model.source import FEATURES_FILE, ModelSource, cache_key, model_file, shipped_corpus, shipped_lexicon
+
+
+@pytest.fixture(scope="module")
+def small() -> Corpus:
+    corpus = shipped_corpus()
+    walks = tuple(w for basic in ("joy", "sad", "angry", "fear") for w in corpus.walks if w.basic == basic)
+    picked = tuple(w for i, w in enumerate(walks) if i % 15 == 0)
+    return Corpus(picked)
+
+
+def test_key_changes_with_every_input() -> None:
+    base = cache_key("c", "l", "g")
+    assert len({base, cache_key("c2", "l", "g"), cache_key("c", "l2", "g"), cache_key("c", "l", "g2")}) == 4
+
+
+def test_build_then_load_from_cache(tmp_path: Path, small: Corpus) -> None:
+    key = cache_key(small.content_hash(), shipped_lexicon().content_hash())
+    source = ModelSource(small, key, search_dirs=(tmp_path / "shipped", tmp_path / "user"), write_dir=tmp_path / "user")
+    built = source.model(True)
+    assert (tmp_path / "user" / model_file(True)).exists() and (tmp_path / "user" / FEATURES_FILE).exists()
+    started = time.perf_counter()
+    loaded = source.model(True)
+    assert time.perf_counter() - started < 0.05
+    np.testing.assert_array_equal(built.cluster18, loaded.cluster18)
+    assert loaded.ids == tuple(w.id for w in small.walks)
+    unweighted = source.model(False)  # features come from the cache now
+    assert unweighted.weighted is False
+
+
+def test_stale_or_damaged_caches_are_rebuilt(tmp_path: Path, small: Corpus) -> None:
+    key = cache_key(small.content_hash(), shipped_lexicon().content_hash())
+    user = tmp_path / "user"
+    ModelSource(small, "old-key", search_dirs=(user,), write_dir=user).model(True)
+    (user / FEATURES_FILE).write_bytes(b"garbage")
+    model = ModelSource(small, key, search_dirs=(user,), write_dir=user).model(True)
+    assert model.content_hash == key
+
+
+def test_a_read_only_package_folder_is_not_written(tmp_path: Path, small: Corpus) -> None:
+    key = cache_key(small.content_hash(), shipped_lexicon().content_hash())
+    model = ModelSource(small, key, search_dirs=(tmp_path / "nothing",), write_dir=None).model(False)
+    assert model.n_motions == len(small.walks) and not (tmp_path / "nothing").exists()
+
+
+def test_default_model_is_the_shipped_corpus_and_memoised() -> None:
+    model = default_model(True)
+    assert model.n_motions == len(shipped_corpus().walks) and model.weighted
+    started = time.perf_counter()
+    assert default_model(True) is model
+    assert time.perf_counter() - started < 0.001
+    assert default_model(False).weighted is False
+
+
+def test_model_show_works_on_the_shipped_corpus(capsys: pytest.CaptureFixture[str]) -> None:
+    from actorsh import cli
+    assert cli.main(["model", "show"]) == 0
+    assert "18" in capsys.readouterr().out
