@@ -1,22 +1,16 @@
-"""The walking generator: determinism, planted feet, looping, natural features, emotion cues."""
+"""The gait composer: determinism, validation, physics over random parameters, looping, length,
+emotion cues, per-cycle variation. Tests of one sub-motion live in its own file (test_legs.py, …)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from actorsh.bvh import format_bvh, forward_kinematics_doc, parse_bvh
 from actorsh.errors import UsageError
 from actorsh.motion import gait, params, quality, skeleton
-from actorsh.motion.export import motion_to_document
-from actorsh.motion.fourier import KNEE_FLEXION
 
 J = skeleton.JOINT_INDEX
 DOF = {name: index for index, name in enumerate(skeleton.DOF_NAMES)}
-
-
-def positions(motion: gait.Motion) -> np.ndarray:
-    return quality.world_positions(motion.euler, motion.root_positions)[0]
 
 
 def test_same_inputs_give_the_same_walk_and_seeds_vary_it() -> None:
@@ -35,11 +29,6 @@ def test_out_of_range_parameter_names_itself_and_its_range(name: str, value: flo
         gait.generate({name: value})
     spec = params.SPEC_BY_NAME[name]
     assert name in error.value.en and f"{spec.low:g}" in error.value.en and f"{spec.high:g}" in error.value.en
-
-
-def test_unknown_parameter_is_a_usage_error() -> None:
-    with pytest.raises(UsageError, match="unknown parameter"):
-        params.make_params({"sped": 1.0})
 
 
 def _check_physics(motion: gait.Motion) -> quality.Quality:
@@ -68,30 +57,6 @@ def test_thousands_of_random_parameter_vectors() -> None:
     assert worst <= 0.02
 
 
-def test_stance_ball_does_not_move_while_the_foot_is_flat_or_rolling_over_it() -> None:
-    motion = gait.generate(cycles=2, fps=120)
-    ball = positions(motion)[:, J["LeftToeBase"]]
-    low = ball[:, 1] < 2.55  # the ToeBase joint sits 2.5 cm up when it carries weight
-    runs = np.split(np.flatnonzero(low), np.flatnonzero(np.diff(np.flatnonzero(low)) > 1) + 1)
-    assert len(runs) >= 2
-    for run in runs:
-        if run.size > 5:
-            drift = np.ptp(ball[run][:, [0, 2]], axis=0).max()
-            assert drift < 0.05  # cm
-
-
-def test_bvh_round_trip_keeps_the_physics() -> None:
-    rng = np.random.default_rng(11)
-    for index in range(10):
-        motion = gait.generate(params.random_params(rng), cycles=2, fps=30, seed=index)
-        document = parse_bvh(format_bvh(motion_to_document(motion)))
-        world, _ = forward_kinematics_doc(document)
-        ours = positions(motion)
-        assert np.abs(world - ours).max() < 1e-4
-        feet = world[:, [J["LeftFoot"], J["LeftToeBase"], J["RightFoot"], J["RightToeBase"]]]
-        assert quality.skating_ratio(feet, document.fps) <= 0.02
-
-
 def test_loop_is_seamless() -> None:
     for cycles in (1, 3):
         motion = gait.generate({"regularity": 0.2}, cycles=cycles, fps=60, seed=5)
@@ -118,50 +83,30 @@ def test_length_options() -> None:
         gait.generate(fps=5)
 
 
+def test_motion_arrays_have_the_documented_shapes() -> None:
+    motion = gait.generate(cycles=3, fps=30)
+    frames = motion.n_frames
+    assert motion.euler.shape == (frames, len(skeleton.JOINTS), 3)
+    assert motion.root_positions.shape == (frames, 3) and motion.phase.shape == (frames,)
+    assert motion.stance.shape == (frames, 2) and motion.stance.dtype == bool
+    assert list(motion.cycle_starts) == [int(np.argmax(motion.phase >= k)) for k in range(3)]
+    assert motion.dof_angles().shape == (frames, skeleton.N_DOFS)
+    assert np.all(np.isfinite(motion.euler)) and np.all(np.isfinite(motion.root_positions))
+
+
+def test_timeline_distance_advances_one_stride_per_cycle() -> None:
+    grid = np.linspace(0.0, 2.0, 129)
+    timeline = gait.Timeline(np.zeros(4), 2, 150.0, grid, 0.01 * np.sin(np.pi * grid))
+    phase = np.linspace(0.0, 2.0, 50)
+    assert np.allclose(timeline.distance(phase + 2.0) - timeline.distance(phase), 300.0)
+    assert np.all(np.diff(timeline.distance(phase)) > 0.0)
+
+
 def _one_cycle(motion: gait.Motion) -> slice:
     starts = motion.cycle_starts
     return slice(int(starts[0]), int(starts[1]) if len(starts) > 1 else motion.n_frames)
 
 
-def test_vertical_bob_twice_per_stride_lowest_after_heel_strike() -> None:
-    motion = gait.generate(cycles=1, fps=100)
-    height = motion.root_positions[:, 1]
-    assert 2.5 < np.ptp(height) < 7.0  # 4–5 cm at free speed (gait-facts §1.4)
-    spectrum = np.abs(np.fft.rfft(height - height.mean()))
-    assert np.argmax(spectrum[1:6]) + 1 == 2  # the second harmonic dominates
-    lowest = motion.phase[np.argmin(height)] % 0.5
-    assert lowest < 0.15
-
-
-def test_root_speed_varies_within_the_stride() -> None:
-    motion = gait.generate(cycles=1, fps=100)
-    speed = np.gradient(motion.root_positions[:, 2]) * motion.fps
-    relative = np.ptp(speed) / speed.mean()
-    assert relative > 0.1
-
-
-def test_thorax_counter_rotates_and_arms_swing_against_legs() -> None:
-    motion = gait.generate(cycles=2, fps=60)
-    angles = motion.dof_angles()
-    pelvis, spine = angles[:, DOF["Hips.Y"]], angles[:, DOF["Spine.Y"]] + angles[:, DOF["Chest.Y"]]
-    assert np.corrcoef(pelvis, spine)[0, 1] < -0.8
-    left_hip, left_shoulder = angles[:, DOF["LeftUpLeg.X"]], angles[:, DOF["LeftArm.Y"]]
-    assert np.corrcoef(left_hip, left_shoulder)[0, 1] < -0.7
-    right_shoulder = angles[:, DOF["RightArm.Y"]]
-    assert np.corrcoef(left_hip, right_shoulder)[0, 1] > 0.7
-
-
-def test_knee_never_locks_and_follows_the_normative_shape() -> None:
-    motion = gait.generate(cycles=1, fps=100)
-    knee = motion.dof_angles()[:, DOF["LeftLeg.X"]]
-    assert knee.min() >= 0.9
-    assert 50.0 < knee.max() < 80.0  # swing peak ≈60–65°
-    normative = KNEE_FLEXION(motion.phase % 1.0)
-    assert np.corrcoef(knee, normative)[0, 1] > 0.85
-    assert np.sqrt(np.mean((knee - normative) ** 2)) < 12.0
-
-
-# ------------------------------------------------------------------ emotion cues (gait-facts §3)
 
 
 def _cues(settings: dict[str, float]) -> dict[str, float]:
@@ -227,15 +172,6 @@ def test_every_emotion_cue_is_reachable(cue: str, settings: dict, direction: int
     changed = _cues(settings)[cue]
     assert np.sign(changed - neutral_cues[cue]) == direction, (cue, changed, neutral_cues[cue])
     assert abs(changed - neutral_cues[cue]) > 1e-3 * max(1.0, abs(neutral_cues[cue]))
-
-
-def test_heavy_footfalls_jolt_the_body_at_heel_strike() -> None:
-    def jolt(heaviness: float) -> float:
-        motion = gait.generate({"heaviness": heaviness}, cycles=2, fps=120)
-        pitch = motion.dof_angles()[:, DOF["Chest.X"]]
-        return float(np.abs(np.diff(pitch, n=2)).max())
-
-    assert jolt(1.0) > 1.5 * jolt(0.0)
 
 
 def test_stride_variation_is_small_correlated_and_follows_regularity() -> None:

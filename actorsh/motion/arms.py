@@ -1,0 +1,85 @@
+"""The arms sub-motion: clavicles, shoulders, elbows and wrists of both arms.
+
+Harmonics 1–3 of the normative shoulder flexion/abduction and elbow curves (gait-facts.md §2)
+swing the arms against the legs: the left arm peaks forward at ≈48 % of the left cycle, the
+right arm half a cycle later, with a small random left/right asymmetry (±3 %) and the walk's
+per-cycle amplitude fluctuation. Amplitudes grow with speed.
+
+Steered by ``arm_swing`` (shoulder swing), ``forearm_swing`` (elbow swing), ``elbow_flexion``
+(mean elbow angle), ``arm_out`` (mean abduction), ``shoulder_raise`` (clavicle elevation and
+protraction), ``trunk_lean`` (the arms hang with the chest), ``energy`` (phase sharpening),
+``speed`` and ``regularity`` (through the amplitude fluctuation).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Mapping
+
+import numpy as np
+
+from actorsh.motion import fourier
+from actorsh.motion.curves import channels_from_anatomical, energy_sharpness, sharpen
+
+if TYPE_CHECKING:
+    from actorsh.motion.gait import GaitTiming
+    from actorsh.motion.trunk import TrunkMotion
+
+
+def arm_channels(
+    values: Mapping[str, float],
+    timing: GaitTiming,
+    phase: np.ndarray,
+    trunk: TrunkMotion,
+    amplitude_noise: np.ndarray,
+    rng: np.random.Generator,
+) -> dict[str, np.ndarray]:
+    """Rotations of both arms over the frames.
+
+    Parameters
+    ----------
+    values : Mapping[str, float]
+        Checked control parameters (the arm parameters, ``trunk_lean`` and ``energy``).
+    timing : GaitTiming
+        The walk's timing: swing amplitudes grow with its ``speed``.
+    phase : np.ndarray
+        Gait phase of the left leg in cycles, shape ``(F,)``; the right arm runs half a
+        cycle later.
+    trunk : TrunkMotion
+        The trunk motion (the arms hang with the chest's pitch).
+    amplitude_noise : np.ndarray
+        Per-cycle amplitude factor ≈ 1, shape ``(F,)`` (shared with the pelvis).
+    rng : np.random.Generator
+        The walk's generator; one draw, the left/right asymmetry.
+
+    Returns
+    -------
+    dict[str, np.ndarray]
+        ZXY channels, shape ``(F, 3)``, of ``{Left,Right}{Shoulder,Arm,ForeArm,Hand}``.
+    """
+    frames = phase.shape[0]
+    sf = timing.speed_factor
+    sharp = energy_sharpness(values["energy"])
+    asym = 1.0 + rng.uniform(-0.03, 0.03)  # small left/right asymmetry of arm swing
+    arm_speed = float(np.clip(timing.speed / 1.35, 0.35, 1.5))
+    lean = values["trunk_lean"]
+    chest_pitch = lean + trunk.bob
+    raise_ = values["shoulder_raise"]
+    channels: dict[str, np.ndarray] = {}
+    for side, offset, side_scale in (("Left", 0.0, asym), ("Right", 0.5, 1.0 / asym)):
+        side_phase = fourier.HarmonicBasis(sharpen(phase + offset, sharp))
+        swing = values["arm_swing"] * arm_speed * side_scale * amplitude_noise
+        flexion = -5.0 + 0.8 * chest_pitch + fourier.SHOULDER_FLEXION.oscillation(side_phase) * swing
+        abduction = values["arm_out"] + 0.3 * fourier.SHOULDER_ABDUCTION.oscillation(side_phase) * swing
+        elbow = values["elbow_flexion"] + fourier.ELBOW_FLEXION.oscillation(side_phase) * (
+            values["forearm_swing"] * arm_speed * side_scale
+        )
+        elbow = 4.0 + np.logaddexp(0.0, elbow - 4.0)  # soft floor: the elbow is never straight
+        angles: dict[str, dict[str, np.ndarray | float]] = {
+            "Shoulder": {"Z": 0.9 * raise_ + 0.6 * sf * np.cos(4.0 * np.pi * (phase - 0.2)), "Y": 0.6 * raise_ + 0.15 * lean},
+            "Arm": {"Y": flexion, "Z": 90.0 - abduction, "X": np.full(frames, 5.0)},
+            "ForeArm": {"Y": elbow},
+            "Hand": {"Z": 8.0 + 3.0 * fourier.SHOULDER_FLEXION.oscillation(side_phase) / 14.4},
+        }
+        for joint, joint_angles in angles.items():
+            channels[f"{side}{joint}"] = channels_from_anatomical(f"{side}{joint}", joint_angles, frames)
+    return channels

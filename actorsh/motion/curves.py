@@ -1,0 +1,137 @@
+"""Small curve helpers shared by the gait sub-motions.
+
+Eases (:func:`smoothstep`, :func:`smootherstep`), the ``energy`` phase warp
+(:func:`energy_sharpness`, :func:`sharpen`), the heel-strike jolt (:func:`heel_impacts`), and
+the step from anatomical DOF angles to BVH channel values with the documented ranges as soft
+limits (:func:`soft_clip`, :func:`channels_from_anatomical`). None of them knows which
+sub-motion calls it; the sub-motions are :mod:`~actorsh.motion.pelvis`,
+:mod:`~actorsh.motion.trunk`, :mod:`~actorsh.motion.head`, :mod:`~actorsh.motion.arms` and
+:mod:`~actorsh.motion.legs`, composed by :mod:`~actorsh.motion.gait`.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+import numpy as np
+
+from actorsh.motion import skeleton
+
+
+def smoothstep(x: np.ndarray) -> np.ndarray:
+    """Cubic ease 0→1 with zero slope at both ends; ``x`` of any shape is clipped to [0, 1]."""
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * (3.0 - 2.0 * x)
+
+
+def smootherstep(x: np.ndarray) -> np.ndarray:
+    """Quintic ease 0→1, zero slope and curvature at both ends (minimum jerk); same shape as ``x``."""
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * x * (x * (6.0 * x - 15.0) + 10.0)
+
+
+def energy_sharpness(energy: float) -> float:
+    """Phase-warp strength κ of :func:`sharpen` for the ``energy`` parameter (0 below 0.3)."""
+    return 0.9 * max(0.0, energy - 0.3)
+
+
+def sharpen(phase: np.ndarray, sharpness: float) -> np.ndarray:
+    """Warp gait phase so oscillations dwell at their extremes and rush between them.
+
+    θ' = θ − κ sin(2θ)/2 keeps the extremes (θ = 0, π) and the zero crossings in place but
+    makes the motion between them quicker: higher acceleration and jerk for κ > 0, the
+    "strong, sudden" Effort quality of anger and joy (gait-facts.md §3).
+
+    Parameters
+    ----------
+    phase : np.ndarray
+        Gait phase in cycles, any shape.
+    sharpness : float
+        κ, from :func:`energy_sharpness`.
+
+    Returns
+    -------
+    np.ndarray
+        Warped phase in cycles, same shape as ``phase``.
+    """
+    angle = 2.0 * np.pi * phase
+    return (angle - sharpness * np.sin(2.0 * angle) / 2.0) / (2.0 * np.pi)
+
+
+def heel_impacts(phase: np.ndarray) -> np.ndarray:
+    """A short jolt after each heel strike (φ = 0 and 0.5), peak 1.
+
+    Parameters
+    ----------
+    phase : np.ndarray
+        Gait phase in cycles, shape ``(F,)``.
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(F,)``, in (0, 1].
+    """
+    since_strike = np.mod(phase, 0.5)
+    return np.exp(-(((since_strike - 0.04) / 0.035) ** 2))
+
+
+def soft_clip(values: np.ndarray, low: float, high: float, knee: float = 4.0) -> np.ndarray:
+    """Clip into [low, high] with smooth (tanh) shoulders ``knee`` degrees wide.
+
+    Parameters
+    ----------
+    values : np.ndarray
+        Angles in degrees, any shape.
+    low, high : float
+        The range.
+    knee : float
+        Width of each shoulder (at most a quarter of the range).
+
+    Returns
+    -------
+    np.ndarray
+        Same shape; ``values`` itself when every value lies inside the shoulders.
+    """
+    margin = min(knee, (high - low) / 4.0)
+    inner_low, inner_high = low + margin, high - margin
+    if values.min() >= inner_low and values.max() <= inner_high:
+        return values
+    above = values - inner_high
+    below = inner_low - values
+    result = np.where(above > 0, inner_high + margin * np.tanh(above / margin), values)
+    return np.where(below > 0, inner_low - margin * np.tanh(below / margin), result)
+
+
+_DOFS_OF_JOINT: dict[str, list[skeleton.Dof]] = {
+    joint.name: [dof for dof in skeleton.DOFS if dof.joint == joint.name] for joint in skeleton.JOINTS
+}
+
+
+def channels_from_anatomical(joint: str, angles: Mapping[str, np.ndarray | float], frames: int) -> np.ndarray:
+    """ZXY channel values of ``joint`` from anatomical DOF angles keyed by axis.
+
+    Each angle is softly clipped into its documented range (:data:`skeleton.DOFS`), so extreme
+    parameter combinations saturate like a real joint instead of breaking it. Axes that are
+    not walking-control DOFs of ``joint`` are ignored; missing ones stay 0.
+
+    Parameters
+    ----------
+    joint : str
+        Joint name, e.g. ``"Spine"``.
+    angles : Mapping[str, np.ndarray | float]
+        Anatomical angles in degrees keyed by axis (``"X"``, ``"Y"``, ``"Z"``), each of shape
+        ``(F,)`` or a scalar.
+    frames : int
+        F.
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(F, 3)``: channels in :data:`skeleton.CHANNEL_AXES` order (Z, X, Y), degrees.
+    """
+    result = np.zeros((frames, 3))
+    for dof in _DOFS_OF_JOINT[joint]:
+        if dof.axis in angles:
+            angle = soft_clip(np.broadcast_to(angles[dof.axis], (frames,)), dof.low, dof.high)
+            result[:, skeleton.CHANNEL_AXES.index(dof.axis)] = dof.sign * angle
+    return result
