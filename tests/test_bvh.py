@@ -626,7 +626,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from actorsh.bvh import _fmt_row, _motion_text
+from actorsh.bvh.write import _fmt_row, _motion_text
 
 _EDGE_VALUES = [0.0, -0.0, 5e-7, -5e-7, 4.9999999e-7, 0.0000005, 1.0000005, -2.4999995, 0.1234565,
                 999_999_999.0, 1e9, -1e9, 1e12, 123456.7890125, 179.9999995, -180.0]
