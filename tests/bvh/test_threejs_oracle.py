@@ -12,9 +12,8 @@ import pytest
 
 from actorsh.bvh import BvhDocument, document_from_arrays, forward_kinematics_doc, read_bvh, validate_bvh_text, write_bvh
 from actorsh.motion import skeleton
+from tests.bvh.helpers import FIXTURES
 from tests.oracles.threejs import OracleUnavailable, ensure_node_modules, oracles_required, parse_with_threejs, threejs_available
-
-FIXTURES = Path(__file__).parent / "fixtures"
 
 
 def _unavailable(reason: str) -> None:
