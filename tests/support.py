@@ -7,6 +7,11 @@ from pathlib import Path
 
 from actorsh.i18n import set_language
 
+REPO = Path(__file__).resolve().parents[1]
+BANDAI_SAMPLES = REPO.parent / "shared" / "samples" / "bandai-namco-walk"
+"""The 28 real walks of ``../shared`` (never copied into the repository; absent on a fresh
+machine, so the tests that read them skip)."""
+
 
 def make_shell(options: str | list[str], out: Path):  # type: ignore[no-untyped-def]
     """A :class:`actorsh.shell.stage.Shell` assembled exactly as ``actorsh OPTIONS --script -`` would."""

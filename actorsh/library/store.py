@@ -24,7 +24,7 @@ import numpy as np
 
 from actorsh.atomic import write_npz_atomic, write_text_atomic
 from actorsh.bvh import BvhDocument, format_bvh, read_bvh
-from actorsh.errors import DataError, OutputError, UsageError
+from actorsh.errors import DataError, UsageError
 from actorsh.library.clips import loop_document
 from actorsh.model import EmotionModel, content_hash, load_or_build
 

@@ -8,10 +8,11 @@ import numpy as np
 from hypothesis import strategies as st
 
 from actorsh.bvh import BvhDocument, document_from_arrays
+from tests.support import BANDAI_SAMPLES
 
 FIXTURES = Path(__file__).parent.parent / "fixtures"
 CHAIN = (FIXTURES / "chain.bvh").read_text(encoding="utf-8")
-SAMPLES = Path("/work/shared/samples/bandai-namco-walk")
+SAMPLES = BANDAI_SAMPLES
 
 
 def line_of(text: str, needle: str, nth: int = 0) -> int:

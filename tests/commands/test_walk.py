@@ -6,7 +6,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from actorsh.bvh import parse_bvh, read_bvh, validate_bvh_text

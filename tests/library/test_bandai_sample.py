@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -12,8 +10,9 @@ from actorsh.library import import_library, load_library
 from actorsh.library.store import Library
 from actorsh.model.tree import cut
 from actorsh.motion import skeleton
+from tests.support import BANDAI_SAMPLES
 
-SAMPLE = Path(__file__).resolve().parents[2].parent / "shared" / "samples" / "bandai-namco-walk"
+SAMPLE = BANDAI_SAMPLES
 STYLES = ("active", "elderly", "exhausted", "feminine", "masculine", "normal", "youthful")
 
 pytestmark = pytest.mark.skipif(not SAMPLE.is_dir(), reason=f"Bandai Namco sample not found at {SAMPLE}")

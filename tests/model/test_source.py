@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from actorsh.corpus.walks import Corpus
-from actorsh.model import default_model
+from actorsh.model import default_model, emotion
 from actorsh.model.source import FEATURES_FILE, ModelSource, cache_key, model_file, shipped_corpus, shipped_lexicon
 
 
@@ -26,14 +25,18 @@ def test_key_changes_with_every_input() -> None:
     assert len({base, cache_key("c2", "l", "g"), cache_key("c", "l2", "g"), cache_key("c", "l", "g2")}) == 4
 
 
-def test_build_then_load_from_cache(tmp_path: Path, small: Corpus) -> None:
+def test_build_then_load_from_cache(tmp_path: Path, small: Corpus, monkeypatch: pytest.MonkeyPatch) -> None:
     key = cache_key(small.content_hash(), shipped_lexicon().content_hash())
     source = ModelSource(small, key, search_dirs=(tmp_path / "shipped", tmp_path / "user"), write_dir=tmp_path / "user")
     built = source.model(True)
     assert (tmp_path / "user" / model_file(True)).exists() and (tmp_path / "user" / FEATURES_FILE).exists()
-    started = time.perf_counter()
+
+    def no_rebuild(*args: object, **kwargs: object) -> None:
+        raise AssertionError("a cached model was rebuilt")
+
+    monkeypatch.setattr(emotion, "build_model", no_rebuild)
     loaded = source.model(True)
-    assert time.perf_counter() - started < 0.05
+    monkeypatch.undo()
     np.testing.assert_array_equal(built.cluster18, loaded.cluster18)
     assert loaded.ids == tuple(w.id for w in small.walks)
     unweighted = source.model(False)  # features come from the cache now
@@ -58,9 +61,7 @@ def test_a_read_only_package_folder_is_not_written(tmp_path: Path, small: Corpus
 def test_default_model_is_the_shipped_corpus_and_memoised() -> None:
     model = default_model(True)
     assert model.n_motions == len(shipped_corpus().walks) and model.weighted
-    started = time.perf_counter()
     assert default_model(True) is model
-    assert time.perf_counter() - started < 0.001
     assert default_model(False).weighted is False
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import time
 from pathlib import Path
 
 import numpy as np
@@ -42,14 +41,16 @@ def test_round_trip(tmp_path: Path, built) -> None:  # type: ignore[no-untyped-d
     assert loaded.label_of_cluster(18, 2) == built.label_of_cluster(18, 2)
 
 
-def test_load_is_fast(tmp_path: Path, built) -> None:  # type: ignore[no-untyped-def]
+def test_load_reads_the_tree_instead_of_clustering_again(tmp_path: Path, built, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    import scipy.cluster.hierarchy as hierarchy
+
     path = save_model(built, tmp_path / "model.npz")
-    times = []
-    for _ in range(10):
-        start = time.perf_counter()
-        load_model(path, built.content_hash)
-        times.append(time.perf_counter() - start)
-    assert float(np.median(times)) < 0.050
+
+    def no_clustering(*args: object, **kwargs: object) -> None:
+        raise AssertionError("loading a cache clustered again")
+
+    monkeypatch.setattr(hierarchy, "linkage", no_clustering)
+    _same(built, load_model(path, built.content_hash))
 
 
 def test_hash_format_and_variant_mismatch_are_stale(tmp_path: Path, built, monkeypatch) -> None:  # type: ignore[no-untyped-def]

@@ -14,7 +14,6 @@ import subprocess
 import time
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from actorsh.bvh import forward_kinematics_doc, read_bvh, write_bvh
