@@ -6,7 +6,10 @@ Stored as JSON in ``actorsh.paths.user_data_dir() / "learned_words.json"``::
      "words": {"てくてく": {"basic": "joy", "learned": "2025-01-01T12:00:00+00:00"}}}
 
 Writes are atomic (temporary file, fsync, rename), so a crash leaves the old or the new
-file, never half of one. A file that cannot be read as this format is *damaged*: loading
+file, never half of one. Several shells may share the file: every change takes an exclusive
+lock (``fcntl.flock`` on ``learned_words.json.lock`` beside it), re-reads the file and
+applies only its own word under the lock, so no process's words are lost and the latest
+answer for a word wins over any older copy a process still holds in memory. A file that cannot be read as this format is *damaged*: loading
 it raises :class:`~actorsh.errors.DataError` (or, with ``strict=False``, gives a read-only
 empty lexicon carrying the problem), and actorsh never writes over it — the person decides
 what to do with it.
@@ -15,19 +18,28 @@ what to do with it.
 from __future__ import annotations
 
 import json
+import os
 import unicodedata
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Callable, Iterator, Mapping
+
+try:
+    import fcntl
+except ImportError:  # Windows: no advisory locks; changes are then not serialised
+    fcntl = None  # type: ignore[assignment]
 
 from actorsh.atomic import write_text_atomic
-from actorsh.errors import DataError, UsageError
+from actorsh.errors import DataError, OutputError, UsageError, os_reason
 from actorsh.nlu.basics import BASICS
 from actorsh.nlu.normalize import normalize
 from actorsh.paths import user_data_dir
 
 FILE_NAME = "learned_words.json"
+LOCK_SUFFIX = ".lock"
+"""The lock file beside the data file: ``learned_words.json.lock``."""
 FORMAT_VERSION = 1
 MAX_WORD_CHARS = 40
 
@@ -87,8 +99,9 @@ class UserLexicon:
     def learn(self, word: str, basic: str, *, now: datetime | None = None) -> "UserLexicon":
         """Remember ``word`` → ``basic``, write the file atomically, return the new lexicon.
 
-        The file is re-read first so that entries written by another actorsh process in
-        the meantime are kept.
+        Under the file's lock the file is re-read and only this word is changed, so words
+        written by another actorsh process in the meantime are kept and this answer, the
+        latest, wins over any older one; the returned lexicon is what the file now holds.
 
         Raises
         ------
@@ -113,30 +126,70 @@ class UserLexicon:
         if self.problem is not None:
             raise DataError(self.problem, self.problem)
         stamp = (now or datetime.now(timezone.utc)).isoformat(timespec="seconds")
-        words, learned_at = dict(self.words), dict(self.learned_at)
-        if self.path is not None:
-            on_disk, on_disk_at = _read(self.path)
-            words, learned_at = {**on_disk, **words}, {**on_disk_at, **learned_at}
-        words[key] = basic
-        learned_at[key] = stamp
-        if self.path is not None:
-            write_text_atomic(self.path, _dump(words, learned_at))
-        return UserLexicon(path=self.path, words=words, learned_at=learned_at)
+
+        def add(words: dict[str, str], learned_at: dict[str, str]) -> None:
+            words[key] = basic
+            learned_at[key] = stamp
+
+        return self._change(add)
 
     def forget(self, word: str) -> "UserLexicon":
         """Remove ``word`` (no-op when absent), write atomically, return the new lexicon."""
         if self.problem is not None:
             raise DataError(self.problem, self.problem)
         key = word_key(word)
-        words, learned_at = dict(self.words), dict(self.learned_at)
-        if self.path is not None:
-            on_disk, on_disk_at = _read(self.path)
-            words, learned_at = {**on_disk, **words}, {**on_disk_at, **learned_at}
-        words.pop(key, None)
-        learned_at.pop(key, None)
-        if self.path is not None:
+
+        def remove(words: dict[str, str], learned_at: dict[str, str]) -> None:
+            words.pop(key, None)
+            learned_at.pop(key, None)
+
+        return self._change(remove)
+
+    def _change(self, edit: Callable[[dict[str, str], dict[str, str]], None]) -> "UserLexicon":
+        """Apply ``edit`` to the file's current entries under the lock and write them back.
+
+        The result is what the file now holds: other processes' words are kept and this
+        process's older copies never overwrite newer answers.
+        """
+        if self.path is None:  # in memory only
+            words, learned_at = dict(self.words), dict(self.learned_at)
+            edit(words, learned_at)
+            return UserLexicon(path=None, words=words, learned_at=learned_at)
+        with _locked(self.path):
+            words, learned_at = _read(self.path)
+            edit(words, learned_at)
             write_text_atomic(self.path, _dump(words, learned_at))
         return UserLexicon(path=self.path, words=words, learned_at=learned_at)
+
+
+@contextmanager
+def _locked(path: Path) -> Iterator[None]:
+    """Hold an exclusive lock on ``path``'s lock file (``NAME.lock``) while the block runs.
+
+    The lock file, not the data file, is locked: the data file is replaced by a rename on
+    every write, and a lock on a replaced file would guard nothing. Where ``fcntl`` does not
+    exist (Windows) the block runs unlocked.
+
+    Raises
+    ------
+    OutputError
+        When the lock file cannot be created (read-only or missing folder, …).
+    """
+    if fcntl is None:
+        yield
+        return
+    lock_path = path.with_name(path.name + LOCK_SUFFIX)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as exc:
+        raise OutputError(f"覚えた言葉のロックファイル {lock_path} を作れません: {os_reason(exc)}",
+                          f"cannot create the learned-words lock file {lock_path}: {os_reason(exc)}") from exc
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # closing releases the lock
 
 
 def _damaged(path: Path, why_ja: str, why_en: str) -> DataError:
@@ -155,8 +208,8 @@ def _read(path: Path) -> tuple[dict[str, str], dict[str, str]]:
         return {}, {}
     except OSError as exc:
         raise DataError(
-            f"覚えた言葉のファイル {path} を読めません: {exc.strerror or exc}",
-            f"cannot read the learned-words file {path}: {exc.strerror or exc}",
+            f"覚えた言葉のファイル {path} を読めません: {os_reason(exc)}",
+            f"cannot read the learned-words file {path}: {os_reason(exc)}",
         ) from exc
     try:
         data: Any = json.loads(raw.decode("utf-8"))

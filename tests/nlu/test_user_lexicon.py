@@ -28,7 +28,8 @@ def test_round_trip(isolated_home: Path) -> None:
     assert again.basic_of("てくてく") == "joy" and again.basic_of("ヨチヨチ") == "fear"
     data = json.loads(default_path().read_text("utf-8"))
     assert data["version"] == 1 and data["words"]["てくてく"]["basic"] == "joy"
-    assert [p.name for p in isolated_home.iterdir()] == ["learned_words.json"], "no temporary files left"
+    assert sorted(p.name for p in isolated_home.iterdir()) == ["learned_words.json", "learned_words.json.lock"], (
+        "no temporary files left")
     assert user.words == again.words
 
 
@@ -118,4 +119,4 @@ def test_crash_during_write_keeps_old_file(monkeypatch: pytest.MonkeyPatch) -> N
     with pytest.raises(OutputError):
         UserLexicon.load().learn("すたすた", "sad")
     assert default_path().read_bytes() == before
-    assert [p.name for p in default_path().parent.iterdir()] == ["learned_words.json"]
+    assert sorted(p.name for p in default_path().parent.iterdir()) == ["learned_words.json", "learned_words.json.lock"]
