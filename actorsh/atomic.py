@@ -7,7 +7,7 @@ import tempfile
 from pathlib import Path
 from typing import Any, BinaryIO, Callable
 
-from actorsh.errors import OutputError
+from actorsh.errors import OutputError, os_reason
 
 
 def _current_umask() -> int:
@@ -41,8 +41,8 @@ def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], None]
 
     def failure(exc: OSError) -> OutputError:
         return OutputError(
-            f"{subject_ja}{target} に書き込めません: {exc.strerror or exc}",
-            f"cannot write {subject_en}{target}: {exc.strerror or exc}",
+            f"{subject_ja}{target} に書き込めません: {os_reason(exc)}",
+            f"cannot write {subject_en}{target}: {os_reason(exc)}",
         )
 
     try:

@@ -68,3 +68,47 @@ class OutputError(ActorshError):
     """Output could not be written."""
 
     exit_code = EXIT_OUTPUT
+
+
+_OS_REASONS: dict[str, tuple[str, str]] = {
+    "ENOENT": ("ファイルやフォルダがありません", "no such file or folder"),
+    "EACCES": ("読み書きする権限がありません", "permission denied"),
+    "EPERM": ("この操作は許されていません", "operation not permitted"),
+    "EISDIR": ("ファイルではなくフォルダです", "it is a folder, not a file"),
+    "ENOTDIR": ("途中の名前がフォルダではありません", "a part of the path is not a folder"),
+    "ENOSPC": ("ディスクの空きがありません", "no space left on the disk"),
+    "EDQUOT": ("ディスクの割り当て量を超えました", "disk quota exceeded"),
+    "EROFS": ("読み取り専用の場所です", "read-only file system"),
+    "EEXIST": ("同じ名前がもうあります", "it already exists"),
+    "ENAMETOOLONG": ("名前が長すぎます", "the name is too long"),
+    "ELOOP": ("シンボリックリンクが循環しています", "too many levels of symbolic links"),
+    "EMFILE": ("開いているファイルが多すぎます", "too many open files"),
+    "ENFILE": ("開いているファイルが多すぎます", "too many open files"),
+    "EIO": ("入出力エラーです（ディスクや接続を確かめてください）", "input/output error (check the disk or connection)"),
+    "EBUSY": ("使用中です", "the resource is busy"),
+    "ETXTBSY": ("実行中のファイルです", "the file is being executed"),
+    "EFBIG": ("ファイルが大きすぎます", "the file is too large"),
+    "EINVAL": ("この場所では使えない名前か操作です", "invalid name or operation here"),
+    "EADDRINUSE": ("そのポートはもう使われています", "the address is already in use"),
+    "EADDRNOTAVAIL": ("そのアドレスはこの計算機にありません", "the address is not available on this machine"),
+    "ECONNREFUSED": ("接続を拒否されました", "connection refused"),
+    "EHOSTUNREACH": ("相手に届きません", "no route to the host"),
+    "ENETUNREACH": ("ネットワークに届きません", "the network is unreachable"),
+}
+"""errno name → our own words for it (the OS's text is English whatever ``--lang`` says)."""
+
+
+def os_reason(exc: OSError) -> str:
+    """Why an OS call failed, in the current language (``ENOENT`` → 「ファイルやフォルダがありません」).
+
+    The file name is not included (callers name it); an errno without our own words keeps
+    the OS's text and its errno name.
+    """
+    import errno
+
+    name = errno.errorcode.get(exc.errno or -1, "")
+    if name in _OS_REASONS:
+        return tr(*_OS_REASONS[name])
+    text = exc.strerror or str(exc) or type(exc).__name__
+    return f"{text} ({name})" if name else text
+

@@ -9,15 +9,16 @@ from __future__ import annotations
 
 import os
 
-_LANGUAGES = ("ja", "en")
-_current = os.environ.get("ACTORSH_LANG", "ja") if os.environ.get("ACTORSH_LANG") in _LANGUAGES else "ja"
+LANGUAGES: tuple[str, ...] = ("ja", "en")
+"""The message languages (``--lang``)."""
+_current = os.environ.get("ACTORSH_LANG", "ja") if os.environ.get("ACTORSH_LANG") in LANGUAGES else "ja"
 
 
 def set_language(lang: str) -> None:
     """Select the language of every later message (``ja`` or ``en``)."""
     global _current
-    if lang not in _LANGUAGES:
-        raise ValueError(f"unknown language {lang!r}; choose from {_LANGUAGES}")
+    if lang not in LANGUAGES:
+        raise ValueError(f"unknown language {lang!r}; choose from {LANGUAGES}")
     _current = lang
 
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from actorsh.bvh.document import BvhDocument, BvhJoint
 from actorsh.bvh.syntax import CANONICAL_CHANNEL, LINE_BREAK, NUMBER, TOKEN, header_value
-from actorsh.errors import DataError
+from actorsh.errors import DataError, os_reason
 
 
 class _Tokens:
@@ -217,7 +217,7 @@ def read_file_bytes(path: str | os.PathLike[str]) -> bytes:
     try:
         return Path(path).read_bytes()
     except OSError as exc:
-        raise DataError(f"{path} を読めません: {exc.strerror or exc}", f"cannot read {path}: {exc.strerror or exc}") from exc
+        raise DataError(f"{path} を読めません: {os_reason(exc)}", f"cannot read {path}: {os_reason(exc)}") from exc
 
 
 def _read_text(path: str | os.PathLike[str]) -> str:

@@ -19,17 +19,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     """Add the ``validate`` sub-command."""
     parser = subparsers.add_parser(
         "validate",
-        help="strict BVH check; exit 1 on any error / BVH を厳密に検査（エラーがあれば終了コード 1）",
-        description="Check BVH files against what actorsh writes and what importers need.",
+        help=tr("BVH を厳密に検査（エラーがあれば終了コード 1）", "strict BVH check; exit 1 on any error"),
+        description=tr("BVH ファイルを、actorsh が書く形式と読み込みツールが必要とする条件に照らして検査します。"
+                       "問題ごとに「ファイル:行: 種類: 説明 [コード]」を 1 行出します。",
+                       "Check BVH files against what actorsh writes and what importers need; one "
+                       "'FILE:LINE: severity: message [code]' line per issue."),
     )
-    parser.add_argument("files", nargs="+", metavar="FILE", help="BVH files to check")
+    parser.add_argument("files", nargs="+", metavar="FILE", help=tr("検査する BVH ファイル", "BVH files to check"))
     parser.add_argument(
         "--rotation-order",
         choices=ROTATION_ORDERS,
         default=DEFAULT_ROTATION_ORDER,
-        help=f"required rotation order (default {DEFAULT_ROTATION_ORDER}; ZYX for CMU tools)",
+        help=tr(f"求める回転の順序（既定 {DEFAULT_ROTATION_ORDER}。CMU の道具なら ZYX）",
+                f"required rotation order (default {DEFAULT_ROTATION_ORDER}; ZYX for CMU tools)"),
     )
-    parser.add_argument("--no-warnings", action="store_true", help="print errors only")
+    parser.add_argument("--no-warnings", action="store_true", help=tr("エラーだけを表示", "print errors only"))
     parser.set_defaults(handler=run)
 
 

@@ -30,19 +30,32 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     """Add the ``walk`` sub-command."""
     parser = subparsers.add_parser(
         "walk",
-        help="write one walk as BVH / 歩行を1つ BVH に書き出す",
-        description="Generate one walk from parameters (--set) or a lexicon word (--word) and write it as BVH.",
+        help=tr("歩行を 1 つ BVH に書き出す", "write one walk as BVH"),
+        description=tr("生成器のパラメータ（--set）か感情語（--word）から歩行を 1 つ作り、BVH に書き出します。",
+                       "Generate one walk from parameters (--set) or an emotion word (--word) and write it as BVH."),
     )
-    parser.add_argument("--word", metavar="W", help="lexicon emotion word, any known spelling (e.g. とぼとぼ)")
-    parser.add_argument("--intensity", type=float, default=1.0, metavar="X", help="strength of the word's manner, 0–1.5 (default 1)")
-    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="set a parameter (see --list)")
+    parser.add_argument("--word", metavar="W", help=tr(
+        "感情語（語彙のどの書き方でも可。例: とぼとぼ。一覧は actorsh words）",
+        "emotion word, any spelling the lexicon knows (e.g. とぼとぼ; list: actorsh words)"))
+    parser.add_argument("--intensity", type=float, default=1.0, metavar="X", help=tr(
+        "感情語の歩き方の強さ 0〜1.5（既定 1）", "strength of the word's manner, 0–1.5 (default 1)"))
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help=tr(
+        "パラメータを指定（一覧は --list）", "set a parameter (see --list)"))
     length = parser.add_mutually_exclusive_group()
-    length.add_argument("--cycles", type=int, metavar="N", help="whole gait cycles (default 2)")
-    length.add_argument("--seconds", type=float, metavar="S", help="duration, rounded to whole cycles")
-    parser.add_argument("--fps", type=float, default=60.0, metavar="F", help="frames per second (default 60)")
-    parser.add_argument("--seed", type=int, default=0, metavar="N", help="seed of the stride-to-stride variation")
-    parser.add_argument("-o", "--output", metavar="FILE", help="BVH file to write, or - for stdout")
-    parser.add_argument("--list", action="store_true", help="list the parameters with units, ranges and defaults")
+    length.add_argument("--cycles", type=int, metavar="N", help=tr(
+        "歩行周期の数（既定 2: 継ぎ目なく繰り返せる最短の長さ。シェルの既定 4 はビューアで見比べる長さ）",
+        "whole gait cycles (default 2: the shortest seamless loop; the shell's 4 is for watching in a viewer)"))
+    length.add_argument("--seconds", type=float, metavar="S", help=tr(
+        "長さ（秒）。周期の整数倍に丸めます", "duration in seconds, rounded to whole cycles"))
+    parser.add_argument("--fps", type=float, default=60.0, metavar="F", help=tr(
+        "フレームレート（既定 60: 編集ツール向けのなめらかさ。シェルの既定 30 は 1 手を数ミリ秒に保つため）",
+        "frames per second (default 60: smooth for editing tools; the shell's 30 keeps a turn within a few ms)"))
+    parser.add_argument("--seed", type=int, default=0, metavar="N", help=tr(
+        "歩幅ごとのゆらぎの乱数の種（既定 0）", "seed of the stride-to-stride variation (default 0)"))
+    parser.add_argument("-o", "--output", metavar="FILE", help=tr(
+        "書き出す BVH ファイル（- なら標準出力）", "BVH file to write, or - for stdout"))
+    parser.add_argument("--list", action="store_true", help=tr(
+        "パラメータの単位・範囲・既定値を一覧表示", "list the parameters with units, ranges and defaults"))
     parser.set_defaults(handler=run)
 
 

@@ -22,7 +22,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Callable, Iterator, Mapping
 
-from actorsh.errors import DataError, UsageError
+from actorsh.errors import DataError, UsageError, os_reason
 from actorsh.motion.params import DEFAULTS, SPEC_BY_NAME
 from actorsh.paths import LEXICON_DIR
 
@@ -162,7 +162,7 @@ def _read_bytes(path: Path) -> bytes:
     except FileNotFoundError:
         raise _error(path, None, "ファイルがありません", "file is missing") from None
     except OSError as exc:
-        raise _error(path, None, f"読み込めません（{exc.strerror}）", f"cannot be read ({exc.strerror})") from None
+        raise _error(path, None, f"読み込めません（{os_reason(exc)}）", f"cannot be read ({os_reason(exc)})") from None
 
 
 def _rows(path: Path, data: bytes, columns: tuple[str, ...]) -> Iterator[_Row]:

@@ -25,7 +25,7 @@ from typing import Iterable, Mapping, Sequence
 import numpy as np
 
 from actorsh.atomic import write_text_atomic
-from actorsh.errors import DataError
+from actorsh.errors import DataError, os_reason
 from actorsh.motion import gait
 from actorsh.motion.params import PARAM_NAMES, SPEC_BY_NAME
 from actorsh.paths import DATA_DIR
@@ -288,7 +288,7 @@ def load_corpus(path: str | Path | None = None, *, lexicon: Lexicon | None = Non
         raise _error(target, None, "ファイルがありません（actorsh corpus build で作れます）",
                      "file is missing (actorsh corpus build makes it)") from None
     except OSError as exc:
-        raise _error(target, None, f"読み込めません（{exc.strerror}）", f"cannot be read ({exc.strerror})") from None
+        raise _error(target, None, f"読み込めません（{os_reason(exc)}）", f"cannot be read ({os_reason(exc)})") from None
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:

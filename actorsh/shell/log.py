@@ -6,9 +6,11 @@ A log file holds one or more sessions, each opened by a ``start`` record::
      "weighted": true, "seed": 7, "corpus": "<sha256>", "lang": "ja", "out": "…"}
     {"event": "turn", "time": "…", "elapsed": 3.52, "line": 1, "input": "うきうき",
      "intent": "emotion", "feedback": null, "word": "うきうき", "basic": "joy",
-     "motion": "m0217", "bvh": "…/0001.bvh", "search": 1, "satisfaction": null}
+     "motion": "m0217", "bvh": "…/0001.bvh", "search": 1, "satisfaction": null, "learned": null}
 
-``elapsed`` is seconds since the session started (monotonic clock). Because every record
+``elapsed`` is seconds since the session started (monotonic clock). ``learned`` is
+``{"word": "てくてく", "basic": "joy"}`` on the line whose answer taught a word (saved in
+``learned_words.json``), so a session can be audited and replayed with what it taught. Because every record
 is written whole and fsynced before the next line is read, killing the process loses no
 completed turn; a torn last line (power loss mid-write) is skipped by :func:`read_log`.
 """
@@ -22,7 +24,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Callable, Iterator, TextIO
 
-from actorsh.errors import DataError, OutputError
+from actorsh.errors import DataError, OutputError, os_reason
 from actorsh.i18n import tr
 
 LOG_FORMAT = 1
@@ -76,8 +78,8 @@ class SessionLog:
             if _ends_torn(self.path):  # a torn last line: start ours on a line of its own
                 self._file.write("\n")
         except OSError as exc:
-            raise OutputError(f"ログ {self.path} を開けません: {exc.strerror or exc}",
-                              f"cannot open the log {self.path}: {exc.strerror or exc}") from exc
+            raise OutputError(f"ログ {self.path} を開けません: {os_reason(exc)}",
+                              f"cannot open the log {self.path}: {os_reason(exc)}") from exc
         self.write({"event": "start", "time": _now_iso(), "format": LOG_FORMAT, **header})
 
     def write(self, record: dict[str, Any]) -> None:
@@ -90,8 +92,8 @@ class SessionLog:
             self._file.flush()
             os.fsync(self._file.fileno())
         except OSError as exc:
-            raise OutputError(f"ログ {self.path} に書けません: {exc.strerror or exc}",
-                              f"cannot write the log {self.path}: {exc.strerror or exc}") from exc
+            raise OutputError(f"ログ {self.path} に書けません: {os_reason(exc)}",
+                              f"cannot write the log {self.path}: {os_reason(exc)}") from exc
 
     def turn(self, record: dict[str, Any]) -> None:
         """Append a ``turn`` record stamped with the time and the seconds since start."""
@@ -121,8 +123,8 @@ def read_log(path: Path, warn: Callable[[str], None] | None = None) -> Iterator[
     try:
         text = Path(path).read_text(encoding="utf-8", errors="replace")
     except OSError as exc:
-        raise DataError(f"ログ {path} を読めません: {exc.strerror or exc}",
-                        f"cannot read the log {path}: {exc.strerror or exc}") from exc
+        raise DataError(f"ログ {path} を読めません: {os_reason(exc)}",
+                        f"cannot read the log {path}: {os_reason(exc)}") from exc
     skipped: list[int] = []
     for number, raw in enumerate(text.split("\n"), start=1):
         raw = raw.strip()

@@ -38,13 +38,13 @@ def add_shell_options(parser: argparse.ArgumentParser) -> None:
         "1 行 1 指示のファイルを実行(- は標準入力)", "replay one instruction per line from FILE (- = stdin)"))
     group.add_argument("--json", action="store_true", dest="shell_json", help=tr(
         "1 行ごとに JSON を 1 行出力", "print one JSON object per input line"))
-    group.add_argument("--out", metavar="DIR", help=tr(
+    group.add_argument("--out", metavar="DIR", dest="shell_out", help=tr(
         "歩行 BVH の出力先(既定: データフォルダ/sessions/日時)", "folder for the walks (default: data dir/sessions/<time>)"))
     group.add_argument("--seed", type=int, metavar="N", dest="shell_seed",
                        help=tr("乱数の種(同じ種と入力なら同じ結果)", "random seed (same seed and input → same walks)"))
     group.add_argument("--unweighted", action="store_true", dest="shell_unweighted", help=tr(
         "重みなしの木(システム I)", "the unweighted tree (System I)"))
-    group.add_argument("--policy", default="paper", metavar="NAME", help=tr(
+    group.add_argument("--policy", default="paper", metavar="NAME", dest="shell_policy", help=tr(
         f"探索方針(既定 paper; {', '.join(sorted(POLICIES))})",
         f"search policy (default paper; {', '.join(sorted(POLICIES))})"))
     group.add_argument("--corpus", metavar="DIR", help=tr(
@@ -59,10 +59,36 @@ def add_shell_options(parser: argparse.ArgumentParser) -> None:
         "VMC (OSC) で送信(既定 127.0.0.1:39539)", "stream over VMC (OSC) (default 127.0.0.1:39539)"))
     group.add_argument("--allow-remote", action="store_true", help=tr(
         "ローカル以外のアドレスを許可", "allow non-local addresses for --web/--vmc"))
-    group.add_argument("--cycles", type=int, default=DEFAULT_CYCLES, metavar="N", help=tr(
-        f"歩行の周期数(既定 {DEFAULT_CYCLES})", f"gait cycles per walk (default {DEFAULT_CYCLES})"))
-    group.add_argument("--fps", type=float, default=DEFAULT_FPS, metavar="F", help=tr(
-        f"フレームレート(既定 {DEFAULT_FPS:g})", f"frame rate (default {DEFAULT_FPS:g})"))
+    group.add_argument("--cycles", type=int, default=DEFAULT_CYCLES, metavar="N", dest="shell_cycles", help=tr(
+        f"歩行の周期数(既定 {DEFAULT_CYCLES}: ビューアが繰り返す前に歩き方を見て取れる長さ。"
+        "actorsh walk の既定 2 は継ぎ目なく繰り返せる最短の長さ)",
+        f"gait cycles per walk (default {DEFAULT_CYCLES}: long enough to judge the manner before a viewer "
+        "loops; actorsh walk's 2 is the shortest seamless loop)"))
+    group.add_argument("--fps", type=float, default=DEFAULT_FPS, metavar="F", dest="shell_fps", help=tr(
+        f"フレームレート(既定 {DEFAULT_FPS:g}: 1 手ごとの生成・書き出し・送信を数ミリ秒に保つ。"
+        "actorsh walk の既定 60 は編集用のなめらかなファイル向け)",
+        f"frame rate (default {DEFAULT_FPS:g}: keeps each turn's regenerate, write and stream within a few ms; "
+        "actorsh walk's 60 suits a smooth file for editing)"))
+    group.add_argument("--realtime", action="store_true", help=tr(
+        "--script で、見せた歩行ごとにその長さだけ待つ(--vmc・--web で各歩行を 1 回ずつ実時間で流す)",
+        "with --script, wait out each presented walk's length (so --vmc / --web play every walk once in real time)"))
+    SHELL_OPTIONS.update({action.dest: (action.option_strings[0], action.default) for action in group._group_actions})
+
+
+SHELL_OPTIONS: dict[str, tuple[str, Any]] = {}
+"""``dest`` → (option string, default) of every shell option (filled by :func:`add_shell_options`)."""
+
+
+def shell_options_given(args: argparse.Namespace) -> list[str]:
+    """The shell options set on the command line (away from their defaults), e.g. ``["--seed"]``.
+
+    A sub-command ignores them, except those it names in its ``uses_shell_options`` default
+    (``model show`` reads ``--corpus``); :mod:`actorsh.cli` refuses the rest instead of
+    ignoring them silently. Every shell option has a ``dest`` no sub-command uses.
+    """
+    used = set(getattr(args, "uses_shell_options", ()))
+    return [option for dest, (option, default) in SHELL_OPTIONS.items()
+            if dest not in used and getattr(args, dest, default) != default]
 
 
 # ---------------------------------------------------------------------------------------
@@ -92,12 +118,12 @@ def _check_args(args: argparse.Namespace) -> None:
     if args.shell_json and args.pipe:
         raise UsageError("--json と --pipe は同時に使えません(どちらも標準出力を使います)",
                          "--json and --pipe cannot be combined (both use stdout)")
-    if args.policy not in POLICIES:
-        raise UsageError(f"探索方針 {args.policy!r} はありません({', '.join(sorted(POLICIES))})",
-                         f"no search policy {args.policy!r} (choose from {', '.join(sorted(POLICIES))})")
-    if not 1 <= args.cycles <= 20:
+    if args.shell_policy not in POLICIES:
+        raise UsageError(f"探索方針 {args.shell_policy!r} はありません({', '.join(sorted(POLICIES))})",
+                         f"no search policy {args.shell_policy!r} (choose from {', '.join(sorted(POLICIES))})")
+    if not 1 <= args.shell_cycles <= 20:
         raise UsageError("--cycles は 1〜20 です", "--cycles must be 1-20")
-    if not 10.0 <= args.fps <= 240.0:
+    if not 10.0 <= args.shell_fps <= 240.0:
         raise UsageError("--fps は 10〜240 です", "--fps must be 10-240")
 
 
@@ -131,7 +157,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
         space = SearchSpace.from_corpus(model, corpus)
         corpus_hash = corpus.content_hash()
         walks = corpus.walks
-        cycles, fps = args.cycles, args.fps
+        cycles, fps = args.shell_cycles, args.shell_fps
 
         def render(index: int) -> str:
             if index >= len(walks):  # synthesised by the policy (e.g. --policy proto / synth)
@@ -141,20 +167,20 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
 
     seed = args.shell_seed if args.shell_seed is not None else random.SystemRandom().randrange(2**31)
     try:
-        policy = make_policy(args.policy, space, seed)
+        policy = make_policy(args.shell_policy, space, seed)
     except ValueError as exc:  # e.g. a synthesising policy over an imported library
-        raise UsageError(f"探索方針 {args.policy} はこのコーパスでは使えません: {exc}",
-                         f"the search policy {args.policy} cannot run on this corpus: {exc}") from exc
+        raise UsageError(f"探索方針 {args.shell_policy} はこのコーパスでは使えません: {exc}",
+                         f"the search policy {args.shell_policy} cannot run on this corpus: {exc}") from exc
     user = UserLexicon.load(strict=False)
     if user.problem:
         print(tr(f"警告: {user.problem}", f"warning: {user.problem}"), file=warn)
-    folder = Path(args.out) if args.out else session_folder(user_data_dir() / "sessions")
+    folder = Path(args.shell_out) if args.shell_out else session_folder(user_data_dir() / "sessions")
     for place in (folder, user_data_dir(), *recent_session_folders(user_data_dir() / "sessions")):
         remove_stale_temporaries(place)  # leftovers of a killed earlier run
 
     sinks = build_sinks(args)
     stage = Stage(folder, render, sinks)
-    header = {"policy": args.policy, "weighted": weighted, "seed": seed, "corpus": corpus_hash,
+    header = {"policy": args.shell_policy, "weighted": weighted, "seed": seed, "corpus": corpus_hash,
               "model": model.content_hash, "lang": language(), "out": str(folder),
               "mode": "script" if args.script is not None else "repl"}
     try:
@@ -180,7 +206,7 @@ def _library_space(args: argparse.Namespace, weighted: bool) -> tuple[Any, Any, 
     model = library.model(weighted)
     ids = library.ids
     space = SearchSpace(model, tuple(library.labels), tuple(b or "" for b in library.basics), (1.0,) * len(ids))
-    loops = max(1, args.cycles // 4)
+    loops = max(1, args.shell_cycles // 4)
 
     def render(index: int) -> str:
         return library.clip_bvh(ids[index], loops=loops)
@@ -200,11 +226,12 @@ def run_shell(args: argparse.Namespace) -> int:
         script = "-"
         args.script = "-"
     human = sys.stderr if args.pipe else sys.stdout
+    lines = script_lines(script) if script is not None else None  # a bad script file: refused before any output
     shell = build_shell(args)
     try:
-        if script is not None:
-            return run_script(shell, script_lines(script), as_json=bool(args.shell_json), out=sys.stdout,
-                              human=human)
+        if lines is not None:
+            return run_script(shell, lines, as_json=bool(args.shell_json), out=sys.stdout, human=human,
+                              realtime=bool(args.realtime))
         return _run_repl(shell, args)
     finally:
         shell.close()
@@ -221,5 +248,5 @@ def _run_repl(shell: Any, args: argparse.Namespace) -> int:
     console = Console(file=stream, highlight=False)
     output = create_output(stdout=stream) if args.pipe else None
     session = make_prompt_session(shell, learning_index(shell), user_data_dir() / HISTORY_FILE, output=output)
-    code = run_repl(shell, console, session, weighted=not args.shell_unweighted, policy=args.policy)
+    code = run_repl(shell, console, session, weighted=not args.shell_unweighted, policy=args.shell_policy)
     return EXIT_OUTPUT if shell.output_failed else code

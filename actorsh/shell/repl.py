@@ -162,7 +162,7 @@ def make_prompt_session(shell: Any, index: WordIndex | Callable[[], WordIndex], 
     from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 
     def toolbar() -> str:
-        return toolbar_text(shell_info(shell), shell.session.line + 1)
+        return toolbar_text(shell_info(shell), shell.session.line + 1, shell.session.space.n_walks)
 
     return PromptSession(
         completer=make_completer(index), complete_while_typing=True, history=history_for(history_path),
@@ -187,6 +187,7 @@ def run_repl(shell: Any, console: Any, prompt_session: Any, *, weighted: bool, p
     folder = shell.stage.folder
     console.print(tr(f"歩行の BVH は {folder} に書き出します（最新は latest.bvh）。",
                      f"Walks are written to {folder} (the newest is latest.bvh)."), markup=False)
+    first = True  # the first walk line is followed by how to read it
     while not shell.quit:
         try:
             text = prompt_session.prompt(prompt_message(shell.session.prompt_kind))
@@ -195,7 +196,8 @@ def run_repl(shell: Any, console: Any, prompt_session: Any, *, weighted: bool, p
         except EOFError:  # Ctrl-D
             break
         record = shell.run_line(text)
-        turn = shell.last
-        print_turn(console, record, presented=bool(turn and turn.presented))
+        presented = bool(shell.last and shell.last.presented and record.get("motion"))
+        print_turn(console, record, presented=presented, first=first)
+        first = first and not presented
     console.print(tr("またどうぞ。", "Bye."))
     return 0

@@ -100,8 +100,10 @@ class _Pending:
 
 
 def help_text() -> str:
-    """What the shell understands, for ``help`` / ``ヘルプ`` / ``?``."""
-    return tr(
+    """What the shell understands, for ``help`` / ``ヘルプ`` / ``?`` (with how to read a walk line)."""
+    from actorsh.shell.render import walk_legend
+
+    return "\n".join((tr(
         "気持ちを日本語で伝えると、その気持ちで歩きます。\n"
         "  気持ち     うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って\n"
         "  違うとき   全然違う（別の大きなグループへ）\n"
@@ -117,7 +119,7 @@ def help_text() -> str:
         "  other      戻して (back one) / もう一回 (replay) / help / 終わり (Ctrl-D)\n"
         "Unknown words: you are asked which of 1 joy / 2 sadness / 3 anger / 4 fear\n"
         "is closest, and the answer is learned.",
-    )
+    ), walk_legend()))
 
 
 class Session:

@@ -22,6 +22,7 @@ from typing import Any, Callable
 
 from actorsh.atomic import write_text_atomic
 from actorsh.errors import OutputError
+from actorsh.i18n import tr
 from actorsh.shell.session import Session, Turn, motion_info, turn_json
 
 LATEST = "latest.bvh"
@@ -164,14 +165,18 @@ class Shell:
         self.log = log
         self.last: Turn | None = None
         self.last_path: Path | None = None
+        self.last_text: str | None = None
+        """BVH text of the walk the last line presented (``None`` when it presented none)."""
         self.output_failed = False
         self._paths: dict[int, Path] = {}
+        self._accepted: tuple[int, int] | None = None  # (walk, search) the last 決定 named
 
     def run_line(self, text: str) -> dict[str, Any]:
         """Handle one input line; the returned dict is its ``--json`` object."""
         turn = self.session.handle(text)
         path = self._paths.get(turn.walk) if turn.walk is not None else None
         message = turn.message
+        self.last_text = None
         if turn.presented and turn.walk is not None:
             info = {**motion_info(self.session.space, turn.walk, self.session.policy), "turn": turn.line}
             try:
@@ -181,6 +186,11 @@ class Shell:
                 self.output_failed = True
                 path = None
                 message = " ".join(m for m in (message, exc.message) if m)
+            self.last_text = self.stage.text(turn.walk)
+        if turn.intent == "accept" and turn.walk is not None and self._accepted != (turn.walk, turn.search):
+            self._accepted = (turn.walk, turn.search)  # name the chosen walk once (not again for the score)
+            chosen = self._chosen_text(turn.walk, path)
+            message = "\n".join(m for m in (chosen, message) if m)
         record = turn_json(turn, self.session.space, str(path) if path is not None else None, self.session.policy)
         record["message"] = message
         self.last, self.last_path = turn, path
@@ -192,6 +202,17 @@ class Shell:
                 record["message"] = " ".join(m for m in (record["message"], exc.message) if m)
         return record
 
+    def _chosen_text(self, walk: int, path: Path | None) -> str:
+        """「選んだ歩行: m0182 足取り軽く（喜び） — out/0003.bvh」 for a 決定."""
+        from actorsh.shell.render import basic_name
+
+        info = motion_info(self.session.space, walk, self.session.policy)
+        what = f"{info['id']} {info['word']}（{basic_name(info['basic'])}）"
+        if path is None:
+            return tr(f"選んだ歩行: {what}（ファイルには書き出せませんでした）",
+                      f"Chosen walk: {what} (it could not be written to a file)")
+        return tr(f"選んだ歩行: {what} — {path}", f"Chosen walk: {what} — {path}")
+
     @staticmethod
     def _log_record(turn: Turn, record: dict[str, Any]) -> dict[str, Any]:
         motion = record["motion"]
@@ -200,6 +221,8 @@ class Shell:
             "word": turn.word, "basic": turn.basic, "motion": motion["id"] if motion else None,
             "bvh": motion["bvh"] if motion else None, "presented": turn.presented, "search": turn.search,
             "level": turn.level, "satisfaction": turn.satisfaction,
+            # what the person taught on this line (saved in learned_words.json), for audit and replay
+            "learned": {"word": turn.learned, "basic": turn.basic} if turn.learned else None,
         }
 
     @property

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import Callable
 
-from actorsh.errors import UsageError
+from actorsh.errors import UsageError, os_reason
 from actorsh.i18n import tr
 from actorsh.sinks.base import PresentedWalk, Sink, SinkSet
 
@@ -119,8 +119,8 @@ def build_sinks(
             ) from None
         except OSError as exc:
             sinks.warn_once("web:bind", tr(
-                f"警告: ウェブ表示を {host}:{port} で開けません（{exc.strerror or exc}）。ウェブ表示なしで続けます。",
-                f"warning: cannot open the web view on {host}:{port} ({exc.strerror or exc}); continuing without it."))
+                f"警告: ウェブ表示を {host}:{port} で開けません（{os_reason(exc)}）。ウェブ表示なしで続けます。",
+                f"warning: cannot open the web view on {host}:{port} ({os_reason(exc)}); continuing without it."))
     if vmc is not None:
         from actorsh.sinks.vmc import DEFAULT_HOST as VMC_HOST, DEFAULT_PORT as VMC_PORT, VmcSink
 

@@ -59,9 +59,15 @@ def test_stdin_that_is_not_a_terminal_is_a_script(tmp_path: Path) -> None:
 
 
 def test_script_without_json_speaks_to_people(tmp_path: Path) -> None:
-    done = run(["--script", "-", "--seed", "1", "--out", "o"], tmp_path, stdin="とぼとぼ\nasdf\n")
+    done = run(["--script", "-", "--seed", "1", "--out", "o"], tmp_path, stdin="とぼとぼ\nasdf\n惜しい\n")
     assert done.returncode == 0
-    assert "▶ 0001" in done.stdout and "asdf" in done.stdout
+    lines = done.stdout.splitlines()
+    walks = [line for line in lines if line.startswith("▶ ")]
+    assert [line.split()[1] for line in walks] == ["o/0001.bvh", "o/0002.bvh"]  # the path, relative to the cwd
+    assert (tmp_path / "o" / "0002.bvh").is_file() and "asdf" in done.stdout
+    # the first walk line is explained once: the folder, then how to read 18:… › 72:… and [最初]
+    assert lines[1] == "BVH の書き出し先: o（いちばん新しい歩行は latest.bvh）"
+    assert lines[2].startswith("読み方: 18:") and done.stdout.count("読み方") == 1 and "[最初]" in done.stdout
 
 
 def test_english_messages(tmp_path: Path) -> None:
@@ -72,14 +78,14 @@ def test_english_messages(tmp_path: Path) -> None:
 def test_pipe_keeps_stdout_for_bvh_only(tmp_path: Path) -> None:
     done = run(["--pipe", "--seed", "1", "--out", "o"], tmp_path, stdin="うきうき\nasdf\n全然違う\n")
     assert done.returncode == 0, done.stderr
-    assert "▶ 0001" in done.stderr
+    assert "▶ o/0001.bvh" in done.stderr
     documents = [d for d in done.stdout.split("HIERARCHY") if d.strip()]
     assert not done.stdout.strip() or (done.stdout.startswith("HIERARCHY") and len(documents) == 2)
 
 
 @pytest.mark.parametrize("args, code", [
     (["--json", "--pipe"], 2),
-    (["--script", "missing.txt"], 2),
+    (["--script", "missing.txt"], 3),  # a missing input file is 3, as everywhere
     (["--policy", "nope"], 2),
     (["--cycles", "0"], 2),
 ])

@@ -91,9 +91,9 @@ def test_prompt_and_toolbar_texts() -> None:
     assert "1〜4" in prompt_message("basic") and "1〜5" in prompt_message("satisfaction")
     assert "まだ" in toolbar_text(None, 1)
     info = {"id": "m0001", "word": "うきうき", "basic": "joy", "cluster18": 5, "cluster72": 21, "leaf": 213}
-    text = toolbar_text(info, 3)
-    assert "うきうき" in text and "喜び" in text and "18:5 / 72:21 / 213" in text and "3 手目" in text
-    assert len(text) <= 80
+    text = toolbar_text(info, 3, 450)
+    assert "うきうき（喜び）" in text and "18:5 › 72:21" in text and "並び 213/450" in text and "3 手目" in text
+    assert _columns(text) <= 80
 
 
 def _columns(text: str) -> int:

@@ -91,7 +91,9 @@ def test_type_a_word_a_feedback_and_ctrl_d(tmp_path: Path) -> None:
         terminal.expect("▶")
         terminal.expect("指示>", after="▶")
         terminal.expect("手目", after="▶")  # the bottom toolbar shows the walk and the turn
-        assert "うきうき · 喜び · 18:" in terminal.seen.decode("utf-8", "replace")
+        seen = terminal.seen.decode("utf-8", "replace")
+        assert "うきうき（喜び） · 18:" in seen and "/450 · " in seen
+        assert "読み方: 18:" in seen  # the first walk line is explained
         terminal.type("全然違う\r")
         terminal.expect("▶", count=2)
         terminal.expect("指示>", after="▶")  # the next prompt is up: the terminal is in raw mode again
