@@ -9,6 +9,8 @@ from typing import Any
 
 from actorsh.errors import EXIT_OK
 from actorsh.i18n import tr
+from actorsh.nlu.basics import label, labels
+from actorsh.textwidth import table_lines
 
 
 def register(subparsers: Any) -> None:
@@ -21,7 +23,7 @@ def register(subparsers: Any) -> None:
             "Shows the normalised text, tokens, candidate words, the rule that matched and the result.",
         ),
     )
-    parser.add_argument("text", nargs="+", help=tr("調べる文（例: うきうき歩いて）", "text to look up (e.g. うきうき歩いて)"))
+    parser.add_argument("text", nargs="+", metavar="TEXT", help=tr("調べる文（例: うきうき歩いて）", "text to look up (e.g. うきうき歩いて)"))
     parser.add_argument("--json", action="store_true", help=tr("JSON 1 オブジェクトで出力", "print one JSON object"))
     parser.set_defaults(handler=run)
 
@@ -44,45 +46,151 @@ def run(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _tokens_text(tokens: list[dict[str, Any]]) -> list[str]:
-    return [
-        f"    {t['surface']}\t{t['pos']}\t{t['lemma'] or '-'}\t{t['reading'] or '-'}{'  (unknown)' if t['unknown'] else ''}"
-        for t in tokens
-    ]
+_MATCH = {
+    "exact": ("と完全に一致", "matches exactly"),
+    "lemma": ("と基本形で一致", "matches by its dictionary form"),
+    "reading": ("と読みで一致", "matches by reading"),
+    "variant": ("と別の書き方で一致", "matches as another spelling"),
+    "learned": ("としてあなたが教えた言葉", "is a word you taught"),
+    "lexicon": ("が ML-Ask の感情辞書にある", "is in the ML-Ask emotion dictionary"),
+    "label": ("がライブラリのラベル", "is a label of the library"),
+}
+"""How a word was found (``match``) as a phrase: 「嬉しい」は語彙の『嬉しい』と完全に一致."""
+
+_SOURCE = {"words": ("語彙の", "the lexicon's "), "aliases": ("語彙の", "the lexicon's "), "user": ("", ""),
+           "basic": ("基本感情の名前", "the basic emotion's name "), "mlask": ("", "")}
+
+_FEEDBACK = {"coarse": ("全然違う（別の大きなグループへ）", "not it at all (another big group)"),
+             "medium": ("ちょっと違う（近いグループへ）", "a little off (a nearby group)"),
+             "fine": ("惜しい（すぐ隣の歩き方へ）", "close (the walk right next to it)"),
+             "refine": ("いい感じ、もう少し（その方向で細かく）", "nearly (finer, in the same direction)")}
+
+_INTENT = {"accept": ("決定（いまの歩行に決める）", "accept (choose the walk shown)"),
+           "undo": ("戻す（一つ前の歩行へ）", "undo (back to the previous walk)"),
+           "replay": ("もう一度見せる", "replay the walk"), "help": ("ヘルプを表示", "show the help"),
+           "quit": ("終わる", "quit")}
+
+
+def _q(text: object) -> str:
+    return tr(f"「{text}」", f"“{text}”")
+
+
+def _feeling(word: str | None, basic: str | None, choices: list[str] | None = None) -> str:
+    """「嬉しい」（喜び） / 喜び / 喜び・悲しみのどれか."""
+    if basic:
+        name = label(basic)
+        return tr(f"{_q(word)}（{name}）", f"{_q(word)} ({name})") if word else name
+    if choices:
+        return tr(f"{labels(tuple(choices))}のどれか", f"one of {labels(tuple(choices))}")
+    return tr("気持ちは決まらない", "no single feeling")
+
+
+def _step_lines(step: dict[str, Any]) -> list[str]:
+    """One step of the trace as sentences (``[]`` for steps shown elsewhere)."""
+    kind = step.get("step")
+    if kind == "normalize":
+        if step.get("romaji"):
+            return [tr(f"正規化: ローマ字をかなにしました: {_q(step['text'])} → {_q(step['kana'])}",
+                       f"normalised: romaji read as kana: {_q(step['text'])} → {_q(step['kana'])}")]
+        return [tr(f"正規化: {_q(step['text'])}", f"normalised: {_q(step['text'])}")]
+    if kind == "tokens":
+        rows = [[t["surface"], t["pos"], t["lemma"] or "-", t["reading"] or "-",
+                 tr("（辞書にない語）", "(not in the dictionary)") if t["unknown"] else ""] for t in step["tokens"]]
+        head = [tr("表層", "surface"), tr("品詞", "part of speech"), tr("基本形", "lemma"), tr("読み", "reading"), ""]
+        return [tr("形態素に分けました:", "split into tokens:"), *("    " + line for line in table_lines([head, *rows]))]
+    if kind == "phrases":
+        if not step["matches"]:
+            return [tr("決まった言い回し: なし", "set phrases: none")]
+        return [tr(f"決まった言い回し: {_q(m['surface'])}は{_phrase_meaning(m)}",
+                   f"set phrase: {_q(m['surface'])} means {_phrase_meaning(m)}") for m in step["matches"]]
+    if kind == "degree":
+        if not step["words"]:
+            return [tr("程度を表す言葉: なし（強さ 1.0）", "degree words: none (strength 1.0)")]
+        words = tr("・", ", ").join(_q(w) for w in step["words"])
+        return [tr(f"程度を表す言葉: {words} → 強さ {step['intensity']}", f"degree words: {words} → strength {step['intensity']}")]
+    if kind == "candidates":
+        if not step["units"]:
+            return [tr("感情語の候補: なし", "emotion-word candidates: none")]
+        def unit(u: dict[str, Any]) -> str:
+            notes = ([tr(f"基本形 {u['key']}", f"lemma {u['key']}")] if u["key"] != u["surface"] else []) + (
+                [tr("打ち消し", "negated")] if u["negated"] else [])
+            return _q(u["surface"]) + (tr(f"（{'、'.join(notes)}）", f" ({', '.join(notes)})") if notes else "")
+
+        shown = tr("、", ", ").join(unit(u) for u in step["units"])
+        return [tr(f"感情語の候補: {shown}", f"emotion-word candidates: {shown}")]
+    if kind == "resolve":
+        lines = [_hit_sentence(hit) for hit in step["hits"]]
+        if step["unresolved"]:
+            words = tr("・", ", ").join(_q(w) for w in step["unresolved"])
+            lines.append(tr(f"知らない言葉: {words}（どの気持ちか尋ねます）", f"unknown words: {words} (the shell asks which feeling)"))
+        return lines
+    if kind == "whole":
+        how = tr(*_MATCH.get(step["match"], (step["match"], step["match"])))
+        return [tr(f"入力全体が語彙の『{step['word']}』{how} → {_feeling(step['word'], step['basic'])}",
+                   f"the whole input {how} the lexicon's “{step['word']}” → {_feeling(step['word'], step['basic'])}")]
+    if kind == "symbols":
+        return [tr(f"記号・顔文字から気持ちを読みました（{step['detail']}）", f"read a feeling from symbols ({step['detail']})")]
+    if kind == "result":
+        return []
+    rest = "  ".join(f"{k}={v}" for k, v in step.items() if k != "step")
+    return [f"{kind}: {rest}"]
+
+
+def _phrase_meaning(match: dict[str, Any]) -> str:
+    if match["intent"] == "feedback":
+        return tr(f"評価「{tr(*_FEEDBACK[match['value']])}」", f"the feedback “{tr(*_FEEDBACK[match['value']])}”") \
+            if match["value"] in _FEEDBACK else str(match["value"])
+    key = match["value"] if match["intent"] == "command" else match["intent"]
+    return tr(*_INTENT[key]) if key in _INTENT else f"{match['intent']} {match['value']}"
+
+
+def _hit_sentence(hit: dict[str, Any]) -> str:
+    """「嬉しく」は語彙の『嬉しい』と基本形で一致 → 喜び（打ち消されています）."""
+    how = tr(*_MATCH.get(hit["match"], (hit["match"], hit["match"])))
+    where = tr(*_SOURCE.get(hit["source"], ("", "")))
+    target = tr(f"『{hit['word']}』", f"“{hit['word']}”") if hit["word"] else ""
+    if hit["match"] == "lexicon":
+        head = tr(f"{_q(hit['surface'])}{how}（{hit['detail']}）", f"{_q(hit['surface'])} {how} ({hit['detail']})")
+    elif hit["source"] == "basic":
+        head = tr(f"{_q(hit['surface'])}は{where}", f"{_q(hit['surface'])} is {where}")
+    elif target:
+        head = tr(f"{_q(hit['surface'])}は{where}{target}{how}", f"{_q(hit['surface'])} {how} {where}{target}")
+    else:
+        head = tr(f"{_q(hit['surface'])}は{how.removeprefix('と').removeprefix('が')}",
+                  f"{_q(hit['surface'])} {how}")
+    negated = tr("（打ち消されています）", " (negated)") if hit["negated"] else ""
+    return tr("照合: ", "lookup: ") + f"{head} → {_feeling(None, hit['basic'], hit['choices'])}{negated}"
+
+
+def _result_sentence(body: dict[str, Any]) -> str:
+    """What the whole input asks for, as one sentence."""
+    intent = body["intent"]
+    strength = tr(f"（強さ {body['intensity']}）", f" (strength {body['intensity']})") if body["intensity"] != 1.0 else ""
+    feeling = _feeling(body["word"], body["basic"]) if body["basic"] else ""
+    if intent == "emotion":
+        return tr(f"{feeling}の気持ちで歩く指示です{strength}。", f"walk with the feeling {feeling}{strength}.")
+    if intent == "feedback":
+        kind = tr(*_FEEDBACK.get(body["feedback"], (body["feedback"], body["feedback"])))
+        also = tr(f"。気持ちを{feeling}に変えます{strength}", f"; change the feeling to {feeling}{strength}") if feeling else ""
+        return tr(f"評価「{kind}」です{also}。", f"the feedback “{kind}”{also}.")
+    if intent in ("accept", "undo", "replay"):
+        return tr(f"{tr(*_INTENT[intent])}の指示です。", f"{tr(*_INTENT[intent])}.")
+    if intent == "command":
+        what = tr(*_INTENT[body["command"]]) if body["command"] in _INTENT else str(body["command"])
+        return tr(f"コマンド: {what}。", f"command: {what}.")
+    if intent == "empty":
+        return tr("何も入力されていません。", "nothing was typed.")
+    if intent == "unknown":
+        return tr("分からない入力です（シェルは次の質問をします）。", "not understood (the shell asks the question below).")
+    return tr(f"意図 {intent}。", f"intent {intent}.")
 
 
 def render(body: dict[str, Any]) -> str:
-    """Plain-text report of one :meth:`Instruction.to_json` (with ``steps``)."""
-    lines = [tr("入力", "input") + f": {body['input']}"]
+    """Plain-text report of one :meth:`Instruction.to_json` (with ``steps``), a sentence per step."""
+    lines = [tr("入力", "input") + f": {_q(body['input'])}"]
     for step in body["steps"]:
-        kind = step["step"]
-        if kind == "normalize":
-            lines.append(tr("正規化", "normalised") + f": {step['text']}" + (f" → {step['kana']}" if step["romaji"] else ""))
-        elif kind == "tokens":
-            lines.append(tr("形態素 (表層 品詞 語彙素 読み)", "tokens (surface POS lemma reading)") + ":")
-            lines.extend(_tokens_text(step["tokens"]))
-        elif kind == "phrases":
-            found = ", ".join(f"{m['surface']} → {m['intent']}:{m['value']}" for m in step["matches"]) or "-"
-            lines.append(tr("句", "phrases") + f": {found}")
-        elif kind == "degree":
-            lines.append(tr("程度", "degree") + f": {', '.join(step['words']) or '-'} → {step['intensity']}")
-        elif kind == "candidates":
-            units = ", ".join(f"{u['surface']}[{u['key']}]{'¬' if u['negated'] else ''}" for u in step["units"]) or "-"
-            lines.append(tr("候補", "candidates") + f": {units}")
-        elif kind == "resolve":
-            for hit in step["hits"]:
-                target = hit["word"] or "-"
-                basic = hit["basic"] or "?" + "/".join(hit["choices"])
-                extra = f" ({hit['detail']})" if hit["detail"] else ""
-                lines.append(tr("一致", "match") + f": {hit['surface']} → {target} [{basic}] "
-                             f"{hit['match']} via {hit['source']}{extra}{' ¬' if hit['negated'] else ''}")
-            if step["unresolved"]:
-                lines.append(tr("未知", "unknown") + f": {', '.join(step['unresolved'])}")
-        elif kind in ("whole", "symbols"):
-            lines.append(tr("全文一致", "whole input") + f": {step}")
-    result = {k: body[k] for k in ("intent", "feedback", "word", "basic", "match", "intensity", "negated", "command")}
-    shown = "  ".join(f"{k}={v}" for k, v in result.items() if v not in (None, False))
-    lines.append(tr("結果", "result") + f": {shown}")
+        lines.extend(_step_lines(step))
+    lines.append(tr("結果: ", "result: ") + _result_sentence(body))
     if body["question"]:
         lines.append(tr("質問", "question") + f": {body['question']}")
     return "\n".join(lines)

@@ -21,14 +21,32 @@ def test_lookup_json(capsys: pytest.CaptureFixture[str]) -> None:
 def test_lookup_text(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["lookup", "うれしそうに歩いて"]) == 0
     out = capsys.readouterr().out
-    for needle in ("正規化", "形態素", "嬉しい", "候補", "一致", "結果: intent=emotion", "basic=joy"):
-        assert needle in out
+    for needle in ("正規化", "形態素", "候補", "照合: 「うれしそう」は語彙の『嬉しい』と別の書き方で一致 → 喜び", "結果: 「嬉しい」（喜び）の気持ちで歩く指示です。"):
+        assert needle in out, out
+    assert "{" not in out and "intent" not in out and " via " not in out  # sentences, not a dict or English terms
+
+
+@pytest.mark.parametrize(("text", "needles"), [
+    ("全然違う、もっと怒って", ("決まった言い回し: 「全然違う」は評価「全然違う", "程度を表す言葉: 「もっと」 → 強さ 1.3",
+                            "結果: 評価「全然違う（別の大きなグループへ）」です。気持ちを「怒って」（怒り）に変えます（強さ 1.3）。")),
+    ("こわごわ", ("入力全体が語彙の『こわごわ』と完全に一致 → 「こわごわ」（恐怖）",)),
+    ("嬉しくない", ("（基本形 嬉しい、打ち消し）", "→ 喜び（打ち消されています）", "質問: ")),
+    ("ukiuki", ("正規化: ローマ字をかなにしました: 「ukiuki」 → 「うきうき」",)),
+    ("戻して", ("結果: 戻す（一つ前の歩行へ）の指示です。",)),
+])
+def test_lookup_reads_as_a_sentence_per_step(text: str, needles: tuple[str, ...],
+                                            capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["lookup", text]) == 0
+    out = capsys.readouterr().out
+    for needle in needles:
+        assert needle in out, out
+    assert "{'" not in out and "via" not in out
 
 
 def test_lookup_english_and_question(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["--lang", "en", "lookup", "てくてく"]) == 0
     out = capsys.readouterr().out
-    assert "question: I don't know" in out
+    assert "question: I don't know" in out and "result: not understood" in out
 
 
 def test_lookup_reports_damaged_user_lexicon(capsys: pytest.CaptureFixture[str]) -> None:
