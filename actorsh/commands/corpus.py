@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 from actorsh.errors import EXIT_OK, EXIT_USAGE, UsageError
 from actorsh.i18n import tr
+from actorsh.nlu.basics import label
 from actorsh.paths import DATA_DIR
 
 if TYPE_CHECKING:
@@ -46,6 +47,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
                       help=tr("コーパスファイル（既定: 同梱）", "corpus file (default: the shipped one)"))
     info.add_argument("--cues", action="store_true",
                       help=tr("基本感情ごとの運動学的手がかりの表も出す", "also print the kinematic cue table per basic emotion"))
+    info.add_argument("--markdown", action="store_true", help=tr(
+        "手がかりの表を docs/corpus.md 用の Markdown（英語）で出す", "print the cue table as docs/corpus.md's Markdown"))
     info.add_argument("--json", action="store_true", help=tr("JSON で出力", "print JSON"))
     info.set_defaults(handler=_info)
 
@@ -117,7 +120,8 @@ def _info(args: argparse.Namespace) -> int:
         print(json.dumps(counts, ensure_ascii=False))
         return EXIT_OK
     total = max(1, counts["walks"])
-    shares = ", ".join(f"{basic} {n} ({100 * n / total:.1f} %)" for basic, n in counts["basic"].items())
+    shares = tr("、", ", ").join(f"{label(basic)} {n}" + tr(f"（{100 * n / total:.1f} %）", f" ({100 * n / total:.1f} %)")
+                                 for basic, n in counts["basic"].items())
     print(tr(
         f"歩行 {counts['walks']}、被験者 {counts['subjects']}、状況 {counts['situations']}、感情語 {counts['words']}",
         f"{counts['walks']} walks, {counts['subjects']} subjects, {counts['situations']} situations, {counts['words']} words",
@@ -126,5 +130,38 @@ def _info(args: argparse.Namespace) -> int:
     print(f"sha256: {counts['content_hash']}")
     if table is not None:
         print()
-        sys.stdout.write(format_cue_table(table))
+        sys.stdout.write(format_cue_table(table) if args.markdown else cue_text(table))
     return EXIT_OK
+
+
+_CUE_NAMES = {"speed": ("速さ", "speed"), "stride": ("歩幅", "stride"), "head_pitch": ("うつむき", "head pitch"),
+              "trunk_flexion": ("上体の前傾", "trunk flexion"), "arm_swing": ("腕の振り", "arm swing"),
+              "elbow_flexion": ("肘の曲がり", "elbow flexion"), "bounce": ("上下の弾み", "bounce")}
+_UNIT_NAMES = {"deg": ("度", "deg")}
+
+
+def cue_text(table: Any) -> str:
+    """The cue table for a terminal: aligned columns, names in the current language.
+
+    Each emotion's cell is its mean minus the corpus mean, the direction
+    ``reference/gait-facts.md`` §3 expects (↑ ↓, – none) and ✓ / ✗ for agreement.
+    """
+    from actorsh.corpus.cues import CUE_UNITS, CUES, EXPECTED_DIRECTIONS
+    from actorsh.textwidth import table_lines
+
+    arrows = {1: "↑", -1: "↓", 0: "–"}
+    head = [tr("手がかり", "cue"), tr("単位", "unit"), tr("中立の歩行", "neutral walk"), tr("コーパス平均", "corpus mean"),
+            *(f"{label(b)} Δ" for b in table.means)]
+    rows = [head]
+    for cue in CUES:
+        unit = CUE_UNITS[cue]
+        row = [tr(*_CUE_NAMES.get(cue, (cue, cue))), tr(*_UNIT_NAMES.get(unit, (unit, unit))),
+               f"{table.neutral[cue]:.3g}", f"{table.corpus_mean[cue]:.3g}"]
+        for basic in table.means:
+            agree = table.agrees(basic, cue)
+            mark = "" if agree is None else (" ✓" if agree else " ✗")
+            row.append(f"{table.delta(basic, cue):+.3g} ({arrows[EXPECTED_DIRECTIONS[basic][cue]]}){mark}")
+        rows.append(row)
+    note = tr("Δ = その感情の平均 − コーパス平均。括弧は期待される向き（gait-facts.md §3）、✓ は一致。",
+              "Δ = the emotion's mean − the corpus mean; in brackets the expected direction (gait-facts.md §3), ✓ = agrees.")
+    return "\n".join([*table_lines(rows, align="<<>>>>>>"), note]) + "\n"

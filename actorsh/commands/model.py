@@ -27,12 +27,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                       help=tr("クラスター数(既定 18)", "number of clusters (default 18)"))
     show.add_argument("--json", action="store_true", help=tr("JSON で出力", "print JSON"))
     show.add_argument("--svg", metavar="FILE", help=tr("樹形図を SVG で保存", "also write the dendrogram as SVG"))
+    _corpus_option(show)
     show.set_defaults(handler=_show)
 
     weights = actions.add_parser("weights", help=tr("関節動作ごとの分散比 F_k", "variance ratio F_k per DOF"))
     weights.add_argument("--unweighted", action="store_true",
                          help=tr("重みなしモデル(システム I)", "the unweighted model (System I)"))
     weights.add_argument("--json", action="store_true", help=tr("JSON で出力", "print JSON"))
+    _corpus_option(weights)
     weights.set_defaults(handler=_weights)
 
     build = actions.add_parser(
@@ -63,8 +65,31 @@ def _no_action(parser: argparse.ArgumentParser) -> int:
     return EXIT_USAGE
 
 
+def _corpus_option(parser: argparse.ArgumentParser) -> None:
+    """``--corpus DIR`` here or before the sub-command (the shell's option): an imported library's model."""
+    parser.add_argument("--corpus", metavar="DIR", default=argparse.SUPPRESS, help=tr(
+        "取り込んだ BVH ライブラリ（actorsh corpus import の出力）のモデル（既定: 同梱のコーパス）",
+        "the model of an imported BVH library (the output of actorsh corpus import; default: the shipped corpus)"))
+    parser.set_defaults(uses_shell_options=("corpus",))
+
+
+def _model(args: argparse.Namespace) -> model_pkg.EmotionModel:
+    """The shipped model, or the library's with ``--corpus DIR`` (a missing library: exit 3)."""
+    weighted = not args.unweighted
+    folder = getattr(args, "corpus", None)
+    if folder is None:
+        return model_pkg.default_model(weighted=weighted)
+    from actorsh.library import load_library
+
+    library = load_library(folder)
+    print(tr(f"ライブラリ {folder}: {len(library.ids)} 動作、ラベル {', '.join(sorted(set(library.labels)))}",
+             f"library {folder}: {len(library.ids)} clips, labels {', '.join(sorted(set(library.labels)))}"),
+          file=sys.stderr)
+    return library.model(weighted)
+
+
 def _show(args: argparse.Namespace) -> int:
-    model = model_pkg.default_model(weighted=not args.unweighted)
+    model = _model(args)
     if args.svg:
         path = write_text_atomic(args.svg, render.render_svg(model, args.level))
         print(tr(f"SVG を書きました: {path}", f"wrote SVG: {path}"), file=sys.stderr)
@@ -76,7 +101,7 @@ def _show(args: argparse.Namespace) -> int:
 
 
 def _weights(args: argparse.Namespace) -> int:
-    model = model_pkg.default_model(weighted=not args.unweighted)
+    model = _model(args)
     if args.json:
         print(json.dumps(render.weights_json(model), ensure_ascii=False))
     else:

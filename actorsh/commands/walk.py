@@ -135,23 +135,21 @@ def find_word(text: str) -> "Word":
     hint_ja = f"近い語: {'、'.join(suggestions)}。" if suggestions else ""
     hint_en = f" Close: {', '.join(suggestions)}." if suggestions else ""
     raise UsageError(
-        f"「{text}」は語彙にありません。{hint_ja}語の一覧は lexicon/words.tsv（docs/lexicon.md）にあります。",
-        f"'{text}' is not in the lexicon.{hint_en} The words are listed in lexicon/words.tsv (docs/lexicon.md).",
+        f"「{text}」は語彙にありません。{hint_ja}語の一覧は actorsh words（基本感情ごとなら actorsh words --basic joy）。",
+        f"'{text}' is not in the lexicon.{hint_en} List the words with actorsh words (one basic emotion: "
+        "actorsh words --basic joy).",
     )
 
 
 def parameter_table() -> str:
-    """The parameters as an aligned text table, in the current language."""
+    """The parameters as an aligned text table (terminal columns), in the current language."""
+    from actorsh.textwidth import table_lines
+
+    japanese = language() == "ja"
     header = tr("名前", "name"), tr("単位", "unit"), tr("範囲", "range"), tr("既定", "default"), tr("意味", "meaning")
-    rows = [
-        (spec.name, spec.unit, f"{spec.low:g}–{spec.high:g}", f"{spec.default:g}", spec.ja if language() == "ja" else spec.en)
-        for spec in PARAM_SPECS
-    ]
-    widths = [max(len(str(row[i])) for row in [header, *rows]) for i in range(4)]
-    lines = ["  ".join(str(cell).ljust(widths[i]) for i, cell in enumerate(row[:4])) + "  " + row[4] for row in [header, *rows]]
-    other = tr("English:", "日本語:")
-    lines.append("")
-    lines.append(other)
-    for spec in PARAM_SPECS:
-        lines.append(f"  {spec.name}: {spec.en if language() == 'ja' else spec.ja}")
+    rows = [(spec.name, spec.unit, f"{spec.low:g}–{spec.high:g}", f"{spec.default:g}", spec.ja if japanese else spec.en)
+            for spec in PARAM_SPECS]
+    lines = table_lines([header, *rows], align="<<>><")
+    lines += ["", tr("English:", "日本語:")]
+    lines += [f"  {spec.name}: {spec.en if japanese else spec.ja}" for spec in PARAM_SPECS]
     return "\n".join(lines)

@@ -15,6 +15,7 @@ import numpy as np
 from actorsh.i18n import tr
 from actorsh.model.emotion import EmotionModel
 from actorsh.model.tree import CutTree
+from actorsh.textwidth import display_width, wrap
 
 
 def _check_level(model: EmotionModel, level: int) -> None:
@@ -39,6 +40,38 @@ def model_json(model: EmotionModel, level: int) -> dict:
         clusters.append({"id": cid, "size": int(sum(counts.values())),
                          "label": model.label_of_cluster(level, cid), "counts": counts})
     return {"weighted": model.weighted, "level": level, "motions": model.n_motions, "clusters": clusters}
+
+
+# --------------------------------------------------------------------------- legend
+FONT_FAMILY = ("'Noto Sans CJK JP', 'Noto Sans JP', 'Hiragino Sans', 'Hiragino Kaku Gothic ProN', "
+               "'Yu Gothic', YuGothic, Meiryo, 'Source Han Sans JP', sans-serif")
+"""CSS font stack of the SVG (and the web view): Japanese fonts first, so no text renders as boxes."""
+
+
+def class_name(name: str) -> str:
+    """A class in the current language: a basic emotion's name (喜び), else the label itself."""
+    from actorsh.nlu.basics import label
+
+    try:
+        return label(name)
+    except KeyError:
+        return name
+
+
+def legend(model: EmotionModel) -> str:
+    """What the cluster labels mean: ``J = 喜び …; J = ≥ 2/3 of its walks, (J) = ≥ 1/3``."""
+    from actorsh.model.labels import BASIC_EMOTIONS
+
+    letters = model.letters
+    pairs = tr("・", ", ").join(f"{letters[c]} {class_name(c)}" for c in model.classes)
+    example = letters[model.classes[0]] if model.classes else "J"
+    kind = "感情" if set(model.classes) <= set(BASIC_EMOTIONS) else "ラベル"
+    return tr(
+        f"ラベル: {pairs}。{example} = そのグループの歩行の 2/3 以上がその{kind}、"
+        f"({example}) = 最も多い{kind}が 1/3 以上 2/3 未満、空欄 = どの{kind}も 1/3 未満（論文の規則）。",
+        f"labels: {pairs}. {example} = at least 2/3 of the group's walks have that class, "
+        f"({example}) = the most frequent class has 1/3 to 2/3, blank = none reaches 1/3 (the paper's rule).",
+    )
 
 
 # --------------------------------------------------------------------------- geometry
@@ -154,6 +187,7 @@ def render_tree_text(model: EmotionModel, level: int, width: int = 80) -> str:
     axis_left, axis_right = "0", f"{top:.3g}"
     gap = max(1, columns - len(axis_left) - len(axis_right))
     lines.append(" " * prefix_w + axis_left + " " * gap + axis_right)
+    lines.extend(wrap(legend(model), width))
     return "\n".join(lines) + "\n"
 
 
@@ -172,7 +206,7 @@ def render_svg(model: EmotionModel, level: int) -> str:
     c = tree.n_clusters
     step = 34.0 if c <= 24 else 16.0
     font = 12 if c <= 24 else 8
-    left, right, top_m, plot_h, bottom_m = 64.0, 16.0, 40.0, 320.0, 56.0
+    left, right, top_m, plot_h, bottom_m = 64.0, 16.0, 40.0, 320.0, 76.0
     width = left + right + step * max(c, 1)
     height = top_m + plot_h + bottom_m
     heights = _heights(tree)
@@ -191,7 +225,7 @@ def render_svg(model: EmotionModel, level: int) -> str:
     out = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0f}" height="{height:.0f}" '
-        f'viewBox="0 0 {width:.0f} {height:.0f}" font-family="sans-serif">',
+        f'viewBox="0 0 {width:.0f} {height:.0f}" font-family="{FONT_FAMILY}">',
         f"<title>{escape(title)}</title>",
         f'<rect x="0" y="0" width="{width:.0f}" height="{height:.0f}" fill="white"/>',
         f'<text x="{width / 2:.1f}" y="22" text-anchor="middle" font-size="14">{escape(title)}</text>',
@@ -223,6 +257,18 @@ def render_svg(model: EmotionModel, level: int) -> str:
         if label:
             out.append(f'<text x="{x:.1f}" y="{y_of(0) + 16 + font + 4:.1f}" text-anchor="middle" '
                        f'font-size="{font}" fill="{colour}" font-weight="bold">{escape(label)}</text>')
+    key_y = y_of(0) + 16 + 2 * font + 18
+    key_x = left
+    for name in model.classes:  # the colour key: letter, then the class in words
+        letter = model.letters[name]
+        colour = _CLASS_COLOURS.get(letter, "#555")
+        text = f"{letter} {class_name(name)}"
+        out.append(f'<text x="{key_x:.1f}" y="{key_y:.1f}" font-size="11" fill="{colour}" font-weight="bold">'
+                   f"{escape(text)}</text>")
+        key_x += 16 + 6.5 * display_width(text)
+    note = tr("(X) = 1/3 以上 2/3 未満", "(X) = 1/3 to 2/3")
+    out.append(f'<text x="{key_x:.1f}" y="{key_y:.1f}" font-size="11" fill="#444">{escape(note)}</text>')
+    out.append(f"<desc>{escape(legend(model))}</desc>")
     out.append("</svg>")
     return "\n".join(out) + "\n"
 
@@ -266,9 +312,13 @@ def render_weights(model: EmotionModel, dof_names: Sequence[str] | None = None, 
     val_w = max(len(t) for t in texts) if texts else 1
     cells = max(10, width - name_w - val_w - 3)
     top = float(values.max()) if values.size and values.max() > 0 else 1.0
-    applied = tr("適用", "applied") if model.weighted else tr("未適用(重みなしモデル)", "not applied (unweighted model)")
-    lines = [tr(f"分散比 F_k = σ²_B/σ²_W(クラス: {', '.join(model.classes)}、重み {applied})",
-                f"variance ratio F_k = σ²_B/σ²_W (classes: {', '.join(model.classes)}; weights {applied})")]
+    applied = tr("重みとして使用", "used as the weights") if model.weighted else tr(
+        "重みなしモデルなので未使用", "not used (unweighted model)")
+    classes = tr("・", ", ").join(class_name(c) for c in model.classes)
+    lines = wrap(tr(f"分散比 F_k = σ²_B/σ²_W（関節・軸ごと。クラス: {classes}。{applied}）。"
+                    "大きいほど、その動きはクラスの間で違う（感情をよく表す）。",
+                    f"variance ratio F_k = σ²_B/σ²_W per joint axis (classes: {classes}; {applied}). The larger, "
+                    "the more that motion differs between the classes (the more it shows the emotion)."), width)
     for name, text, value in zip(names, texts, values):
         lines.append(f"{name:<{name_w}} {text:>{val_w}} {_bar(value / top, cells)}".rstrip())
     return "\n".join(lines) + "\n"

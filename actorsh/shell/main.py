@@ -146,8 +146,9 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     warn = warn or sys.stderr
     lexicon = shipped_lexicon()
     weighted = not args.shell_unweighted
+    parse = None
     if getattr(args, "corpus", None):
-        space, render, corpus_hash, model = _library_space(args, weighted)
+        space, render, corpus_hash, model, parse = _library_space(args, weighted)
     else:
         corpus = shipped_corpus()
         if args.script is None and not shipped_source().is_cached(weighted):  # say why this start is slow
@@ -188,30 +189,34 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     except Exception:
         stage.close()
         raise
-    session = Session(space, policy, lexicon, user)
+    session = Session(space, policy, lexicon, user, parse=parse)
     return Shell(session, stage, log)
 
 
-def _library_space(args: argparse.Namespace, weighted: bool) -> tuple[Any, Any, str, Any]:
-    """Search space and clip renderer of an imported BVH library (``--corpus DIR``).
+def _library_space(args: argparse.Namespace, weighted: bool) -> tuple[Any, Any, str, Any, Any]:
+    """Search space, clip renderer and NLU of an imported BVH library (``--corpus DIR``).
 
-    The clips' labels play the role of words and their mapped basic emotions (``--basic-map``
-    at import) let Japanese emotion words find them; a clip is presented as captured, trimmed
-    to whole cycles and looped ``--cycles`` times (rounded down to whole clip loops, ≥ 1).
+    The clips' labels play the role of words: typed as such (「active」) they are understood
+    (:class:`~actorsh.shell.library_words.LabelWords`), and their mapped basic emotions
+    (``--basic-map`` at import; ``None`` without) let Japanese emotion words find them. A
+    clip is presented as captured, trimmed to whole cycles and looped ``--cycles`` times
+    (rounded down to whole clip loops, ≥ 1).
     """
     from actorsh.library import load_library
+    from actorsh.shell.library_words import LabelWords
     from actorsh.shell.search import SearchSpace
 
     library = load_library(args.corpus)
     model = library.model(weighted)
     ids = library.ids
-    space = SearchSpace(model, tuple(library.labels), tuple(b or "" for b in library.basics), (1.0,) * len(ids))
+    space = SearchSpace(model, tuple(library.labels), tuple(library.basics), (1.0,) * len(ids))
     loops = max(1, args.shell_cycles // 4)
 
     def render(index: int) -> str:
         return library.clip_bvh(ids[index], loops=loops)
 
-    return space, render, f"library:{library.content_hash}", model
+    parse = LabelWords(dict(zip(library.labels, library.basics)))
+    return space, render, f"library:{library.content_hash}", model, parse
 
 
 # ---------------------------------------------------------------------------------------
@@ -248,5 +253,6 @@ def _run_repl(shell: Any, args: argparse.Namespace) -> int:
     console = Console(file=stream, highlight=False)
     output = create_output(stdout=stream) if args.pipe else None
     session = make_prompt_session(shell, learning_index(shell), user_data_dir() / HISTORY_FILE, output=output)
-    code = run_repl(shell, console, session, weighted=not args.shell_unweighted, policy=args.shell_policy)
+    code = run_repl(shell, console, session, weighted=not args.shell_unweighted, policy=args.shell_policy,
+                    library=bool(getattr(args, "corpus", None)))
     return EXIT_OUTPUT if shell.output_failed else code

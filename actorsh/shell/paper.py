@@ -81,15 +81,18 @@ class PaperPolicy(StatePolicy):
         pool: tuple[int, ...] = ()
         if word is not None:
             pool = space.by_word.get(word, ())
-            if not pool and basic is not None:
+            if not pool and basic is not None and space.by_basic.get(basic):  # promise only a search that can run
                 messages.append(tr(f"『{word}』の歩行はコーパスにないので、{_basic_ja(basic)}の歩行から探します。",
                                    f"The corpus has no walk for “{word}”; searching the {basic} walks."))
         if not pool and basic is not None:
             word = None
             pool = space.by_basic.get(basic, ())
-        if not pool:
-            return Step(None, "start", messages=tuple(messages) or (tr(
-                "その気持ちの歩行がコーパスにありません。", "The corpus has no walk for that feeling."),))
+        if not pool:  # e.g. a library without fear clips, or imported without --basic-map
+            from actorsh.shell.render import holdings_text
+
+            missing = tr(f"{_basic_ja(basic)}の歩行はここにありません。", f"There is no {basic} walk here.") if basic \
+                else tr("その気持ちの歩行はここにありません。", "There is no walk for that feeling here.")
+            return Step(None, "start", messages=(missing + tr("", " ") + holdings_text(space),))
         reference = self._reference(previous, basic, pool)
         self.state = _State(word=word, basic=basic, intensity=float(intensity), reference=reference,
                             current=previous)

@@ -27,6 +27,13 @@ def basic_name(basic: str | None) -> str:
         return basic
 
 
+def walk_name(word: str | None, basic: str | None) -> str:
+    """``うきうき（喜び）``; a library label without a basic emotion is just ``elderly``."""
+    if not basic:
+        return str(word or "-")
+    return tr(f"{word}（{basic_name(basic)}）", f"{word} ({basic_name(basic)})") if word else basic_name(basic)
+
+
 def welcome_text(model_name: str, n_walks: int) -> str:
     """The greeting with examples (≤ 80 columns)."""
     return tr(
@@ -41,6 +48,28 @@ def welcome_text(model_name: str, n_walks: int) -> str:
         "Not it? 『全然違う』『ちょっと違う』『惜しい』; done: 『決定』.\n"
         "'?' for help, Ctrl-D to quit.",
     )
+
+
+def holdings_text(space: Any) -> str:
+    """What a search space holds, said plainly: its labels, their walks and basic emotions.
+
+    For an imported library: 「ここにある歩行: active 4（喜び）・elderly 4 …」 and how to reach
+    the walks that have no basic emotion (by their label).
+    """
+    counts: dict[str, list[Any]] = {}
+    for word, basic in zip(space.words, space.basics):
+        entry = counts.setdefault(word, [0, basic])
+        entry[0] += 1
+    shown = tr("・", ", ").join(f"{word} {n}" + (tr(f"（{basic_name(basic)}）", f" ({basic_name(basic)})") if basic else "")
+                               for word, (n, basic) in sorted(counts.items()))
+    if len(counts) > 12:
+        shown = tr(f"{len(counts)} 種類のラベルの歩行 {space.n_walks}", f"{space.n_walks} walks of {len(counts)} labels")
+    unmapped = sorted(word for word, (_, basic) in counts.items() if not basic)
+    text = tr(f"ここにある歩行: {shown}。", f"Walks here: {shown}.")
+    if unmapped:
+        text += tr(f"基本感情のない歩行はラベル名で呼べます（例: {unmapped[0]}）。",
+                   f" Walks without a basic emotion are reached by their label (e.g. {unmapped[0]}).")
+    return text
 
 
 def model_name(weighted: bool, policy: str) -> str:
@@ -95,7 +124,7 @@ def motion_line(record: dict[str, Any]) -> str | None:
         return None
     level = record.get("level")
     where = f"  [{tr(*_LEVEL[level])}]" if level in _LEVEL else ""
-    return (f"▶ {short_path(motion.get('bvh'))}  {motion['word']}（{basic_name(motion['basic'])}）  "
+    return (f"▶ {short_path(motion.get('bvh'))}  {walk_name(motion['word'], motion['basic'])}  "
             f"18:{motion['cluster18']} › 72:{motion['cluster72']}  {motion['id']}{where}")
 
 
@@ -152,5 +181,6 @@ def toolbar_text(info: dict[str, Any] | None, turn: int, total: int | None = Non
         return tr(f" まだ歩行はありません · {turn} 手目 · ? ヘルプ", f" no walk yet · turn {turn} · ? help")
     where = f"18:{info['cluster18']} › 72:{info['cluster72']}"
     order = f"{info['leaf']}/{total}" if total else f"{info['leaf']}"
-    return tr(f" {info['word']}（{basic_name(info['basic'])}） · {where} · 並び {order} · {info['id']} · {turn} 手目",
-              f" {info['word']} ({basic_name(info['basic'])}) · {where} · order {order} · {info['id']} · turn {turn}")
+    name = walk_name(info["word"], info["basic"])
+    return tr(f" {name} · {where} · 並び {order} · {info['id']} · {turn} 手目",
+              f" {name} · {where} · order {order} · {info['id']} · turn {turn}")

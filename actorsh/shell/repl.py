@@ -179,11 +179,16 @@ def shell_info(shell: Any) -> dict[str, Any] | None:
     return None if current is None else motion_info(shell.session.space, current, shell.session.policy)
 
 
-def run_repl(shell: Any, console: Any, prompt_session: Any, *, weighted: bool, policy: str) -> int:
-    """Read lines until Ctrl-D or 終わり; show each turn. Returns the exit code (0)."""
-    from actorsh.shell.render import model_name
+def run_repl(shell: Any, console: Any, prompt_session: Any, *, weighted: bool, policy: str, library: bool = False) -> int:
+    """Read lines until Ctrl-D or 終わり; show each turn. Returns the exit code (0).
+
+    ``library``: the shell runs on an imported library, so the welcome also says what it holds.
+    """
+    from actorsh.shell.render import holdings_text, model_name
 
     console.print(welcome_text(model_name(weighted, policy), shell.session.space.n_walks))
+    if library:
+        console.print(holdings_text(shell.session.space), markup=False)
     folder = shell.stage.folder
     console.print(tr(f"歩行の BVH は {folder} に書き出します（最新は latest.bvh）。",
                      f"Walks are written to {folder} (the newest is latest.bvh)."), markup=False)

@@ -238,7 +238,7 @@ class Session:
     def _start(self, text: str, word: str | None, basic: str | None, match: str | None, intensity: float, *,
                notes: list[str] | None = None, learned: str | None = None, reject_current: bool = False,
                intent: str = "emotion", feedback: str | None = None, extra: str = "") -> Turn:
-        if basic is None:
+        if basic is None and word not in self.space.by_word:  # a library label needs no basic emotion
             return self._turn(text, "unknown", message=tr("どの気持ちか分かりませんでした。", "Which feeling is it?"))
         self._remember()
         step = self.policy.start(word, basic, intensity, reject_current=reject_current)

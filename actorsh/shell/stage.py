@@ -204,10 +204,10 @@ class Shell:
 
     def _chosen_text(self, walk: int, path: Path | None) -> str:
         """「選んだ歩行: m0182 足取り軽く（喜び） — out/0003.bvh」 for a 決定."""
-        from actorsh.shell.render import basic_name
+        from actorsh.shell.render import walk_name
 
         info = motion_info(self.session.space, walk, self.session.policy)
-        what = f"{info['id']} {info['word']}（{basic_name(info['basic'])}）"
+        what = f"{info['id']} {walk_name(info['word'], info['basic'])}"
         if path is None:
             return tr(f"選んだ歩行: {what}（ファイルには書き出せませんでした）",
                       f"Chosen walk: {what} (it could not be written to a file)")

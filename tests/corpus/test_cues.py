@@ -67,4 +67,4 @@ def test_directions_also_hold_against_the_neutral_walk(shipped: Corpus, cues: np
 def test_cue_table_in_docs_is_current(shipped: Corpus, cues: np.ndarray) -> None:
     docs = Path(__file__).resolve().parents[2] / "docs" / "corpus.md"
     assert format_cue_table(cue_table(shipped, cues)) in docs.read_text(encoding="utf-8"), (
-        "docs/corpus.md §4 cue table is stale: paste the output of `actorsh corpus info --cues`")
+        "docs/corpus.md §4 cue table is stale: paste the output of `actorsh corpus info --cues --markdown`")

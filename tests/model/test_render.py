@@ -13,7 +13,9 @@ import actorsh.model
 from actorsh import cli
 from actorsh.i18n import set_language
 from actorsh.model import EmotionModel, build_model
-from actorsh.model.render import model_json, render_svg, render_tree_text, render_weights, text_layout, weights_json
+from actorsh.model.render import (
+    FONT_FAMILY, legend, model_json, render_svg, render_tree_text, render_weights, text_layout, weights_json)
+from actorsh.textwidth import display_width, wrap
 from actorsh.motion.skeleton import DOF_NAMES
 from tests.model.test_model import synthetic
 
@@ -49,9 +51,11 @@ def test_json_is_exactly_the_contract(model: EmotionModel, level: int) -> None:
 def test_text_tree_fits_80_columns(model: EmotionModel, level: int) -> None:
     text = render_tree_text(model, level)
     lines = text.splitlines()
-    assert max(len(line) for line in lines) <= 80
-    rows = lines[2:-1]
-    assert len(rows) == level
+    assert max(display_width(line) for line in lines) <= 80  # terminal columns (Japanese is 2 a character)
+    rows = lines[2:2 + level]
+    assert lines[2 + level].split() == ["0", lines[2 + level].split()[-1]]  # the height axis
+    assert text.endswith("\n".join(wrap(legend(model), 80)) + "\n")  # then what J, (J), S … mean
+    assert legend(model).count("2/3") == 2 and all(f"{l} " in legend(model) for l in "JSAF")
     for cid, row in zip(range(1, level + 1), rows):
         fields = row.split()
         assert int(fields[0]) == cid
@@ -80,7 +84,7 @@ def test_tiny_models_render(model: EmotionModel) -> None:
     for n in (1, 2, 5):
         feats, labels, ids = synthetic(8, seed=n)
         small = build_model(feats[:n], labels[:n], ids[:n], weighted=False)
-        assert len(render_tree_text(small, 18).splitlines()) == n + 3
+        assert len(render_tree_text(small, 18).splitlines()) == n + 3 + len(wrap(legend(small), 80))
         ET.fromstring(render_svg(small, 72).split("\n", 1)[1])
         assert len(model_json(small, 72)["clusters"]) == n
 
@@ -97,12 +101,17 @@ def test_svg_is_a_dendrogram(model: EmotionModel, level: int) -> None:
     for cid in range(1, level + 1):
         assert str(len(model.cluster_members(level, cid))) in texts
     assert len(root.findall(f"{ns}circle")) == level
+    # Japanese text renders where any common Japanese font exists; a key names every class
+    assert root.get("font-family") == FONT_FAMILY and "Noto Sans CJK JP" in FONT_FAMILY and "Meiryo" in FONT_FAMILY
+    assert {f"{model.letters[c]} " for c in model.classes} <= {t[:2] for t in texts if t}
+    assert root.find(f"{ns}desc") is not None and root.find(f"{ns}desc").text == legend(model)
 
 
 def test_weights_chart(model: EmotionModel) -> None:
     text = render_weights(model, DOF_NAMES)
     lines = text.splitlines()
-    assert len(lines) == 41 and max(len(line) for line in lines) <= 80
+    lines = lines[[line.startswith(DOF_NAMES[0]) for line in lines].index(True) - 1:]  # after the explanation
+    assert len(lines) == 41 and max(display_width(line) for line in text.splitlines()) <= 80
     for name, line in zip(DOF_NAMES, lines[1:]):
         assert line.startswith(name)
     strongest = DOF_NAMES[int(model.f_ratio.argmax())]
@@ -140,7 +149,7 @@ def test_command_show_and_weights(model: EmotionModel, monkeypatch, capsys, tmp_
     svg = tmp_path / "tree.svg"
     assert cli.main(["model", "show", "--unweighted", "--svg", str(svg)]) == 0
     out = capsys.readouterr().out
-    assert out.count("\n") == 18 + 3 and svg.read_text().startswith("<?xml")
+    assert out.count("\n") == 18 + 3 + len(wrap(legend(model), 80)) and svg.read_text().startswith("<?xml")
     assert cli.main(["model", "weights", "--json"]) == 0
     assert len(json.loads(capsys.readouterr().out)["dofs"]) == 40
     assert cli.main(["model", "weights"]) == 0
