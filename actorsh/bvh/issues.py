@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import re
+import unicodedata
 from dataclasses import dataclass
 from typing import Literal, Sequence
 
@@ -53,6 +54,35 @@ class Issue:
         return f"{source}:{self.line}: {self.severity}: {self.message} [{self.code}]"
 
 
+MAX_QUOTED_CHARS: int = 60
+"""Text quoted from the file (a line, a name, a token) is cut to this many characters."""
+
+
+def shown(text: str, limit: int = MAX_QUOTED_CHARS) -> str:
+    """``text`` from the file as it may appear in a message: control characters escaped
+    (NUL → ``\\x00``, tab → ``\\t``), cut after ``limit`` shown characters with ``…(+N)``
+    for the ``N`` characters left out."""
+    out, used = [], 0
+    for count, char in enumerate(text):
+        piece = _escape(char)
+        if used + len(piece) > limit:
+            return "".join(out) + f"…(+{len(text) - count})"
+        out.append(piece)
+        used += len(piece)
+    return "".join(out)
+
+
+_NAMED = {"\t": "\\t", "\r": "\\r", "\n": "\\n"}
+
+
+def _escape(char: str) -> str:
+    if char in _NAMED:
+        return _NAMED[char]
+    if unicodedata.category(char) in ("Cc", "Cf", "Zl", "Zp"):
+        return f"\\x{ord(char):02x}" if ord(char) < 0x100 else f"\\u{ord(char):04x}"
+    return char
+
+
 MAX_ISSUES_PER_CODE: int = 20
 """Repeated issues of one code (e.g. on every frame line) are cut to this many plus a summary."""
 
@@ -66,22 +96,22 @@ class IssueLog:
 
     def error(self, line: int, code: str, ja: str, en: str) -> None:
         """Report an error at 1-based ``line``."""
-        self.issues.append(Issue(line, "error", code, ja, en))
+        self.issues.append(Issue(line, "error", code, _printable(ja), _printable(en)))
 
     def warn(self, line: int, code: str, ja: str, en: str) -> None:
         """Report a warning at 1-based ``line``."""
-        self.issues.append(Issue(line, "warning", code, ja, en))
+        self.issues.append(Issue(line, "warning", code, _printable(ja), _printable(en)))
 
     def number(self, line: int, token: str, decimals: re.Pattern[str] = SIX_DECIMALS) -> float | None:
         """Check one number token; report and return None when it is not usable."""
         if "," in token:
-            self.error(line, "comma-decimal", f"「{token}」: 小数点にコンマが使われています（ロケールの問題）。three.js は 0 と読み、Blender は読めません", f"'{token}': comma used as decimal separator (locale bug); three.js reads garbage, Blender fails")
+            self.error(line, "comma-decimal", f"「{shown(token)}」: 小数点にコンマが使われています（ロケールの問題）。three.js は 0 と読み、Blender は読めません", f"'{shown(token)}': comma used as decimal separator (locale bug); three.js reads garbage, Blender fails")
             return None
         if token.lower().lstrip("+-") in ("nan", "inf", "infinity"):
-            self.error(line, "non-finite", f"「{token}」: NaN や無限大は使えません", f"'{token}': NaN/inf is not allowed (importers accept it silently and break)")
+            self.error(line, "non-finite", f"「{shown(token)}」: NaN や無限大は使えません", f"'{shown(token)}': NaN/inf is not allowed (importers accept it silently and break)")
             return None
         if not NUMBER.fullmatch(token) or not math.isfinite(float(token)):
-            self.error(line, "bad-number", f"「{token}」は数値ではありません", f"'{token}' is not a finite number")
+            self.error(line, "bad-number", f"「{shown(token)}」は数値ではありません", f"'{shown(token)}' is not a finite number")
             return None
         if (line, "format") in self.format_warned:
             pass  # one formatting warning per line is enough
@@ -91,8 +121,13 @@ class IssueLog:
         elif not decimals.fullmatch(token):
             self.format_warned.add((line, "format"))
             digits = "7" if decimals is SEVEN_DECIMALS else "6"
-            self.warn(line, "number-format", f"「{token}」: 小数点以下 {digits} 桁の固定小数点で書いてください", f"'{token}': write fixed-point with {digits} decimals")
+            self.warn(line, "number-format", f"「{shown(token)}」: 小数点以下 {digits} 桁の固定小数点で書いてください", f"'{shown(token)}': write fixed-point with {digits} decimals")
         return float(token)
+
+
+def _printable(message: str) -> str:
+    """A message with any control character escaped (a terminal never gets raw bytes)."""
+    return "".join(_escape(char) for char in message)
 
 
 def collapse_issues(issues: list[Issue]) -> list[Issue]:

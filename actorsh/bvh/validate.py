@@ -128,6 +128,11 @@ def validate_bvh_file(path: str | os.PathLike[str], *, rotation_order: str = DEF
         The file is missing or cannot be read.
     """
     data = read_file_bytes(path)
+    nul = data.find(b"\x00")
+    if nul >= 0:  # text never holds NUL: a binary file (or UTF-16); line-by-line errors would be noise
+        line = data[:nul].count(b"\n") + 1
+        return [Issue(line, "error", "binary", "NUL バイトがあります。BVH（テキスト）ではなく、バイナリか UTF-16 のファイルです",
+                      "NUL bytes: this is a binary or UTF-16 file, not BVH text")]
     try:
         return validate_bvh_text(data.decode("utf-8"), rotation_order=rotation_order)
     except UnicodeDecodeError as exc:

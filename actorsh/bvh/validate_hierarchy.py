@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from actorsh.bvh.document import POSITION_CHANNELS, ROTATION_CHANNELS, root_channels, rotation_channels
-from actorsh.bvh.issues import IssueLog
+from actorsh.bvh.issues import IssueLog, shown
 from actorsh.bvh.syntax import CANONICAL_CHANNEL, NAME_PATTERN
 
 
@@ -54,11 +54,11 @@ class HierarchyCheck:
 
     def check_name(self, line: int, name: str) -> None:
         if " " in name:
-            self.log.error(line, "name-space", f"関節名「{name}」に空白があります（three.js は最初の語だけ、Blender は _ でつなぎます）", f"joint name '{name}' contains a space (three.js keeps the first word, Blender joins with _)")
+            self.log.error(line, "name-space", f"関節名「{shown(name)}」に空白があります（three.js は最初の語だけ、Blender は _ でつなぎます）", f"joint name '{shown(name)}' contains a space (three.js keeps the first word, Blender joins with _)")
         elif not NAME_PATTERN.fullmatch(name):
-            self.log.error(line, "name-invalid", f"関節名「{name}」は [A-Za-z][A-Za-z0-9_]* に合いません", f"joint name '{name}' does not match [A-Za-z][A-Za-z0-9_]*")
+            self.log.error(line, "name-invalid", f"関節名「{shown(name)}」は [A-Za-z][A-Za-z0-9_]* に合いません", f"joint name '{shown(name)}' does not match [A-Za-z][A-Za-z0-9_]*")
         if name in self.names:
-            self.log.error(line, "duplicate-name", f"関節名「{name}」は {self.names[name]} 行目と重複しています", f"joint name '{name}' already used on line {self.names[name]}")
+            self.log.error(line, "duplicate-name", f"関節名「{shown(name)}」は {self.names[name]} 行目と重複しています", f"joint name '{shown(name)}' already used on line {self.names[name]}")
         else:
             self.names[name] = line
 
@@ -77,7 +77,7 @@ class HierarchyCheck:
         if token.upper() != exact.upper():
             return False
         if token != exact:
-            self.log.error(number, "keyword-case", f"キーワード「{token}」は「{exact}」と書いてください（three.js は大文字小文字を区別します）", f"keyword '{token}' must be spelled '{exact}' (three.js is case-sensitive)")
+            self.log.error(number, "keyword-case", f"キーワード「{shown(token)}」は「{exact}」と書いてください（three.js は大文字小文字を区別します）", f"keyword '{shown(token)}' must be spelled '{exact}' (three.js is case-sensitive)")
         return True
 
     def hierarchy_line(self, number: int, tokens: list[str]) -> None:
@@ -113,7 +113,7 @@ class HierarchyCheck:
         elif self.keyword(number, first, "MOTION"):
             self.motion(number, tokens)
         else:
-            self.log.error(number, "unexpected", f"予期しない行「{' '.join(tokens)}」", f"unexpected line '{' '.join(tokens)}'")
+            self.log.error(number, "unexpected", f"予期しない行「{shown(' '.join(tokens))}」", f"unexpected line '{shown(' '.join(tokens))}'")
         if brace and self.pending is not None:
             self.open_pending()
 
@@ -229,10 +229,10 @@ class HierarchyCheck:
         for name in names:
             exact = CANONICAL_CHANNEL.get(name.lower())
             if exact is None:
-                self.log.error(number, "channel-name", f"チャンネル名「{name}」は不正です", f"invalid channel name '{name}'")
+                self.log.error(number, "channel-name", f"チャンネル名「{shown(name)}」は不正です", f"invalid channel name '{shown(name)}'")
                 exact = name
             elif exact != name:
-                self.log.error(number, "channel-case", f"チャンネル名「{name}」は「{exact}」と書いてください（three.js は値を捨て、以降の列がずれます）", f"channel '{name}' must be spelled '{exact}' (three.js drops it and misreads every later column)")
+                self.log.error(number, "channel-case", f"チャンネル名「{shown(name)}」は「{exact}」と書いてください（three.js は値を捨て、以降の列がずれます）", f"channel '{shown(name)}' must be spelled '{exact}' (three.js drops it and misreads every later column)")
             if exact in canonical:
                 self.log.error(number, "channel-duplicate", f"チャンネル {exact} が重複しています", f"channel {exact} listed twice")
             canonical.append(exact)

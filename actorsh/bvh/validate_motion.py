@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from actorsh.bvh.issues import IssueLog
+from actorsh.bvh.issues import IssueLog, shown
 from actorsh.bvh.syntax import NUMBER, SEVEN_DECIMALS, header_value
 
 
@@ -62,7 +62,7 @@ class MotionCheck:
         self.state = "frame-time"
         self.frames_line = number
         if not value.isdigit():
-            self.log.error(number, "frames-invalid", f"Frames の値「{value}」が整数ではありません", f"Frames value '{value}' is not an integer")
+            self.log.error(number, "frames-invalid", f"Frames の値「{shown(value)}」が整数ではありません", f"Frames value '{shown(value)}' is not an integer")
             return
         self.frames_declared = int(value)
         if self.frames_declared == 0:
@@ -71,12 +71,12 @@ class MotionCheck:
     def frame_time(self, number: int, value: str) -> None:
         self.state = "frames"
         if "," in value or not NUMBER.fullmatch(value) or not math.isfinite(float(value)):
-            self.log.error(number, "frame-time-invalid", f"Frame Time の値「{value}」が数値ではありません", f"Frame Time value '{value}' is not a number")
+            self.log.error(number, "frame-time-invalid", f"Frame Time の値「{shown(value)}」が数値ではありません", f"Frame Time value '{shown(value)}' is not a number")
             return
         if float(value) <= 0:
-            self.log.error(number, "frame-time-nonpositive", f"Frame Time は正でなければなりません（{value}）", f"Frame Time must be greater than 0 ({value})")
+            self.log.error(number, "frame-time-nonpositive", f"Frame Time は正でなければなりません（{shown(value)}）", f"Frame Time must be greater than 0 ({shown(value)})")
         elif not SEVEN_DECIMALS.fullmatch(value):
-            self.log.warn(number, "number-format", f"Frame Time「{value}」は小数点以下 7 桁で書いてください", f"write Frame Time '{value}' with 7 decimals")
+            self.log.warn(number, "number-format", f"Frame Time「{shown(value)}」は小数点以下 7 桁で書いてください", f"write Frame Time '{shown(value)}' with 7 decimals")
 
     def frame_line(self, number: int, tokens: list[str]) -> None:
         """One frame line: one usable number per channel."""

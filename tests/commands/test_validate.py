@@ -92,3 +92,31 @@ def test_no_files_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> None:
         main(["validate"])
     assert info.value.code == 2
     capsys.readouterr()
+
+
+def test_a_binary_file_is_one_plain_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "ls.bvh"
+    path.write_bytes(b"\x7fELF\x02\x01\x01" + b"\x00" * 2399 + bytes(range(256)) * 8)
+    assert main(["validate", str(path)]) == 1
+    out = capsys.readouterr().out
+    assert out.splitlines()[0] == f"{path}:1: error: NUL バイトがあります。BVH（テキスト）ではなく、バイナリか UTF-16 のファイルです [binary]"
+    assert "\x00" not in out and len(out.splitlines()) == 2
+
+
+@pytest.mark.parametrize("bad", ["\x01\x02\x1b[31m", "\t" * 3000, "x" * 5000])
+def test_text_quoted_from_the_file_is_escaped_and_cut(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                      bad: str) -> None:
+    """Control characters never reach the terminal raw; a quoted line is cut to 60 characters."""
+    path = write(tmp_path, "odd.bvh", CHAIN.replace("\tJOINT Spine\n", f"\tJOINT Spine\nfoo {bad} bar\n", 1)
+                 .replace("ROOT Hips", f"ROOT Hi{bad}ps", 1))
+    assert main(["validate", str(path)]) == 1
+    out = capsys.readouterr().out
+    assert not any(ord(c) < 0x20 and c != "\n" for c in out), repr(out[:300])
+    assert max(len(line) for line in out.splitlines()) < 250
+    if not bad.startswith("\t"):  # tabs separate tokens; the others are quoted, escaped or cut
+        assert ("…(+" in out) if bad.startswith("x") else ("\\x01\\x02\\x1b[31m" in out)
+
+
+def test_a_missing_file_exits_3_in_plain_japanese(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["validate", str(tmp_path / "none.bvh")]) == 3
+    assert f"{tmp_path / 'none.bvh'} を読めません: ファイルやフォルダがありません" in capsys.readouterr().err
