@@ -68,8 +68,11 @@ def _build(args: argparse.Namespace) -> int:
 
     if args.seed < 0:
         raise UsageError(f"--seed は 0 以上の整数です（{args.seed}）", f"--seed must be a non-negative integer, not {args.seed}")
+    from actorsh.progress import Progress
+
     started = time.perf_counter()
-    collection = run_protocol(args.seed)
+    with Progress(tr("仮想被験者の収集手順", "virtual-subject protocol")) as bar:
+        collection = run_protocol(args.seed, progress=bar.update)
     folder = Path(args.out) if args.out else DATA_DIR
     path = save_corpus(collection.corpus, folder / CORPUS_FILE)
     walks = collection.corpus.walks

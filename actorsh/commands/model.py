@@ -51,9 +51,12 @@ def _build(args: argparse.Namespace) -> int:
     from actorsh.model.source import shipped_source
     from actorsh.paths import DATA_DIR
 
+    from actorsh.progress import Progress
+
     started = time.perf_counter()
     folder = Path(args.out) if args.out else DATA_DIR
-    written = shipped_source().build_all(folder)
+    with Progress(tr("特徴量とモデル", "features and models")) as bar:
+        written = shipped_source().build_all(folder, progress=bar.update)
     names = ", ".join(str(p) for p in written)
     print(tr(f"書きました: {names}({time.perf_counter() - started:.1f} 秒)",
              f"wrote {names} ({time.perf_counter() - started:.1f} s)"), file=sys.stderr)

@@ -18,7 +18,7 @@ The documented choices and the numbers they give are in ``docs/corpus.md``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Mapping, Sequence
+from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
@@ -241,7 +241,8 @@ def choose_drops(trials: Sequence[Trial], scores: np.ndarray, n_drop: int = DROP
 # The whole protocol
 
 
-def run_protocol(seed: int = 0, lexicon: Lexicon | None = None) -> Collection:
+def run_protocol(seed: int = 0, lexicon: Lexicon | None = None,
+                 progress: Callable[[int, int], None] | None = None) -> Collection:
     """Run the virtual-subject protocol: 8 subjects × 60 situations, drop 30 → the corpus.
 
     Trials run round-robin (every subject's first situation, then every subject's second …)
@@ -254,6 +255,8 @@ def run_protocol(seed: int = 0, lexicon: Lexicon | None = None) -> Collection:
         The one seed everything follows from.
     lexicon
         Default: the shipped lexicon.
+    progress
+        Called as ``progress(trials done, trials in all)`` after every trial.
     """
     lex = lexicon if lexicon is not None else load_lexicon()
     root = np.random.SeedSequence(seed)
@@ -277,6 +280,8 @@ def run_protocol(seed: int = 0, lexicon: Lexicon | None = None) -> Collection:
                 covered[word] = covered.get(word, 0) + 1
             trials.append(Trial(len(trials), subject.name, situation.id, situation.basic, basic, word,
                                 situation.intensity, walk_seed, params, misdial, check))
+            if progress is not None:
+                progress(len(trials), len(subjects) * len(lex.situations))
     scores = consistency_scores(trials)
     dropped = choose_drops(trials, scores)
     kept = sorted((t for t in trials if t.index not in dropped), key=lambda t: (int(t.subject[1:]), t.situation))

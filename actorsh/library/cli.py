@@ -52,11 +52,14 @@ def run_import(args: argparse.Namespace) -> int:
     from actorsh.library.importer import import_library
     from actorsh.library.labels import parse_basic_map
 
+    from actorsh.progress import Progress
+
     basic_map = parse_basic_map(args.basic_map)
-    report = import_library(
-        args.directory, args.out, labels_csv=args.labels, label_pattern=args.label_pattern, rig=args.rig,
-        basic_map=basic_map, progress=None if args.json else (lambda line: print(line, file=sys.stderr)),
-    )
+    with Progress(tr("取り込み", "importing")) as bar:  # stderr, and only on a terminal: never in --json output
+        report = import_library(
+            args.directory, args.out, labels_csv=args.labels, label_pattern=args.label_pattern, rig=args.rig,
+            basic_map=basic_map, progress=None if args.json else bar.note, steps=bar.update,
+        )
     if args.json:
         print(json.dumps({
             "out": str(report.out), "rig": report.rig, "clips": len(report.clips),

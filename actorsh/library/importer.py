@@ -79,13 +79,14 @@ def list_bvh_files(directory: Path) -> list[Path]:
 
     Raises
     ------
-    UsageError
-        ``directory`` is not a folder.
     DataError
-        It holds no BVH file.
+        ``directory`` is missing or not a folder, or it holds no BVH file.
     """
-    if not directory.is_dir():
-        raise UsageError(f"{directory} はフォルダではありません", f"{directory} is not a folder")
+    if not directory.is_dir():  # a missing or unreadable input is a data error (exit 3), as everywhere
+        if not directory.exists():
+            raise DataError(f"{directory} がありません（BVH ファイルのフォルダを指定してください）",
+                            f"{directory} does not exist (give the folder of BVH files)")
+        raise DataError(f"{directory} はフォルダではありません", f"{directory} is not a folder")
     files = sorted(path for path in directory.rglob("*") if path.is_file() and path.suffix.lower() == ".bvh")
     if not files:
         raise DataError(f"{directory} に BVH ファイルがありません", f"no BVH files in {directory}")
@@ -174,7 +175,8 @@ def _ours_document(euler: np.ndarray, root: np.ndarray, frame_time: float) -> Bv
 def import_library(directory: str | Path, out: str | Path, *, labels_csv: str | Path | None = None,
                    label_pattern: str | None = None, rig: str | None = None,
                    basic_map: Mapping[str, str] | None = None,
-                   progress: Callable[[str], None] | None = None) -> ImportReport:
+                   progress: Callable[[str], None] | None = None,
+                   steps: Callable[[int, int], None] | None = None) -> ImportReport:
     """Import a BVH library (see ``docs/library.md``).
 
     Parameters
@@ -192,6 +194,9 @@ def import_library(directory: str | Path, out: str | Path, *, labels_csv: str | 
         Label → basic emotion (``joy``/``sad``/``angry``/``fear``).
     progress
         Called with a line of text per file (e.g. to print it).
+    steps
+        Called as ``steps(done, total)``: each labelled file is read, then retargeted
+        (``total`` = 2 × files), then the models are built (one more step).
 
     Returns
     -------
@@ -216,9 +221,13 @@ def import_library(directory: str | Path, out: str | Path, *, labels_csv: str | 
     labelled, skipped = assign_labels(files, folder, table, pattern, dict(basic_map or {}))
 
     candidates: list[_Candidate] = []
+    total, done = 2 * len(labelled) + 1, 0
+    step = steps or (lambda done, total: None)
     for path in files:
         if path not in labelled:
             continue
+        done += 1
+        step(done, total)
         relative = PurePosixPath(path.relative_to(folder).as_posix())
         try:
             doc = read_bvh(path)
@@ -264,7 +273,10 @@ def import_library(directory: str | Path, out: str | Path, *, labels_csv: str | 
     alignment = calibrate([c.pose for c in candidates])
     taken: set[str] = set()
     entries, features, documents, all_curves = [], [], {}, []
+    done = len(labelled)  # skipped files have no second step
     for c in candidates:
+        done += 1
+        step(done, total)
         clip_id = safe_name(c.relative.stem, taken)
         first, end = c.cycles.first, c.cycles.end
         moved = retarget(c.pose, alignment, first, end)
@@ -280,7 +292,7 @@ def import_library(directory: str | Path, out: str | Path, *, labels_csv: str | 
         ours_disp = (ours_root[end] - ours_root[first]) * np.array([1.0, 0.0, 1.0])
         documents[clip_id] = {"source": clip.document, "actorsh": ours}
         entry = {
-            "id": clip_id, "source": str(c.relative), "label": c.label.label, "basic": c.label.basic or "",
+            "id": clip_id, "source": str(c.relative), "label": c.label.label, "basic": c.label.basic or None,
             "frames": end - first, "source_frames": c.doc.n_frames, "fps": round(c.doc.fps, 6),
             "cycle_first": first, "cycle_end": end, "cycles": c.cycles.n_cycles,
             "cycle_starts": [int(s - first) for s in c.cycles.starts], "foot": c.cycles.foot,
@@ -298,4 +310,5 @@ def import_library(directory: str | Path, out: str | Path, *, labels_csv: str | 
         "skipped": [{"source": s.source, "reason": s.en} for s in skipped],
     }
     write_library(target, manifest, np.stack(features), alignment, documents, all_curves)
+    step(total, total)
     return ImportReport(target, rig_map.name, entries, skipped)

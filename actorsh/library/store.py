@@ -24,7 +24,7 @@ import numpy as np
 
 from actorsh.atomic import write_npz_atomic, write_text_atomic
 from actorsh.bvh import BvhDocument, format_bvh, read_bvh
-from actorsh.errors import DataError, UsageError
+from actorsh.errors import DataError, UsageError, os_reason
 from actorsh.library.clips import loop_document
 from actorsh.model import EmotionModel, content_hash, load_or_build
 
@@ -218,7 +218,10 @@ def load_library(path: str | os.PathLike[str]) -> Library:
     except FileNotFoundError as exc:
         raise DataError(f"{folder} は取り込んだライブラリではありません（{MANIFEST} がありません）",
                         f"{folder} is not an imported library (no {MANIFEST})") from exc
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+    except OSError as exc:
+        raise DataError(f"{manifest_path} を読めません: {os_reason(exc)}", f"cannot read {manifest_path}: {os_reason(exc)}",
+                        ) from exc
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise DataError(f"{manifest_path} が壊れています: {exc}", f"{manifest_path} is damaged: {exc}") from exc
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT or not isinstance(manifest.get("clips"), list):
         raise DataError(f"{manifest_path} は対応していない形式です", f"{manifest_path} has an unsupported format")

@@ -194,11 +194,12 @@ class ModelSource:
         self._keep(lambda folder: save_model(model, folder / model_file(weighted)))
         return model
 
-    def build_all(self, folder: Path) -> list[Path]:
+    def build_all(self, folder: Path, progress: Callable[[int, int], None] | None = None) -> list[Path]:
         """Regenerate the features and build both models into ``folder`` (no cache is read).
 
         The models (≈ 60 kB each) are what is shipped; the features (≈ 1 MB) go to the
-        person's cache folder only, when it can be written.
+        person's cache folder only, when it can be written. ``progress(done, total)`` counts
+        the walks whose features are done, then the two models (``total`` = walks + 2).
 
         Raises
         ------
@@ -208,12 +209,16 @@ class ModelSource:
         from actorsh.model.emotion import build_model
         from actorsh.model.store import save_model
 
-        feats = compute_features(self.corpus.walks)  # type: ignore[attr-defined]
+        total = len(self.ids) + 2
+        feats = compute_features(self.corpus.walks, None if progress is None else  # type: ignore[attr-defined]
+                                 (lambda done, _walks: progress(done, total)))
         self._keep(lambda cache: save_features(cache / FEATURES_FILE, feats, self.ids, self.key))
         written = []
         for weighted in (True, False):
             model = build_model(feats, self.labels, self.ids, weighted=weighted, content_hash=self.key)
             written.append(save_model(model, folder / model_file(weighted)))
+            if progress is not None:
+                progress(len(self.ids) + len(written), total)
         return written
 
     # ------------------------------------------------------------------ cache plumbing

@@ -153,5 +153,12 @@ def test_cli(source: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
     with pytest.raises(SystemExit) as exited:  # argparse: neither --labels nor --label-pattern
         main(["--lang", "en", "corpus", "import", str(source), "--out", str(out)])
     assert exited.value.code == 2
-    assert main(["--lang", "en", "corpus", "import", str(tmp_path / "none"), "--label-pattern", "x", "--out", str(out)]) == 2
+    # a missing input is a data error (3), as for every command; a file given as the folder too
+    assert main(["--lang", "en", "corpus", "import", str(tmp_path / "none"), "--label-pattern", "x", "--out", str(out)]) == 3
+    assert "does not exist" in capsys.readouterr().err
+    (tmp_path / "file").write_text("x")
+    assert main(["--lang", "en", "corpus", "import", str(tmp_path / "file"), "--label-pattern", "x", "--out", str(out)]) == 3
     assert "is not a folder" in capsys.readouterr().err
+    assert main(["--lang", "en", "corpus", "import", str(source), "--label-pattern", PATTERN, "--rig",
+                 str(tmp_path / "none.tsv"), "--out", str(out)]) == 3
+    assert "no such file or folder" in capsys.readouterr().err
