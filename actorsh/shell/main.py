@@ -7,8 +7,9 @@ handed to :class:`actorsh.shell.stage.Shell`; the REPL lives in :mod:`actorsh.sh
 script runner in :mod:`actorsh.shell.script`.
 
 Exit codes of a script run (``docs/shell.md`` §4): 0 every line processed (unknown input
-included); 2 bad usage (``--json`` with ``--pipe``, a script file that cannot be opened);
-3 a data file (corpus, model, lexicon) missing or damaged; 4 a walk or the log could not be
+included); 2 bad usage (``--json`` with ``--pipe``, a shell option with a sub-command, …);
+3 an input file missing, unreadable or damaged (the script itself — also one that is not
+UTF-8 text —, the corpus, model, lexicon or library); 4 a walk or the log could not be
 written (every line is still processed and answered); 130 interrupted.
 """
 
@@ -230,6 +231,15 @@ def run_shell(args: argparse.Namespace) -> int:
     if script is None and (sys.stdin is None or not sys.stdin.isatty()):
         script = "-"
         args.script = "-"
+    if script is None and args.realtime:
+        raise UsageError("--realtime は --script と一緒に使います（対話シェルは人の速さで進みます）",
+                         "--realtime goes with --script (the interactive shell runs at a person's pace)")
+    if script is not None and not args.realtime and (args.vmc is not None or args.web is not None):
+        print(tr("注意: --script は待たずに次の行へ進むので、--vmc / --web には各歩行がほんの一瞬しか流れず、"
+                 "最後の歩行で終わります。各歩行を 1 回ずつ実時間で流すには --realtime を付けてください。",
+                 "note: --script goes on to the next line at once, so --vmc / --web show each walk only for an "
+                 "instant and stop after the last; add --realtime to play every walk once in real time."),
+              file=sys.stderr)
     human = sys.stderr if args.pipe else sys.stdout
     lines = script_lines(script) if script is not None else None  # a bad script file: refused before any output
     shell = build_shell(args)

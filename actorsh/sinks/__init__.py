@@ -23,13 +23,17 @@ from actorsh.sinks.base import PresentedWalk, Sink, SinkSet
 __all__ = ["PresentedWalk", "Sink", "SinkSet", "build_sinks", "parse_address"]
 
 
-def parse_address(spec: str, default_host: str, default_port: int, option: str) -> tuple[str, int]:
+def parse_address(spec: str, default_host: str, default_port: int, option: str,
+                  lowest_port: int = 0) -> tuple[str, int]:
     """``"PORT"``, ``"HOST:PORT"``, ``"HOST"``, ``"[v6]:PORT"`` or ``""`` as ``(host, port)``.
+
+    ``lowest_port``: 0 where 0 means any free port (a server), 1 where a real port is needed
+    (a receiver to send to).
 
     Raises
     ------
     UsageError
-        For a port that is not an integer in 0–65535 (0 = any free port).
+        For a port that is not an integer in ``lowest_port``–65535 (the message says that range).
     """
     spec = spec.strip()
     host, port_text = default_host, ""
@@ -47,9 +51,9 @@ def parse_address(spec: str, default_host: str, default_port: int, option: str) 
         host = spec
     if not port_text:
         return host, default_port
-    if not port_text.isdigit() or not 0 <= int(port_text) <= 65535:
-        raise UsageError(f"{option} のポート番号が正しくありません: {spec!r}（0〜65535）",
-                         f"bad port in {option}: {spec!r} (0..65535)")
+    if not port_text.isdigit() or not lowest_port <= int(port_text) <= 65535:
+        raise UsageError(f"{option} のポート番号が正しくありません: {spec!r}（{lowest_port}〜65535）",
+                         f"bad port in {option}: {spec!r} ({lowest_port}..65535)")
     return host, int(port_text)
 
 
@@ -124,9 +128,7 @@ def build_sinks(
     if vmc is not None:
         from actorsh.sinks.vmc import DEFAULT_HOST as VMC_HOST, DEFAULT_PORT as VMC_PORT, VmcSink
 
-        host, port = parse_address(vmc, VMC_HOST, VMC_PORT, "--vmc")
-        if port == 0:
-            raise UsageError("--vmc のポートに 0 は使えません", "--vmc needs a real port, not 0")
+        host, port = parse_address(vmc, VMC_HOST, VMC_PORT, "--vmc", lowest_port=1)  # UDP sends need a real port
         try:
             sinks.add(VmcSink(host, port, sinks.warn_once))
         except OSError as exc:

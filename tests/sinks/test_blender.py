@@ -171,3 +171,34 @@ def test_blender_window_follows_the_newest_walk(blender: str, tmp_path: Path) ->
     assert report["playing"] is True
     assert len(report["armatures"]) == 1 and report["actions"] == 1  # the old walk is gone
     assert report["range"] == [1, read_bvh(newer).n_frames] != [1, first_frames]
+
+
+def _docs_one_liner() -> str:
+    """The ``--python-expr`` of docs/viewers.md's Blender one-liner."""
+    import re
+
+    text = (Path(__file__).resolve().parents[2] / "docs" / "viewers.md").read_text(encoding="utf-8")
+    found = re.search(r'^blender --python-expr "(?P<expr>[^"]+)" -- walk\.bvh$', text, re.M)
+    assert found, "docs/viewers.md lost its --python-expr one-liner"
+    return found["expr"]
+
+
+def test_docs_one_liner_sets_the_frame_range() -> None:
+    """Statically: valid Python that sets both ends of the range (the importer only lengthens it)."""
+    expr = _docs_one_liner()
+    compile(expr, "<python-expr>", "exec")
+    assert "s.frame_start, s.frame_end = " in expr and "update_scene_duration" not in expr
+
+
+def test_docs_one_liner_in_blender(blender: str, tmp_path: Path) -> None:
+    """The one-liner in real Blender: a 2-cycle walk (fewer than 250 frames) gets exactly its range."""
+    path = _walk(tmp_path, "walk.bvh", params={}, cycles=2, fps=60.0)
+    frames = read_bvh(path).n_frames
+    assert frames < 250
+    out = tmp_path / "range.json"
+    probe = (f"import json, bpy; s = bpy.context.scene; "
+             f"json.dump([s.frame_start, s.frame_end, s.render.fps], open({str(out)!r}, 'w'))")
+    done = subprocess.run([blender, *BACKGROUND, "--python-expr", _docs_one_liner(), "--python-expr", probe,
+                           "--", str(path)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert json.loads(out.read_text()) == [1, frames, 60]

@@ -143,8 +143,9 @@ def test_bad_addresses(monkeypatch: pytest.MonkeyPatch) -> None:
     from actorsh.errors import UsageError
 
     for bad in ("127.0.0.1:notaport", "127.0.0.1:70000", "127.0.0.1:0"):
-        with pytest.raises(UsageError):
+        with pytest.raises(UsageError) as refused:
             build_sinks(vmc=bad)
+        assert "（1〜65535）" in refused.value.message  # the range said is the range accepted: 0 is refused
 
     def no_resolver(*args: object, **kwargs: object) -> None:
         raise socket.gaierror(-2, "Name or service not known")
