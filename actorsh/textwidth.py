@@ -86,7 +86,7 @@ def wrap(text: str, width: int) -> list[str]:
             if line:
                 line += " "
             continue
-        if line and display_width(line.rstrip() + word) > width:
+        if line and display_width(line + word) > width:
             lines.append(line.rstrip())
             line = ""
         line += word

@@ -118,6 +118,11 @@ def test_list_shows_every_parameter(capsys: pytest.CaptureFixture[str]) -> None:
     for name in PARAM_NAMES:
         assert name in out
     assert "歩く速さ" in out and "walking speed" in out
+    from actorsh.textwidth import display_width
+
+    rows = out.splitlines()[:len(PARAM_NAMES) + 1]  # the header (名前 単位 範囲 既定 意味) lines up with the rows
+    meaning_column = {display_width(row[:row.index(row.split()[4])]) for row in rows}
+    assert rows[0].split() == ["名前", "単位", "範囲", "既定", "意味"] and len(meaning_column) == 1
 
 
 def test_unwritable_output_is_an_output_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
