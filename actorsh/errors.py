@@ -15,6 +15,8 @@ Exit codes (also in the README):
 
 from __future__ import annotations
 
+import os
+
 from actorsh.i18n import tr
 
 EXIT_OK = 0
@@ -112,3 +114,30 @@ def os_reason(exc: OSError) -> str:
     text = exc.strerror or str(exc) or type(exc).__name__
     return f"{text} ({name})" if name else text
 
+
+
+def read_input_text(path: str | os.PathLike[str], what_ja: str, what_en: str) -> str:
+    """An input file's UTF-8 text (a BOM dropped), or a :class:`DataError` (exit 3) saying why.
+
+    ``what_ja`` / ``what_en`` name the file for the message (「スクリプト」, "the script").
+    A missing or unreadable file gives the OS's reason in our words; bytes that are not
+    UTF-8 give the line and byte where the text stops being UTF-8.
+    """
+    from pathlib import Path
+
+    target = Path(path)
+    try:
+        data = target.read_bytes()
+    except OSError as exc:
+        raise DataError(f"{what_ja} {target} を読めません: {os_reason(exc)}",
+                        f"cannot read {what_en} {target}: {os_reason(exc)}") from exc
+    try:
+        return data.decode("utf-8").removeprefix("\ufeff")
+    except UnicodeDecodeError as exc:
+        raise not_utf8_text(target, data[:exc.start].count(b"\n") + 1, exc.start + 1, what_ja, what_en) from exc
+
+
+def not_utf8_text(path: object, line: int, byte: int, what_ja: str, what_en: str) -> DataError:
+    """「{what} {path} は UTF-8 のテキストではありません（N 行目、M バイト目）」 as a :class:`DataError`."""
+    return DataError(f"{what_ja} {path} は UTF-8 のテキストではありません（{line} 行目、{byte} バイト目）",
+                     f"{what_en} {path} is not UTF-8 text (line {line}, byte {byte})")

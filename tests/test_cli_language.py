@@ -93,7 +93,7 @@ def test_a_shell_option_with_a_sub_command_is_refused_not_ignored(capsys: pytest
 def test_os_errors_in_our_words_and_a_missing_script_is_3(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     missing = tmp_path / "none.txt"
     code, out, err = _run(["--script", str(missing), "--json"], capsys)
-    assert (code, out) == (3, "") and f"スクリプト {missing} を開けません: ファイルやフォルダがありません" in err
+    assert (code, out) == (3, "") and f"スクリプト {missing} を読めません: ファイルやフォルダがありません" in err
     code, _, err = _run(["--lang", "en", "--script", str(tmp_path), "--json"], capsys)
     assert code == 3 and "it is a folder, not a file" in err
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 from typing import Mapping, Sequence
 
-from actorsh.errors import DataError, UsageError, os_reason
+from actorsh.errors import UsageError, read_input_text
 
 BASIC_EMOTIONS: tuple[str, ...] = ("joy", "sad", "angry", "fear")
 
@@ -48,14 +48,7 @@ def read_label_csv(path: str | Path) -> dict[str, Label]:
         The file cannot be read.
     """
     target = Path(path)
-    try:
-        text = target.read_text(encoding="utf-8-sig")
-    except OSError as exc:
-        raise DataError(f"ラベルファイル {target} を読めません: {os_reason(exc)}",
-                        f"cannot read the label file {target}: {os_reason(exc)}") from exc
-    except UnicodeDecodeError as exc:
-        raise DataError(f"ラベルファイル {target} は UTF-8 のテキストではありません（{exc.start + 1} バイト目）",
-                        f"the label file {target} is not UTF-8 text (byte {exc.start + 1})") from exc
+    text = read_input_text(target, "ラベルファイル", "the label file")
     reader = csv.DictReader(io.StringIO(text))
     fields = [name.strip().lower() for name in (reader.fieldnames or [])]
     if "file" not in fields or "label" not in fields:

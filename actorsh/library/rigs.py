@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Sequence
 
-from actorsh.errors import DataError, UsageError, os_reason
+from actorsh.errors import DataError, UsageError, read_input_text
 from actorsh.motion.skeleton import JOINT_NAMES
 
 RIG_DIR = Path(__file__).resolve().parent / "rigs"
@@ -144,14 +144,7 @@ def load_rig(spec: str) -> RigMap:
         return rigs[spec]
     path = Path(spec)
     if path.is_file() or "/" in spec or os.sep in spec or path.suffix.lower() in (".tsv", ".txt"):
-        try:  # a path: missing or unreadable is a data error (exit 3)
-            text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise DataError(f"リグの対応表 {path} を読めません: {os_reason(exc)}",
-                            f"cannot read the rig mapping {path}: {os_reason(exc)}") from exc
-        except UnicodeDecodeError as exc:
-            raise DataError(f"リグの対応表 {path} は UTF-8 のテキストではありません",
-                            f"the rig mapping {path} is not UTF-8 text") from exc
+        text = read_input_text(path, "リグの対応表", "the rig mapping")  # a path: missing or unreadable is exit 3
         return parse_rig(text, str(path))
     known = ", ".join(rigs)
     raise UsageError(

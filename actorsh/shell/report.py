@@ -11,13 +11,13 @@ from __future__ import annotations
 
 import math
 import statistics
-import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
 from actorsh.i18n import tr
 from actorsh.shell.log import read_log
+from actorsh.textwidth import pad
 
 PAPER_TABLE1 = {"I": {"time": 39.61, "satisfaction": 3.85}, "II": {"time": 25.23, "satisfaction": 4.03}}
 """Table 1 of the paper (7 subjects × 8 walks per system)."""
@@ -136,13 +136,8 @@ def table1(summary: Summary) -> dict[str, Any]:
     return body
 
 
-def _width(text: str) -> int:
-    return sum(2 if unicodedata.east_asian_width(c) in "WF" else 1 for c in text)
-
-
 def _pad(text: str, width: int, right: bool = False) -> str:
-    space = " " * max(0, width - _width(text))
-    return space + text if right else text + space
+    return pad(text, width, ">" if right else "<")  # terminal columns: 漢字 take two
 
 
 def format_table1(table: dict[str, Any]) -> str:

@@ -11,10 +11,9 @@ import io
 import json
 import sys
 import time
-from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator, TextIO
 
-from actorsh.errors import EXIT_OK, EXIT_OUTPUT, DataError, os_reason
+from actorsh.errors import EXIT_OK, EXIT_OUTPUT, not_utf8_text, read_input_text
 
 
 def script_lines(path: str) -> Iterator[str]:
@@ -50,28 +49,15 @@ def read_script(path: str) -> str:
     Raises
     ------
     DataError
-        Missing or unreadable file; bytes that are not UTF-8; NUL bytes (binary or UTF-16).
+        Missing or unreadable file; bytes that are not UTF-8; NUL characters (a binary file
+        or UTF-16, which decode as UTF-8 only by accident).
     """
-    try:
-        data = Path(path).read_bytes()
-    except OSError as exc:
-        raise DataError(f"スクリプト {path} を開けません: {os_reason(exc)}",
-                        f"cannot open the script {path}: {os_reason(exc)}") from exc
-    where = data.find(b"\x00")
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        where = exc.start if where < 0 else min(where, exc.start)
-    else:
-        if where < 0:
-            return text.removeprefix("\ufeff")
-    line = data[:where].count(b"\n") + 1
-    raise DataError(
-        f"スクリプト {path} は UTF-8 のテキストではありません（{line} 行目、{where + 1} バイト目）。"
-        "1 行に 1 つの指示を書いた UTF-8 のテキストファイルを渡してください。",
-        f"the script {path} is not UTF-8 text (line {line}, byte {where + 1}); "
-        "give a UTF-8 text file with one instruction per line.",
-    )
+    text = read_input_text(path, "スクリプト", "the script")
+    nul = text.find("\x00")
+    if nul >= 0:
+        raise not_utf8_text(path, text.count("\n", 0, nul) + 1, len(text[:nul].encode("utf-8")) + 1,
+                            "スクリプト", "the script")
+    return text
 
 
 _UNICODE_BREAKS = {0x85: "\\u0085", 0x2028: "\\u2028", 0x2029: "\\u2029"}
