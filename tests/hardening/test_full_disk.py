@@ -85,7 +85,7 @@ def test_a_full_disk_mid_session_is_answered_and_the_web_view_still_gets_the_wal
     for record in failed[:2]:
         assert record["motion"] is not None and record["motion"]["bvh"] is None
         assert "書き込めません" in record["message"] or "書けません" in record["message"], record["message"]
-        assert os.strerror(errno.ENOSPC) in record["message"]
+        assert "ディスクの空きがありません" in record["message"]  # the OS reason in our words
     assert failed[2]["intent"] == "unknown"
     assert after["motion"]["bvh"] is not None and Path(after["motion"]["bvh"]).is_file()
     assert shell.output_failed
@@ -115,7 +115,7 @@ def test_a_full_disk_through_the_script_runner_exits_4(tmp_path: Path, home: Pat
     records = [json.loads(line) for line in captured.out.splitlines()]
     assert code == EXIT_OUTPUT
     assert [r["line"] for r in records] == [1, 2, 3]
-    assert records[0]["motion"]["bvh"] is None and os.strerror(errno.ENOSPC) in records[0]["message"]
+    assert records[0]["motion"]["bvh"] is None and "ディスクの空きがありません" in records[0]["message"]
     assert "Traceback" not in captured.err
 
 
