@@ -6,6 +6,9 @@ Two experiments, each with real ``actorsh --script - --json`` processes sharing 
 * **parallel**: ``--shells`` shells teach ``--words`` distinct new words each (word, then
   the answer ``1``-``4``), all at once; afterwards every word a shell's ``--json`` reported
   as ``learned`` must be in the file with the answer given. Repeated ``--trials`` times.
+* **direct** (``--direct``): the same count of processes call ``UserLexicon.learn`` in a
+  tight loop, released together — the narrowest window between read and write, so lost
+  updates show even on a machine where the shells rarely overlap.
 * **stale memory** (A/B): shells A and B are both asked about one new word; A answers 1
   (joy), then B answers 2 (sad); then A learns another word. The first word must stay sad
   (B's answer is the latest); an older in-memory copy must not win over the disk.
@@ -14,6 +17,7 @@ Usage::
 
     python benchmarks/learned_words_race.py                      # 8 shells × 80 words, 4 trials
     python benchmarks/learned_words_race.py --shells 2 --trials 12
+    python benchmarks/learned_words_race.py --direct --trials 4   # learn() itself, no shell
 """
 
 from __future__ import annotations
@@ -80,6 +84,33 @@ def parallel_trial(shells: int, words: list[list[str]], home: Path) -> tuple[int
     return len(claimed), lost
 
 
+_DIRECT_CHILD = """
+import sys, time
+from pathlib import Path
+from actorsh.nlu.user_lexicon import UserLexicon
+path, go, words = Path(sys.argv[1]), Path(sys.argv[2]), sys.argv[3:]
+lexicon = UserLexicon.load(path)
+while not go.exists():
+    time.sleep(0.001)
+for word in words:
+    lexicon = lexicon.learn(word, "joy")
+"""
+
+
+def direct_trial(words: list[list[str]], home: Path) -> tuple[int, int]:
+    """(words learned by the processes, of those missing from the file)."""
+    path, go = home / "learned_words.json", home / "go"
+    children = [subprocess.Popen([sys.executable, "-c", _DIRECT_CHILD, str(path), str(go), *mine], env=_env(home))
+                for mine in words]
+    time.sleep(2.0)  # every process loaded, waiting
+    go.touch()
+    for child in children:
+        child.wait(timeout=600)
+    on_disk = _learned_file(home)
+    taught = [word for mine in words for word in mine]
+    return len(taught), sum(word not in on_disk for word in taught)
+
+
 class Shell:
     """One ``actorsh --script - --json`` process driven line by line."""
 
@@ -121,8 +152,17 @@ def main() -> None:
     parser.add_argument("--shells", type=int, default=8)
     parser.add_argument("--words", type=int, default=80)
     parser.add_argument("--trials", type=int, default=4)
+    parser.add_argument("--direct", action="store_true", help="processes calling learn() instead of shells")
     args = parser.parse_args()
     pool = new_words(args.shells * args.words + 2)
+    if args.direct:
+        print(f"direct: {args.shells} processes × {args.words} learn() calls, {args.trials} trials")
+        for trial in range(args.trials):
+            with tempfile.TemporaryDirectory() as tmp:
+                words = [pool[i * args.words:(i + 1) * args.words] for i in range(args.shells)]
+                taught, lost = direct_trial(words, Path(tmp))
+                print(f"  trial {trial + 1}: {taught} learned, {lost} missing from the file")
+        return
     print(f"parallel: {args.shells} shells × {args.words} new words, {args.trials} trials")
     for trial in range(args.trials):
         with tempfile.TemporaryDirectory() as tmp:
