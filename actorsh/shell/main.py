@@ -234,15 +234,15 @@ def run_shell(args: argparse.Namespace) -> int:
     if script is None and args.realtime:
         raise UsageError("--realtime は --script と一緒に使います（対話シェルは人の速さで進みます）",
                          "--realtime goes with --script (the interactive shell runs at a person's pace)")
+    human = sys.stderr if args.pipe else sys.stdout
+    lines = script_lines(script) if script is not None else None  # a bad script file: refused before any output
+    shell = build_shell(args)
     if script is not None and not args.realtime and (args.vmc is not None or args.web is not None):
         print(tr("注意: --script は待たずに次の行へ進むので、--vmc / --web には各歩行がほんの一瞬しか流れず、"
                  "最後の歩行で終わります。各歩行を 1 回ずつ実時間で流すには --realtime を付けてください。",
                  "note: --script goes on to the next line at once, so --vmc / --web show each walk only for an "
                  "instant and stop after the last; add --realtime to play every walk once in real time."),
               file=sys.stderr)
-    human = sys.stderr if args.pipe else sys.stdout
-    lines = script_lines(script) if script is not None else None  # a bad script file: refused before any output
-    shell = build_shell(args)
     try:
         if lines is not None:
             return run_script(shell, lines, as_json=bool(args.shell_json), out=sys.stdout, human=human,
