@@ -1,8 +1,7 @@
 """``actorsh eval``: the paper's evaluation (Tables 1 and 2) with simulated users.
 
-Importing this module also registers the study's policies with the shell
-(:func:`actorsh.shell.search.register_policy`): ``actorsh --policy belief`` (corpus walks) and the
-synthesising ``proto``, ``proto-fresh``, ``synth`` and ``synth-seen`` work there too.
+The policies it compares are the shell's (:mod:`actorsh.shell.policies`), so whatever wins
+here is what a person gets with ``actorsh --policy NAME``.
 """
 
 from __future__ import annotations
@@ -13,9 +12,6 @@ import sys
 import time
 from typing import Any
 
-import actorsh.evaluate.policies  # noqa: F401 — registers the "belief" policy for the shell
-import actorsh.evaluate.proto  # noqa: F401 — registers "proto" and "proto-fresh"
-import actorsh.evaluate.synth  # noqa: F401 — registers "synth" and "synth-seen"
 from actorsh.errors import EXIT_OK, UsageError
 from actorsh.i18n import language, tr
 

@@ -1,4 +1,5 @@
-"""The simulated-user study of the paper's §4: Tables 1 and 2, and better policies.
+"""The simulated-user study of the paper's §4: Tables 1 and 2. The policies it compares live
+with the shell (:mod:`actorsh.shell.policies`) and never import this package.
 
 Modules, one job each (method and findings in ``docs/evaluation.md``):
 
@@ -11,9 +12,4 @@ Modules, one job each (method and findings in ``docs/evaluation.md``):
 * :mod:`~actorsh.evaluate.comparison` — the 44-walk comparison test
 * :mod:`~actorsh.evaluate.tables` — per-seed summaries, t intervals, Markdown tables
 * :mod:`~actorsh.evaluate.run` — the whole study over systems and seeds
-* :mod:`~actorsh.evaluate.policies` — :class:`~actorsh.evaluate.policies.BeliefPolicy` (``belief``)
-* :mod:`~actorsh.evaluate.synth` — synthesising policies (``synth``, ``synth-seen``)
-* :mod:`~actorsh.evaluate.prior` — the protocol's prior for a word, estimated from the corpus
-* :mod:`~actorsh.evaluate.seen` — the system's view of walks: measured properties, answer bands
-* :mod:`~actorsh.evaluate.proto` — :class:`~actorsh.evaluate.proto.ProtoPolicy` (``proto``, ``proto-fresh``)
 """

@@ -49,23 +49,22 @@ def systems_for(policies: Sequence[str]) -> list[System]:
 
 
 def policy_names() -> list[str]:
-    """Policies a study can run: the shell's (:data:`actorsh.shell.search.POLICIES`) and the synthesising ones."""
-    import actorsh.evaluate.policies  # noqa: F401 — registers "belief"
-    import actorsh.evaluate.proto  # noqa: F401 — registers "proto"
-    from actorsh.evaluate.synth import POLICIES as SYNTH
+    """Policies a study can run: the shell's (:data:`actorsh.shell.search.POLICIES`) and :data:`EXTRA_POLICIES`."""
     from actorsh.shell.search import POLICIES
 
-    return sorted({*POLICIES, *SYNTH})
+    return sorted({*POLICIES, *EXTRA_POLICIES})
+
+
+EXTRA_POLICIES: dict[str, Any] = {}
+"""Study-only policies (``name → factory(space, seed)``), e.g. the labelled oracles of
+``benchmarks/``; never registered with the shell."""
 
 
 def make_policy(name: str, space: Any, seed: int | None) -> Any:
-    """A policy by name, from the shell's registry or the synthesising ones (``KeyError`` if unknown)."""
-    import actorsh.evaluate.policies  # noqa: F401
-    import actorsh.evaluate.proto  # noqa: F401
-    from actorsh.evaluate.synth import POLICIES as SYNTH
+    """A policy by name, from :data:`EXTRA_POLICIES` or the shell's registry (``KeyError`` if unknown)."""
     from actorsh.shell.search import POLICIES
 
-    factory = POLICIES.get(name) or SYNTH[name]
+    factory = EXTRA_POLICIES.get(name) or POLICIES[name]
     return factory(space, seed)
 
 

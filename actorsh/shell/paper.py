@@ -119,7 +119,7 @@ class PaperPolicy(StatePolicy):
         if kind == "medium":
             state.rejected72.add(self.space.cluster72[current])
             return self._retry(self._medium)
-        return self._retry(self._fine)
+        return self._retry(self._fine)  # 惜しい, and 「いい感じ、もう少し」 (refine) read as 惜しい
 
     def adjust(self, intensity: float) -> Step:
         """Stronger / weaker rendition of the searched emotion, from the most-holding cluster."""

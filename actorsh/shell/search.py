@@ -19,8 +19,10 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Protocol
 
 
-FEEDBACK_KINDS: tuple[str, ...] = ("coarse", "medium", "fine")
-"""全然違う → 18-cluster level, ちょっと違う → 72-cluster level, 惜しい → adjacent walk."""
+FEEDBACK_KINDS: tuple[str, ...] = ("coarse", "medium", "fine", "refine")
+"""全然違う → 18-cluster level, ちょっと違う → 72-cluster level, 惜しい → adjacent walk;
+「いい感じ、もう少し」 (``refine``, DESIGN §3): right direction, go finer — a policy with nothing
+better treats it as 惜しい."""
 
 
 # ---------------------------------------------------------------------------------------
@@ -134,7 +136,8 @@ class Policy(Protocol):
         """Begin a search for an emotion word (or, with ``word=None``, a basic emotion)."""
 
     def feedback(self, kind: str, intensity: float | None = None) -> Step:
-        """「全然違う」 (``coarse``), 「ちょっと違う」 (``medium``), 「惜しい」 (``fine``)."""
+        """「全然違う」 (``coarse``), 「ちょっと違う」 (``medium``), 「惜しい」 (``fine``),
+        「いい感じ、もう少し」 (``refine``)."""
 
     def adjust(self, intensity: float) -> Step:
         """More or less of the current emotion (もっと / 少し), same word and basic."""
@@ -190,5 +193,7 @@ def make_policy(name: str, space: SearchSpace, seed: int | None = None) -> Polic
     return POLICIES[name](space, seed)
 
 
-# The paper's policy is the default: registered whenever the interface is imported.
+# The paper's policy is the default: registered whenever the interface is imported, and so
+# are the shell's other policies (lazily: their modules load when one is made).
 from actorsh.shell import paper as _paper  # noqa: E402,F401 — registers "paper"
+from actorsh.shell import policies as _policies  # noqa: E402,F401 — registers the others

@@ -1,7 +1,7 @@
 """A policy that synthesises in-between walks: a belief over the generator's parameter space.
 
 :class:`SynthPolicy` (``actorsh eval --policy synth``) reasons like
-:class:`~actorsh.evaluate.policies.BeliefPolicy`, but over a cloud of points of the
+:class:`~actorsh.shell.policies.belief.BeliefPolicy`, but over a cloud of points of the
 generator's parameter space (in units of each parameter's range) instead of the corpus walks
 alone:
 
@@ -24,26 +24,24 @@ alone:
   walk, used for Table 2's "own cluster").
 
 In the shell a walk index ≥ N is rendered from :meth:`SynthPolicy.synthesised_walk` and
-described by :meth:`SynthPolicy.describe` (``docs/evaluation.md`` §6), so both policies are
-registered with the shell too (``actorsh --policy synth``).
+described by :meth:`SynthPolicy.describe` (``docs/evaluation.md``), so it is registered with
+the shell (``actorsh --policy synth``, :mod:`actorsh.shell.policies`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
 from actorsh.corpus.subjects import from_unit, to_unit
-from actorsh.evaluate.policies import LEVEL_OF, PRIOR_BASIC, PRIOR_OTHER, _shipped_features, answer_loglik
-from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step, register_policy
+from actorsh.shell.policies.belief import LEVEL_OF, PRIOR_BASIC, PRIOR_OTHER, _shipped_features, answer_loglik
+from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step
 
 MIXES_PER_WALK = 6
 JITTER = 0.02
 TOP = 300
-POLICIES: dict[str, Callable[[SearchSpace, int | None], Any]] = {}
-"""The synthesising policies of this module (also registered with the shell)."""
 
 
 def _corpus_units(space: SearchSpace) -> tuple[np.ndarray, np.ndarray] | None:
@@ -72,27 +70,21 @@ class _Cloud:
     corpus: np.ndarray  # candidate → corpus index, or −1
 
 
-_CLOUDS: dict[tuple[int, str], tuple[SearchSpace, _Cloud]] = {}
+_CLOUDS: dict[int, tuple[SearchSpace, _Cloud]] = {}
 
 
-def _metric_targets(space: SearchSpace, metric: str) -> np.ndarray | None:
-    """What the metric regresses on: the model's scaled features, or standardised visible properties."""
-    if metric == "model":
-        feats = _shipped_features(space.model)
-        return None if feats is None else space.model.scaled(feats)  # type: ignore[attr-defined]
-    from actorsh.evaluate.bank import corpus_properties
-    from actorsh.model.source import shipped_corpus, shipped_source
-
-    props, _ = corpus_properties(shipped_corpus(), shipped_source().key)
-    return (props - props.mean(axis=0)) / props.std(axis=0)
+def _metric_targets(space: SearchSpace) -> np.ndarray | None:
+    """What the metric regresses on: the model's scaled features of the corpus walks."""
+    feats = _shipped_features(space.model)
+    return None if feats is None else space.model.scaled(feats)  # type: ignore[attr-defined]
 
 
-def _cloud(space: SearchSpace, metric: str = "model", seed: int = 0) -> _Cloud:
-    found = _CLOUDS.get((id(space), metric))
+def _cloud(space: SearchSpace, seed: int = 0) -> _Cloud:
+    found = _CLOUDS.get(id(space))
     if found is not None and found[0] is space:
         return found[1]
     corpus = _corpus_units(space)
-    targets = _metric_targets(space, metric)
+    targets = _metric_targets(space)
     if corpus is None or targets is None:
         raise ValueError("the synth policy needs the shipped corpus and its model")
     units, _ = corpus
@@ -112,7 +104,7 @@ def _cloud(space: SearchSpace, metric: str = "model", seed: int = 0) -> _Cloud:
     root = vectors * np.sqrt(np.maximum(values, 0.0))
     cloud = _Cloud(all_units, all_units @ root, np.concatenate(origin),
                    np.concatenate([np.arange(n), np.full(n * MIXES_PER_WALK, -1)]))
-    _CLOUDS[(id(space), metric)] = (space, cloud)
+    _CLOUDS[id(space)] = (space, cloud)
     return cloud
 
 
@@ -131,11 +123,10 @@ class SynthPolicy(StatePolicy):
     """Belief over parameter space with synthesised walks (see the module docstring)."""
 
     name = "synth"
-    metric = "model"
 
     def __init__(self, space: SearchSpace, seed: int | None = None) -> None:
         self.space = space
-        self.cloud = _cloud(space, self.metric)
+        self.cloud = _cloud(space)
         corpus = _corpus_units(space)
         assert corpus is not None
         self.seeds = corpus[1]
@@ -240,21 +231,3 @@ class SynthPolicy(StatePolicy):
                 self.labels[walk] = (state.word, state.basic)
         state.current = walk
         return Step(walk, level)
-
-
-class SeenSynthPolicy(SynthPolicy):
-    """:class:`SynthPolicy` whose metric is what people see, not the model's features.
-
-    The regression targets are the corpus walks' visible properties
-    (:mod:`actorsh.evaluate.percept`), each standardised over the corpus and weighted
-    equally — a designer's guess of perception, not any simulated user's own weights.
-    """
-
-    name = "synth-seen"
-    metric = "seen"
-
-
-POLICIES["synth"] = SynthPolicy
-POLICIES["synth-seen"] = SeenSynthPolicy
-for _name, _factory in POLICIES.items():
-    register_policy(_name, _factory)

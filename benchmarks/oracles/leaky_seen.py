@@ -1,4 +1,7 @@
-"""What a walk looks like, as the *system* may know it: visible properties of its own walks.
+"""LEAKY — part of the ``oracle-proto`` reference (``leaky_proto.py``): it measures walks with
+the simulated users' own visible properties, which is why it is not a policy of the shell.
+
+What a walk looks like, as the *system* may know it: visible properties of its own walks.
 
 The system generates every walk it shows, so it may measure it — the same measurements a
 person's eye would pick up (:mod:`actorsh.evaluate.percept`: speed, stride, posture, arm

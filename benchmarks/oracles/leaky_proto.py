@@ -1,4 +1,14 @@
-"""``proto``: start from the word's own gait prototype; every answer constrains parameter space.
+"""LEAKY ORACLE — not a policy of the shell. ``oracle-proto``: the former ``proto`` policy.
+
+It measures every walk with the simulated users' own visible properties
+(:mod:`actorsh.evaluate.percept`, via :mod:`leaky_seen`), which no real system has: its
+metric agrees with the users' distances far better than any model could. Kept only as a
+labelled upper reference for ``benchmarks/eval_leaky_oracle.py``; registered with the study
+(:data:`actorsh.evaluate.run.EXTRA_POLICIES`), never with the shell.
+
+What follows is the original description.
+
+``proto``: start from the word's own gait prototype; every answer constrains parameter space.
 
 :class:`ProtoPolicy` keeps a belief over the *generator's parameter space* as a particle
 cloud and synthesises the walk it believes in, instead of choosing among corpus walks:
@@ -38,14 +48,14 @@ from typing import Any
 import numpy as np
 
 from actorsh.corpus.subjects import from_unit, to_unit
-from actorsh.evaluate.prior import ProtocolPrior, Style, build_prior, update_style
-from actorsh.evaluate.seen import SeenGeometry, answer_loglik, build_geometry, seen_distance
+from actorsh.shell.policies.prior import ProtocolPrior, Style, build_prior, update_style
+from leaky_seen import SeenGeometry, answer_loglik, build_geometry, seen_distance  # type: ignore[import-not-found]
 from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step
 
 PARTICLES = 3000
 CANDIDATES = 60
 DEGREE_PENALTY = 0.2
-LEVEL_OF: dict[str, str] = {"coarse": "18", "medium": "72", "fine": "leaf"}
+LEVEL_OF: dict[str, str] = {"coarse": "18", "medium": "72", "fine": "leaf", "refine": "leaf"}
 
 
 # ---------------------------------------------------------------------------------------
@@ -71,7 +81,7 @@ def knowledge(space: SearchSpace) -> Knowledge:
     if found is not None and found[0] is space:
         return found[1]
     from actorsh.evaluate.bank import corpus_properties
-    from actorsh.evaluate.policies import _shipped_features
+    from actorsh.shell.policies.belief import _shipped_features
     from actorsh.model.source import shipped_corpus, shipped_lexicon, shipped_source
 
     corpus = shipped_corpus()
@@ -144,7 +154,7 @@ class ProtoPolicy(StatePolicy):
         Seeds the particle clouds and the synthesised walks' generator seeds.
     """
 
-    name = "proto"
+    name = "oracle-proto"
     deep_snapshots = False  # the particle arrays are never changed in place (answers make new weights)
     personal = True
     """Learn the person's style from the walks they accept (:meth:`accepted`)."""
@@ -190,7 +200,7 @@ class ProtoPolicy(StatePolicy):
         if state.log_w is None or state.shown_z is None:
             return Step(None, kind)
         distance = seen_distance(state.seen, state.shown_z)
-        state.log_w = state.log_w + answer_loglik(kind, distance, self.know.geometry.bands)
+        state.log_w = state.log_w + answer_loglik("fine" if kind == "refine" else kind, distance, self.know.geometry.bands)
         if intensity is not None and intensity != 1.0:
             self._degree(intensity, state.shown_k)
         return self._present(LEVEL_OF[kind])
@@ -284,16 +294,13 @@ class ProtoPolicy(StatePolicy):
 class FreshProtoPolicy(ProtoPolicy):
     """:class:`ProtoPolicy` that does not learn the person's style (every search starts afresh)."""
 
-    name = "proto-fresh"
+    name = "oracle-proto-fresh"
     personal = False
 
 
 def register() -> None:
-    """Make ``proto`` and ``proto-fresh`` selectable with ``--policy`` (shell and ``actorsh eval``)."""
-    from actorsh.shell.search import register_policy
+    """Make ``oracle-proto`` and ``oracle-proto-fresh`` selectable in the study (never in the shell)."""
+    from actorsh.evaluate.run import EXTRA_POLICIES
 
-    register_policy("proto", ProtoPolicy)
-    register_policy("proto-fresh", FreshProtoPolicy)
-
-
-register()
+    EXTRA_POLICIES["oracle-proto"] = ProtoPolicy
+    EXTRA_POLICIES["oracle-proto-fresh"] = FreshProtoPolicy

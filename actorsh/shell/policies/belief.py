@@ -20,7 +20,7 @@ answer, instead of walking the tree:
   paper's policy) are down-weighted by :data:`DEGREE_PENALTY`.
 
 The policy presents corpus walks only, so it works in the shell as is (``--policy belief``)
-and in ``actorsh eval --policy belief``. ``Step.level`` keeps the paper's vocabulary
+and in ``actorsh eval --policy belief`` (registered by :mod:`actorsh.shell.policies`). ``Step.level`` keeps the paper's vocabulary
 (``start`` ``18`` ``72`` ``leaf`` ``degree``) for the answer that led to the walk.
 """
 
@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step, register_policy
+from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step
 
 PRIOR_BASIC = 0.25
 PRIOR_OTHER = 0.02
@@ -39,7 +39,7 @@ FINE_RANK = 0.12
 COARSE_RANK = 0.45
 SOFTNESS = 0.05
 DEGREE_PENALTY = 0.3
-LEVEL_OF: dict[str, str] = {"coarse": "18", "medium": "72", "fine": "leaf"}
+LEVEL_OF: dict[str, str] = {"coarse": "18", "medium": "72", "fine": "leaf", "refine": "leaf"}
 
 
 # ---------------------------------------------------------------------------------------
@@ -107,7 +107,8 @@ def answer_loglik(kind: str, ranks: np.ndarray) -> np.ndarray:
     fine = 1.0 / (1.0 + np.exp(-(FINE_RANK - ranks) / SOFTNESS))
     coarse = 1.0 / (1.0 + np.exp(-(ranks - COARSE_RANK) / SOFTNESS))
     medium = np.clip(1.0 - fine - coarse, 0.0, 1.0)
-    p = {"fine": fine, "medium": medium, "coarse": coarse}[kind]
+    # 「いい感じ、もう少し」 (refine) says the shown walk is close: read as 惜しい
+    p = {"fine": fine, "refine": fine, "medium": medium, "coarse": coarse}[kind]
     return np.log(np.maximum(p, 1e-4))
 
 
@@ -229,5 +230,3 @@ class BeliefPolicy(StatePolicy):
         state.current = chosen
         return Step(chosen, level, exhausted, messages)
 
-
-register_policy("belief", BeliefPolicy)
