@@ -13,9 +13,12 @@ from __future__ import annotations
 import numpy as np
 
 from actorsh.evaluate.comparison import comparison_score, comparison_walks
-from actorsh.evaluate.run import BASE_SEED, N_SEEDS, N_TARGETS, N_USERS, shipped_inputs
+from actorsh.evaluate.run import BASE_SEED, shipped_inputs
 from actorsh.evaluate.targets import make_targets
 from actorsh.evaluate.users import make_users, true_distance
+
+N_USERS, N_TARGETS, N_SEEDS = 7, 8, 5
+"""The paper's design (7 subjects × 8 walks), 5 replications."""
 
 
 def main() -> None:

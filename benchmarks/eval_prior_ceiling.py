@@ -25,11 +25,14 @@ import numpy as np
 from actorsh.corpus.subjects import from_unit, to_unit
 from actorsh.evaluate.comparison import comparison_score, comparison_walks
 from actorsh.evaluate.percept import visible_properties
-from actorsh.evaluate.prior import build_prior
-from actorsh.evaluate.run import BASE_SEED, N_SEEDS, N_TARGETS, N_USERS, shipped_inputs
+from actorsh.shell.policies.prior import build_prior
+from actorsh.evaluate.run import BASE_SEED, shipped_inputs
 from actorsh.evaluate.targets import protocol_trials
 from actorsh.evaluate.users import make_users, true_distance
 from actorsh.motion import gait
+
+N_USERS, N_TARGETS, N_SEEDS = 7, 8, 5
+"""The paper's design (7 subjects × 8 walks), 5 replications."""
 
 
 def main() -> None:

@@ -1,135 +1,124 @@
-"""Tables 1 and 2 from search outcomes: per-seed summaries and 95 % intervals over seeds.
+"""The study's tables as Markdown: the paper's Tables 1 and 2, every cell, the criteria.
 
-Each seed is one replication of the whole study (new users, new targets, new noise). Per
-seed and system: median and mean turns, mean time, mean satisfaction, the percentage of
-comparisons the found walk won (all comparisons of all searches pooled), the give-up rate.
-Across seeds: the mean of the per-seed values and a Student-t 95 % interval
-(``mean ± t₀.₉₇₅,ₙ₋₁ · s/√n``; a single seed gives a zero-width interval). ``turns_median``
-is the median over every search of every seed, its interval that of the per-seed medians.
+Input is :func:`actorsh.evaluate.summary.summarise`'s dict; every cell shows ``value [low,
+high]`` (95 % bootstrap interval over people and targets). The paper's Tables 1 and 2 are
+the ``first-sight/fresh`` cell (the paper's subjects imagined walks of its own protocol and
+accepted the first one they liked), with the paper's numbers beside systems I and II.
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
-from statistics import median
-from typing import Iterable, Mapping, Sequence
+from typing import Any, Mapping
 
 PAPER: dict[str, dict[str, float]] = {
     "I": {"seconds_mean": 39.61, "satisfaction_mean": 3.85, "comparison_percent": 95.99},
     "II": {"seconds_mean": 25.23, "satisfaction_mean": 4.03, "comparison_percent": 97.57},
 }
 """The paper's Tables 1 and 2."""
-
-METRICS: tuple[str, ...] = ("turns_median", "turns_mean", "seconds_mean", "satisfaction_mean",
-                            "comparison_percent", "gave_up_percent", "recognised_percent")
+PAPER_CELL = "first-sight/fresh"
 
 
-@dataclass(frozen=True)
-class Outcome:
-    """One search, reduced to what the tables need."""
-
-    turns: int
-    seconds: float
-    satisfaction: int
-    wins: float
-    comparisons: int
-    gave_up: bool
-    recognised: bool = True
+def cell(stat: Mapping[str, Any] | None, digits: int = 2) -> str:
+    """``value [low, high]`` (``–`` for a missing value)."""
+    if stat is None or stat.get("value") is None:
+        return "–"
+    low, high = stat["ci"]
+    fmt = lambda v: "–" if v is None else f"{v:.{digits}f}"  # noqa: E731
+    return f"{fmt(stat['value'])} [{fmt(low)}, {fmt(high)}]"
 
 
-def seed_summary(outcomes: Sequence[Outcome]) -> dict[str, float]:
-    """The metrics of one seed's searches of one system."""
-    if not outcomes:
-        raise ValueError("no searches to summarise")
-    n = len(outcomes)
-    total = sum(o.comparisons for o in outcomes)
-    return {
-        "turns_median": float(median(o.turns for o in outcomes)),
-        "turns_mean": sum(o.turns for o in outcomes) / n,
-        "seconds_mean": sum(o.seconds for o in outcomes) / n,
-        "satisfaction_mean": sum(o.satisfaction for o in outcomes) / n,
-        "comparison_percent": 100.0 * sum(o.wins for o in outcomes) / total if total else float("nan"),
-        "gave_up_percent": 100.0 * sum(o.gave_up for o in outcomes) / n,
-        "recognised_percent": 100.0 * sum(o.recognised for o in outcomes) / n,
-    }
+def _table(head: list[str], rows: list[list[str]]) -> str:
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    return "\n".join(lines)
 
 
-def t_quantile(df: int, level: float = 0.95) -> float:
-    """Two-sided Student-t quantile ``t_{(1+level)/2, df}``."""
-    from scipy.stats import t
+def paper_tables(summary: Mapping[str, Any], english: bool = False) -> str:
+    """Tables 1 and 2 of the paper's cell, every system side by side."""
+    body = summary["cells"].get(PAPER_CELL)
+    if body is None:
+        return ""
+    names = list(body)
+    paper_label = "  paper" if english else "  論文"
 
-    return float(t.ppf(0.5 + level / 2.0, df))
-
-
-def interval(values: Sequence[float], level: float = 0.95) -> tuple[float, float, float]:
-    """Mean and Student-t interval of per-seed values: ``(mean, low, high)``."""
-    n = len(values)
-    mean = sum(values) / n
-    if n < 2:
-        return mean, mean, mean
-    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
-    half = t_quantile(n - 1, level) * sd / math.sqrt(n)
-    return mean, mean - half, mean + half
-
-
-def system_table(per_seed: Sequence[Sequence[Outcome]]) -> dict[str, object]:
-    """Metrics of one system over seeds: ``{metric: mean, metric_ci: [low, high], …}``.
-
-    ``turns_median`` is the median over all searches pooled; ``turns_median_ci`` the interval
-    of the per-seed medians. Also ``seeds``, ``searches`` and ``per_seed`` (the summaries).
-    """
-    summaries = [seed_summary(outcomes) for outcomes in per_seed]
-    table: dict[str, object] = {}
-    for metric in METRICS:
-        mean, low, high = interval([s[metric] for s in summaries])
-        table[metric] = mean
-        table[f"{metric}_ci"] = [low, high]
-    table["turns_median"] = float(median(o.turns for outcomes in per_seed for o in outcomes))
-    table["seeds"] = len(summaries)
-    table["searches"] = sum(len(o) for o in per_seed)
-    table["per_seed"] = summaries
-    return table
-
-
-def _cell(table: Mapping[str, object], metric: str, digits: int) -> str:
-    value = float(table[metric])  # type: ignore[arg-type]
-    low, high = table[f"{metric}_ci"]  # type: ignore[misc]
-    return f"{value:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]"
-
-
-def format_tables(systems: Mapping[str, Mapping[str, object]], *, english: bool = False) -> str:
-    """Tables 1 and 2 as Markdown, with the paper's values beside systems I and II."""
-    names = list(systems)
-    head = "| | " + " | ".join(names) + " |"
-    rule = "|---" * (len(names) + 1) + "|"
-
-    def row(label: str, metric: str, digits: int, paper: bool = False) -> str:
-        cells = [_cell(systems[n], metric, digits) for n in names]
-        line = f"| {label} | " + " | ".join(cells) + " |"
+    def row(label: str, metric: str, digits: int, paper: bool = False) -> list[list[str]]:
+        out = [[label, *(cell(body[n][metric], digits) for n in names)]]
         if paper:
-            ref = [f"{PAPER[n][metric]:.2f}" if n in PAPER else "–" for n in names]
-            line += f"\n| {'  paper' if english else '  論文'} | " + " | ".join(ref) + " |"
-        return line
+            out.append([paper_label, *(f"{PAPER[n][metric]:.2f}" if n in PAPER else "" for n in names)])
+        return out
 
-    t1 = "\n".join([
-        "Table 1" if english else "表 1: 目的動作までの時間と満足度（95 % 信頼区間）",
-        "", head, rule,
-        row("time (s)" if english else "時間(秒)", "seconds_mean", 2, True),
-        row("satisfaction (1-5)" if english else "満足度(5段階)", "satisfaction_mean", 2, True),
-        row("turns, median" if english else "手数(中央値)", "turns_median", 1),
-        row("turns, mean" if english else "手数(平均)", "turns_mean", 2),
-        row("gave up (%)" if english else "打ち切り(%)", "gave_up_percent", 1),
-    ])
-    t2 = "\n".join([
-        "Table 2" if english else "表 2: 比較結果（生成動作が目的動作に近いと判断された割合）",
-        "", head, rule,
-        row("found walk closer (%)" if english else "生成動作 [%]", "comparison_percent", 2, True),
-    ])
-    return t1 + "\n\n" + t2 + "\n"
+    t1 = [*row("time (s)" if english else "時間(秒)", "seconds_mean", 2, True),
+          *row("satisfaction (1-5)" if english else "満足度(5段階)", "satisfaction_mean", 2, True),
+          *row("turns, median" if english else "手数(中央値)", "turns_median", 1),
+          *row("turns, mean" if english else "手数(平均)", "turns_mean", 2),
+          *row("gave up (%)" if english else "打ち切り(%)", "gave_up_percent", 1)]
+    t2 = row("found walk closer (%)" if english else "生成動作 [%]", "comparison_percent", 2, True)
+    title1 = ("Table 1: time to the target and satisfaction (first-sight people, fresh protocol targets; "
+              "95 % intervals over people and targets)" if english else
+              "表 1: 目的動作までの時間と満足度（一目で決める人・新しいプロトコル試行。95 % 区間は人と目的動作のブートストラップ）")
+    title2 = ("Table 2: comparisons in which the found walk was judged closer to the target" if english else
+              "表 2: 比較結果（生成動作が目的動作に近いと判断された割合）")
+    return (f"{title1}\n\n{_table(['', *names], t1)}\n\n{title2}\n\n{_table(['', *names], t2)}\n")
 
 
-def iter_outcomes(per_seed: Iterable[Sequence[Outcome]]) -> Iterable[Outcome]:
-    """All outcomes of all seeds."""
-    for outcomes in per_seed:
-        yield from outcomes
+def cell_tables(summary: Mapping[str, Any], english: bool = False) -> str:
+    """One row per cell and system: Table 1 and 2 values and the threshold-free measures."""
+    head = (["cell", "system", "time (s)", "satisfaction", "gave up %", "Table 2 %", "anytime A", "oracle d*",
+             "turns to criterion (RMST)", "reached %"] if english else
+            ["条件", "システム", "時間(秒)", "満足度", "打ち切り%", "表2 %", "累積最良 A", "最良コーパス d*",
+             "基準までの手数(RMST)", "到達%"])
+    rows = []
+    for key, body in summary["cells"].items():
+        for name, stats in body.items():
+            rows.append([key, name, cell(stats["seconds_mean"], 1), cell(stats["satisfaction_mean"]),
+                         cell(stats["gave_up_percent"], 1), cell(stats["comparison_percent"], 1), cell(stats["area"]),
+                         f"{stats['oracle']:.2f}", cell(stats["criterion_rmst"], 1),
+                         cell(stats["criterion_reached_percent"], 0)])
+    title = ("Every cell (kind of person / kind of target); A = mean best-so-far distance over the turns, "
+             "RMST = restricted mean turns until a walk within 1.1 × d*" if english else
+             "全条件（人の種類 / 目的動作の種類）。A = 各手数までの最良距離の平均、RMST = d* の 1.1 倍以内の歩行までの手数（制限付き平均）")
+    return f"{title}\n\n{_table(head, rows)}\n"
+
+
+def criteria_table(summary: Mapping[str, Any], english: bool = False) -> str:
+    """Issue 17's criteria for every policy other than the paper's ("" when there is none)."""
+    crit = summary["criteria"]
+    if not crit:
+        return ""
+    head = (["system", "cell", "gap share (≥ 0.5)", "turns ratio (≤ 0.7)", "Table 2 difference (> 0)", "holds"]
+            if english else ["システム", "条件", "差の解消率 (≥ 0.5)", "手数の比 (≤ 0.7)", "表2 の差 (> 0)", "判定"])
+    rows = []
+    for name, body in crit.items():
+        for key, r in body["cells"].items():
+            verdict = ("yes, sure" if english else "○（区間でも）") if r["sure"] else (
+                ("yes" if english else "○") if r["pass"] else ("no" if english else "×"))
+            rows.append([name, key, cell(r["gap_share"]), cell(r["turns_ratio"]), cell(r["comparison_points"]), verdict])
+    title = ("Criteria: against the paper's policy on the same tree, on targets the corpus was not made from"
+             if english else "基準: 同じ木の論文の方針に対して、コーパスの元でない目的動作で")
+    return f"{title}\n\n{_table(head, rows)}\n"
+
+
+def understood_table(summary: Mapping[str, Any], english: bool = False) -> str:
+    """How many of the people's own lines the shell understood, by what they meant."""
+    rows = [[meant, str(v["lines"]), f"{v['understood_percent']:.1f}"] for meant, v in summary["understood"].items()]
+    head = ["meant", "lines", "understood %"] if english else ["意図", "行数", "理解された%"]
+    title = ("Lines people typed in their own words (habits and the phrasing table), understood as meant"
+             if english else "人が自分の言葉で打った行（癖・言い回し表）のうち、意図どおり理解された割合")
+    return f"{title}\n\n{_table(head, rows)}\n"
+
+
+def coverage_table(summary: Mapping[str, Any], english: bool = False) -> str:
+    """The nearest corpus walk's distance per kind of target."""
+    rows = [[kind, str(v["searches"]), f"{v['median']:.2f}", f"{v['p10']:.2f}–{v['p90']:.2f}"]
+            for kind, v in summary["coverage"].items()]
+    head = ["target kind", "targets", "d* median", "10–90 %"] if english else ["目的動作", "数", "d* 中央値", "10–90 %"]
+    title = ("Coverage: distance d* from each target to its nearest corpus walk (each person's own eyes)" if english
+             else "被覆: 目的動作から最も近いコーパス歩行までの距離 d*（各人の目で）")
+    return f"{title}\n\n{_table(head, rows)}\n"
+
+
+def format_tables(summary: Mapping[str, Any], english: bool = False) -> str:
+    """Everything, for people."""
+    parts = [paper_tables(summary, english), cell_tables(summary, english), criteria_table(summary, english),
+             coverage_table(summary, english), understood_table(summary, english)]
+    return "\n".join(p for p in parts if p)

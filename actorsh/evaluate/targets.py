@@ -1,16 +1,18 @@
-"""Target walks: what each simulated user has in mind, drawn fresh from the collection protocol.
+"""Target walks: what each simulated person has in mind — and fresh trials of the protocol.
 
-A target is a new trial of the protocol of :mod:`actorsh.corpus.protocol` — a **new virtual subject**
-(:func:`~actorsh.corpus.subjects.make_subjects` with a study seed, not the corpus's) facing a presented
-situation, picking a basic emotion (:func:`~actorsh.corpus.subjects.choose_basic`) and a word of their
-vocabulary (:func:`~actorsh.corpus.subjects.choose_word`), and dialing the generator
-(:func:`~actorsh.corpus.subjects.dial`, without mis-dials: an imagined walk is never a failed one).
-The walk is generated once (2 cycles at 30 fps) and its visible properties measured. It is
-never a corpus walk: new subject biases, new dial noise, a new generator seed.
+Three kinds of target (``docs/evaluation.md`` §2), all described by one :class:`Target`:
 
-:func:`typed_word` is how the user types the word: the headword, an alias of it from the
-lexicon (another spelling or inflection), its katakana spelling (often unseen by the
-lexicon), or only the basic emotion's name.
+* ``fresh`` — a new trial of the collection protocol (:mod:`actorsh.corpus.protocol`): a
+  **new virtual subject** (:func:`~actorsh.corpus.subjects.make_subjects` with a study seed,
+  not the corpus's) facing a situation, choosing a basic emotion and a word, dialing the
+  generator (without mis-dials: an imagined walk is never a failed one). Made here
+  (:func:`make_targets`). The corpus was made the same way, so it predicts these well.
+* ``changed`` — walks of a changed protocol (other prototypes, gains, non-linear styles):
+  :mod:`actorsh.evaluate.changed`.
+* ``mocap`` — real motion capture from a BVH library: :mod:`actorsh.evaluate.mocap`.
+
+Every target is a walk measured once with the people's eyes
+(:func:`~actorsh.evaluate.percept.visible_properties`); a search never sees it.
 """
 
 from __future__ import annotations
@@ -21,44 +23,60 @@ from typing import Any, Iterator
 
 import numpy as np
 
+from actorsh.corpus.lexicon import MAX_INTENSITY, Lexicon
 from actorsh.corpus.subjects import choose_basic, choose_word, dial, make_subjects
 from actorsh.evaluate.percept import visible_properties, walk_seconds
 from actorsh.motion import gait
-from actorsh.corpus.lexicon import BASIC_JA, MAX_INTENSITY, Lexicon
 
+TARGET_KINDS: tuple[str, ...] = ("fresh", "changed", "mocap")
+"""``fresh`` protocol trials, a ``changed`` protocol, real motion capture (``mocap``)."""
 TARGET_CYCLES = 2
 TARGET_FPS = 30.0
 
 
 @dataclass(frozen=True)
 class Target:
-    """One imagined walk.
+    """One walk a person has in mind.
 
     Attributes
     ----------
-    situation, basic, word, intensity
-        The trial: situation id, the basic emotion and word the subject chose, acted intensity.
-    params, seed
-        The dialed generator parameters and the walk's generator seed.
+    kind
+        ``fresh`` | ``changed`` | ``mocap``.
+    id
+        Unique within a study (``fresh:3:u2:5``, ``mocap:dataset_2_walk_active_001``).
+    basic, word
+        The basic emotion and word the person has in mind; ``None`` when the person names
+        it on seeing it (a motion-capture clip without a basic emotion or word).
     properties
-        Shape ``(P,)``: its visible properties (:func:`~actorsh.evaluate.percept.visible_properties`).
+        Shape ``(P,)``: its visible properties.
     cycle_seconds
         Duration of one gait cycle.
+    situation, intensity
+        The protocol trial's situation id and intensity (protocol targets only).
+    params, seed
+        What the generator was given (protocol targets only; for the study's records and
+        the benchmarks' oracles — never for a policy).
+    clip, label
+        A motion-capture target's clip id and library label.
     """
 
-    situation: str
-    basic: str
-    word: str
-    intensity: float
-    params: dict[str, float] = field(compare=False)
-    seed: int
+    kind: str
+    id: str
+    basic: str | None
+    word: str | None
     properties: np.ndarray = field(compare=False)
     cycle_seconds: float
+    situation: str | None = None
+    intensity: float | None = None
+    params: dict[str, float] | None = field(default=None, compare=False)
+    seed: int | None = None
+    clip: str | None = None
+    label: str | None = None
 
 
 @dataclass(frozen=True)
 class Trial:
-    """What made one target: the protocol's draws for one situation of one subject."""
+    """What made one protocol target: the protocol's draws for one situation of one subject."""
 
     user: int
     index: int
@@ -71,12 +89,17 @@ class Trial:
     seed: int
 
 
-def protocol_trials(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: np.random.SeedSequence
-                    ) -> Iterator[Trial]:
-    """The protocol's trials behind :func:`make_targets`, in ``[user][target]`` order.
+def trial_draws(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: np.random.SeedSequence
+                ) -> Iterator[tuple[int, int, Any, Any, str, str, float, np.random.Generator]]:
+    """The protocol's choices behind every trial, in ``[user][target]`` order.
 
-    User ``u`` is subject ``u mod 8`` of a fresh :func:`~actorsh.corpus.subjects.make_subjects` draw
-    (one draw per 8 users), without mis-dials; situations are the subject's own order.
+    User ``u`` is subject ``u mod 8`` of a fresh :func:`~actorsh.corpus.subjects.make_subjects`
+    draw (one draw per 8 users), without mis-dials; situations are the subject's own order.
+
+    Yields
+    ------
+    user, index, subject, situation, basic, word, acted, rng
+        ``rng`` is the trial's stream, positioned for the dial.
     """
     profile_seq, trial_seq = seed_sequence.spawn(2)
     draws = (n_users + 7) // 8
@@ -90,58 +113,39 @@ def protocol_trials(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequenc
             basic = choose_basic(situation.basic, rng)
             word = choose_word(subject, basic, {}, rng)
             acted = min(MAX_INTENSITY, situation.intensity * subject.gain)
-            params, _ = dial(subject, lexicon.word(word).params(acted), rng)
-            seed = int(rng.integers(0, 2**31 - 1))
-            yield Trial(user, index, subject, situation, basic, word, acted, params, seed)
+            yield user, index, subject, situation, basic, word, acted, rng
 
 
-def make_targets(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: np.random.SeedSequence
-                 ) -> list[list[Target]]:
+def protocol_trials(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: np.random.SeedSequence
+                    ) -> Iterator[Trial]:
+    """The protocol's trials behind :func:`make_targets`, in ``[user][target]`` order."""
+    for user, index, subject, situation, basic, word, acted, rng in trial_draws(
+            lexicon, n_users, n_targets, seed_sequence):
+        params, _ = dial(subject, lexicon.word(word).params(acted), rng)
+        seed = int(rng.integers(0, 2**31 - 1))
+        yield Trial(user, index, subject, situation, basic, word, acted, params, seed)
+
+
+def measured_target(kind: str, ident: str, params: dict[str, float], seed: int, **fields: Any) -> Target:
+    """Generate a walk (2 cycles, 30 fps) and measure it as a target."""
+    motion = gait.generate(params, cycles=TARGET_CYCLES, fps=TARGET_FPS, seed=seed)
+    return Target(kind, ident, properties=visible_properties(motion), cycle_seconds=walk_seconds(motion),
+                  params=dict(params), seed=seed, **fields)
+
+
+def make_targets(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: np.random.SeedSequence,
+                 tag: str = "") -> list[list[Target]]:
     """``n_targets`` fresh protocol trials for each of ``n_users`` new virtual subjects.
 
     Returns
     -------
     list of list of Target
-        ``[user][target]`` (see :func:`protocol_trials`).
+        ``[user][target]`` (see :func:`protocol_trials`); ids ``fresh:{tag}u{user}:{index}``.
     """
     out: list[list[Target]] = [[] for _ in range(n_users)]
     for trial in protocol_trials(lexicon, n_users, n_targets, seed_sequence):
-        motion = gait.generate(trial.params, cycles=TARGET_CYCLES, fps=TARGET_FPS, seed=trial.seed)
-        out[trial.user].append(Target(trial.situation.id, trial.basic, trial.word, float(trial.situation.intensity),
-                                      trial.params, trial.seed, visible_properties(motion), walk_seconds(motion)))
+        out[trial.user].append(measured_target(
+            "fresh", f"fresh:{tag}u{trial.user + 1}:{trial.index + 1}", trial.params, trial.seed,
+            basic=trial.basic, word=trial.word, situation=trial.situation.id,
+            intensity=float(trial.situation.intensity)))
     return out
-
-
-def _katakana(text: str) -> str:
-    return "".join(chr(ord(ch) + 0x60) if "\u3041" <= ch <= "\u3096" else ch for ch in text)
-
-
-def _is_hiragana(text: str) -> bool:
-    return all("\u3041" <= ch <= "\u309f" or ch == "ー" for ch in text)
-
-
-def typed_word(lexicon: Lexicon, target: Target, habits: dict[str, float], rng: np.random.Generator
-               ) -> tuple[str, str]:
-    """The text a user types for a target's word, and how it was formed.
-
-    Habits (drawn with ``habits`` probabilities): ``headword`` (as in the lexicon), ``alias``
-    (one of the lexicon's variants of it), ``katakana`` (hiragana headword in katakana),
-    ``basic`` (only the basic emotion's Japanese name, e.g. 喜び). A habit that does not
-    apply to the word (no alias, not hiragana) falls back to the headword.
-
-    Returns
-    -------
-    text, habit
-    """
-    names = list(habits)
-    probs = np.array([habits[n] for n in names], dtype=float)
-    habit = names[int(rng.choice(len(names), p=probs / probs.sum()))]
-    if habit == "alias":
-        variants = sorted(v for v, h in lexicon.aliases.items() if h == target.word)
-        if variants:
-            return variants[int(rng.integers(len(variants)))], "alias"
-    if habit == "katakana" and _is_hiragana(target.word):
-        return _katakana(target.word), "katakana"
-    if habit == "basic":
-        return BASIC_JA[target.basic], "basic"
-    return target.word, "headword"

@@ -1,4 +1,4 @@
-"""Simulated users: a person with a target walk in mind, their eyes and their words.
+"""Simulated users: a person with a target walk in mind — their eyes and their thresholds.
 
 A :class:`SimulatedUser` judges "how different" a shown walk is from the walk they imagine
 with a **perceptual distance of their own** (:func:`perceived_distance`): a weighted
@@ -9,10 +9,11 @@ factor, normalised to sum 1), and every judgement is noisy (the distance is mult
 ``exp(N(0, noise²))``, a fresh draw per look). The model's DFT features and F weights are
 never used.
 
-The user answers with the paper's three phrases by how far off the walk looks
-(:func:`phrase_for`) and accepts when it is close enough. Their acceptance threshold grows
-slowly with the number of walks seen (people settle): ``accept(n) = accept · (1 + patience ·
-(n − 1))``.
+The user's answer is a band of how far off the walk looks (:func:`phrase_for`: close
+enough to accept, 惜しい, ちょっと違う, 全然違う); what they then *do* with it is their kind
+(:mod:`actorsh.evaluate.people`) and how they say it the phrasing table
+(:mod:`actorsh.evaluate.phrasings`). Their acceptance threshold grows slowly with the number
+of walks seen (people settle): ``accept(n) = accept · (1 + patience · (n − 1))``.
 
 All thresholds are in the same unit: a perceived distance of 1 is one corpus standard
 deviation on every property at once. Two random corpus walks are ≈ 1.2 apart; a target's
@@ -26,6 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from actorsh.evaluate.percept import PROPERTIES
+from actorsh.evaluate.phrasings import WORD_HABITS
 
 SALIENCE: dict[str, float] = {
     "speed": 1.0, "stride": 0.6, "cadence": 0.5, "head_pitch": 0.9, "trunk_flexion": 0.8,
@@ -45,11 +47,6 @@ MEDIUM_FACTOR = (2.6, 3.4)
 """「ちょっと違う」 up to ``accept × f``; beyond: 「全然違う」."""
 PATIENCE_RANGE = (0.04, 0.10)
 """Growth of the acceptance threshold per walk seen."""
-WORD_HABITS: dict[str, float] = {"headword": 0.5, "alias": 0.25, "katakana": 0.1, "basic": 0.15}
-"""How a user types their emotion word (see :func:`actorsh.evaluate.targets.typed_word`)."""
-
-PHRASES: dict[str, str] = {"coarse": "全然違う", "medium": "ちょっと違う", "fine": "惜しい"}
-"""The three feedback phrases, typed as in the paper's buttons."""
 
 
 @dataclass(frozen=True)
@@ -70,7 +67,8 @@ class SimulatedUser:
     patience
         Relative growth of ``accept`` per walk seen.
     habit
-        Probabilities of each way of typing the word (:data:`WORD_HABITS` keys).
+        Probabilities of each way of starting a search
+        (:data:`~actorsh.evaluate.phrasings.WORD_HABITS` keys).
     """
 
     name: str
