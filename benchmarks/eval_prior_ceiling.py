@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from actorsh.corpus.subjects import from_unit, to_unit
+from actorsh.evaluate.bank import MEASURE_CYCLES, MEASURE_FPS
 from actorsh.evaluate.comparison import comparison_score, comparison_walks
 from actorsh.evaluate.percept import visible_properties
 from actorsh.shell.policies.prior import build_prior
@@ -50,7 +51,7 @@ def main() -> None:
         for trial in protocol_trials(lexicon, N_USERS, N_TARGETS, np.random.SeedSequence([BASE_SEED, s, 2])):
             u, t, user, subject = trial.user, trial.index, users[trial.user], trial.subject
             basic, word, acted, params, seed = trial.basic, trial.word, trial.acted, trial.params, trial.seed
-            target = visible_properties(gait.generate(params, cycles=2, fps=30.0, seed=seed))
+            target = visible_properties(gait.generate(params, cycles=MEASURE_CYCLES, fps=MEASURE_FPS, seed=seed))
             typical = float(np.median(prior.intensities[basic]))
             units = {
                 names[0]: to_unit(lexicon.word(word).params(typical)),
@@ -62,7 +63,7 @@ def main() -> None:
             d_corpus = true_distance(user.weights, target, bank.properties, bank.scale)
             home = space.cluster18[int(np.argmin(d_corpus))]
             for name, unit in units.items():
-                shown = visible_properties(gait.generate(from_unit(unit), cycles=2, fps=30.0, seed=seed + 1))
+                shown = visible_properties(gait.generate(from_unit(unit), cycles=MEASURE_CYCLES, fps=MEASURE_FPS, seed=seed + 1))
                 dist[name].append(float(true_distance(user.weights, target, shown, bank.scale)))
                 pick = np.random.default_rng(np.random.SeedSequence([BASE_SEED, s, 4, u, t]))
                 others = comparison_walks(space.cluster18, home, None, pick)

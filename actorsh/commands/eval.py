@@ -22,8 +22,8 @@ from actorsh.i18n import language, tr
 
 def register(subparsers: Any) -> None:
     """Add the ``eval`` sub-command."""
-    from actorsh.evaluate import run as study
-    from actorsh.evaluate.study import DEFAULT_MAX_TURNS
+    from actorsh.evaluate import defaults as study
+    from actorsh.evaluate.defaults import DEFAULT_MAX_TURNS
 
     parser = subparsers.add_parser("eval", help=tr(
         "模擬ユーザによる評価実験(論文の表 1・表 2 と、漏れのない比較)",
@@ -66,6 +66,9 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--svg", metavar="DIR", help=tr(
         "累積最良距離と基準到達(Kaplan–Meier)の図を SVG で書くフォルダ",
         "folder to write the anytime and Kaplan–Meier curves to (SVG)"))
+    parser.add_argument("--workers", type=int, default=None, metavar="N", help=tr(
+        "並列プロセス数(既定: コア数、最大 2; 1 で並列なし。結果は同じ)",
+        "processes (default: the cores, at most 2; 1 = none; the numbers do not change)"))
     parser.add_argument("--replicates", type=int, default=1000, metavar="N",
                         help=tr("ブートストラップの反復数(既定 1000)", "bootstrap replicates (default 1000)"))
     parser.set_defaults(handler=run)
@@ -98,9 +101,8 @@ def _policies(raw: list[str] | None) -> list[str]:
 
 def _design(args: argparse.Namespace) -> Any:
     """The :class:`~actorsh.evaluate.run.Design` of the options (imports the library if given)."""
-    from actorsh.evaluate.people import PEOPLE_KINDS
-    from actorsh.evaluate.run import DEFAULT_TARGET_KINDS, Design
-    from actorsh.evaluate.targets import TARGET_KINDS
+    from actorsh.evaluate.defaults import DEFAULT_TARGET_KINDS, PEOPLE_KINDS, TARGET_KINDS
+    from actorsh.evaluate.run import Design
 
     for name, value in (("--users", args.users), ("--targets", args.targets), ("--seeds", args.seeds),
                         ("--max-turns", args.max_turns), ("--replicates", args.replicates)):
@@ -146,8 +148,13 @@ def run(args: argparse.Namespace) -> int:
     design = _design(args)
     inputs = study.shipped_inputs()
     total = design.searches * len(systems)
+    from actorsh.evaluate.workers import default_workers
+
+    workers = default_workers() if args.workers is None else args.workers
+    if workers < 1:
+        raise UsageError("--workers は 1 以上です", "--workers must be at least 1")
     with progress_bar(total, tr("評価中", "evaluating"), wanted() and not args.json) as advance:
-        result = study.run_study(inputs, systems, design, progress=advance)
+        result = study.run_study(inputs, systems, design, progress=advance, workers=workers)
     summary = summarise(result, args.replicates)
     if args.svg:
         from actorsh.evaluate.svg import write_curves
@@ -158,7 +165,7 @@ def run(args: argparse.Namespace) -> int:
                 "max_turns": args.max_turns, "people_kinds": list(design.people_kinds),
                 "target_kinds": list(design.target_kinds), "replicates": args.replicates,
                 "systems": {s.name: {"weighted": s.weighted, "policy": s.policy} for s in systems},
-                "clips": len(design.clips)}
+                "clips": len(design.clips), "workers": workers}
     if args.json:
         print(json.dumps({**summary, "paper": PAPER, "settings": settings, "seconds": round(elapsed, 3)},
                          ensure_ascii=False))

@@ -1,9 +1,13 @@
 """Visible properties of the walks a study shows: corpus walks (cached) and synthesised ones.
 
-The 450 corpus walks are regenerated and measured once (≈ 1.6 s) and cached on disk in the
+Every walk a study measures — corpus walks, targets, walks a policy synthesised — is
+generated the same way: :data:`MEASURE_CYCLES` gait cycles at :data:`MEASURE_FPS` frames
+per second (20 fps: the properties differ from 30 fps by about 1 % of a value, far below
+their spread, and a walk is made and measured in ≈ 14 ms instead of ≈ 23 ms; a study
+measures thousands). The 450 corpus walks are measured once and cached on disk in the
 person's cache folder (``eval-properties.npz``, keyed like the model caches: corpus, lexicon
-and generator version), so a study starts in milliseconds. A walk synthesised by a policy
-(an index ≥ N, see :mod:`actorsh.evaluate.policies`) is generated and measured on demand.
+and generator version, and the measuring settings), so a study starts in milliseconds. A
+walk synthesised by a policy (an index ≥ N) is generated and measured on demand.
 """
 
 from __future__ import annotations
@@ -20,14 +24,16 @@ from actorsh.evaluate.percept import PROPERTIES, property_scale, visible_propert
 from actorsh.motion import gait
 
 CACHE_FILE = "eval-properties.npz"
-CACHE_FORMAT = 1
+CACHE_FORMAT = 2
+MEASURE_CYCLES = 2
+MEASURE_FPS = 20.0
 
 
 def measure_walks(walks: Any) -> tuple[np.ndarray, np.ndarray]:
-    """Properties ``(N, P)`` and cycle seconds ``(N,)`` of corpus walks (2 cycles, 30 fps)."""
+    """Properties ``(N, P)`` and cycle seconds ``(N,)`` of corpus walks."""
     props, seconds = [], []
     for walk in walks:
-        motion = walk_motion(walk)
+        motion = walk_motion(walk, MEASURE_CYCLES, MEASURE_FPS)
         props.append(visible_properties(motion))
         seconds.append(walk_seconds(motion))
     return np.array(props).reshape(-1, len(PROPERTIES)), np.array(seconds)
@@ -116,6 +122,6 @@ class WalkBank:
         key = (tuple(sorted(params.items())), int(seed))
         found = self._extra.get(key)
         if found is None:
-            motion = gait.generate(dict(params), cycles=2, fps=30.0, seed=int(seed))
+            motion = gait.generate(dict(params), cycles=MEASURE_CYCLES, fps=MEASURE_FPS, seed=int(seed))
             found = self._extra[key] = (visible_properties(motion), walk_seconds(motion))
         return found

@@ -27,9 +27,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from actorsh.evaluate.defaults import PEOPLE_KINDS  # noqa: F401 — the kinds' names
 from actorsh.evaluate.users import SimulatedUser, phrase_for
 
-PEOPLE_KINDS: tuple[str, ...] = ("first-sight", "strict", "refining", "drifting")
 STRICT_ACCEPT = 0.7
 STRICT_PATIENCE = 0.3
 REFINE_GAIN = 0.05

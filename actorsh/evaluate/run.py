@@ -23,19 +23,14 @@ import numpy as np
 from actorsh.evaluate.bank import WalkBank, corpus_properties
 from actorsh.evaluate.changed import make_changed_targets
 from actorsh.evaluate.comparison import comparison_score, comparison_walks
+from actorsh.evaluate.defaults import BASE_SEED, DEFAULT_TARGET_KINDS, N_PEOPLE, N_SEEDS, N_TARGETS
 from actorsh.evaluate.mocap import assign_clips
-from actorsh.evaluate.people import KINDS, PEOPLE_KINDS, word_for_clip
+from actorsh.evaluate.people import KINDS, PEOPLE_KINDS, word_for_clip  # noqa: F401
 from actorsh.evaluate.phrasings import Phrasings, load_phrasings
-from actorsh.evaluate.study import DEFAULT_MAX_TURNS, SearchRecord, run_search
+from actorsh.evaluate.study import DEFAULT_MAX_TURNS, SearchRecord, run_search  # noqa: F401 — re-exported
 from actorsh.evaluate.targets import Target, make_targets
 from actorsh.evaluate.users import SimulatedUser, make_users, true_distance
 
-N_PEOPLE = 6
-N_TARGETS = 3
-N_SEEDS = 1
-BASE_SEED = 2006
-"""Default study seed (replication ``s`` uses ``SeedSequence([BASE_SEED, s, …])``)."""
-DEFAULT_TARGET_KINDS: tuple[str, ...] = ("fresh", "changed")
 
 
 @dataclass(frozen=True)
@@ -219,18 +214,24 @@ def _mind(inputs: Inputs, user: SimulatedUser, target: Target, rng: np.random.Ge
     return word, target.basic or inputs.word_basics[word]
 
 
-def run_study(inputs: Inputs, systems: Sequence[System], design: Design,
-              progress: Callable[[int], None] | None = None) -> StudyResult:
-    """Run every search of the study (module docstring); ``progress(1)`` after each search."""
-    from actorsh.shell.session import Session
+@dataclass(frozen=True)
+class Unit:
+    """One person's session on one system in one cell: the unit of work (and of parallelism)."""
 
-    result = StudyResult(design, list(systems))
-    bank = inputs.bank
-    step = progress or (lambda n: None)
-    for system in systems:
-        for pk, tk in design.cells:
-            result.outcomes[(system.name, pk, tk)] = []
-            result.records[(system.name, pk, tk)] = []
+    system: System
+    people_kind: str
+    target_kind: str
+    seed: int
+    person: int
+    user: SimulatedUser
+    targets: tuple[Target, ...]
+    minds: tuple[tuple[str, str], ...]
+    cell_index: tuple[int, int]
+
+
+def units_of(inputs: Inputs, systems: Sequence[System], design: Design) -> list[Unit]:
+    """Every unit of the study, in the order their outcomes are kept."""
+    out = []
     for s in range(design.n_seeds):
         people = make_users(design.n_people, np.random.SeedSequence([design.base_seed, s, 1]))
         targets = make_all_targets(inputs, design, s)
@@ -238,29 +239,60 @@ def run_study(inputs: Inputs, systems: Sequence[System], design: Design,
                        for i, t in enumerate(row)] for u, (user, row) in enumerate(zip(people, rows))]
                  for tk, rows in targets.items()}
         for pi, pk in enumerate(design.people_kinds):
-            kind = KINDS[pk]
             for ti, tk in enumerate(design.target_kinds):
                 for system in systems:
-                    space = inputs.spaces[system.weighted]
                     for u, user in enumerate(people):
-                        policy = make_policy(system.policy, space, design.base_seed * 7919 + s * 131 + u)
-                        session = Session(space, policy, inputs.lexicon, None, parse=inputs.parse)
-                        noise = np.random.default_rng(np.random.SeedSequence([design.base_seed, s, 3, u, pi, ti]))
-                        synthesised = getattr(policy, "synthesised_walk", None)
-                        anchor = getattr(policy, "anchor", None)
-                        for t, target in enumerate(targets[tk][u]):
-                            word, basic = minds[tk][u][t]
-                            record = run_search(session, user, kind, target, word, basic, bank, inputs.lexicon,
-                                                inputs.phrasings, noise, design.max_turns, synthesised)
-                            pick = np.random.default_rng(np.random.SeedSequence([design.base_seed, s, 4, u, t, pi, ti]))
-                            wins, total = _compare(record, user, space, bank, synthesised, anchor, pick)
-                            d = true_distance(user.weights, target.properties, bank.properties, bank.scale)
-                            result.outcomes[(system.name, pk, tk)].append(Outcome(
-                                (s, u), target.id, record.turns, record.seconds, record.satisfaction, wins, total,
-                                record.gave_up, record.recognised, record.true, float(d.min()), float(d.mean()),
-                                tuple((line.meant, line.understood, line.own) for line in record.lines), record.found))
-                            result.records[(system.name, pk, tk)].append(record)
-                            step(1)
+                        out.append(Unit(system, pk, tk, s, u, user, tuple(targets[tk][u]),
+                                        tuple(minds[tk][u]), (pi, ti)))
+    return out
+
+
+def run_unit(inputs: Inputs, unit: Unit, design: Design) -> list[tuple[Outcome, SearchRecord]]:
+    """One person's searches in one session (a fresh policy), with their comparison tests."""
+    from actorsh.shell.session import Session
+
+    bank, system, s, u = inputs.bank, unit.system, unit.seed, unit.person
+    pi, ti = unit.cell_index
+    space = inputs.spaces[system.weighted]
+    policy = make_policy(system.policy, space, design.base_seed * 7919 + s * 131 + u)
+    session = Session(space, policy, inputs.lexicon, None, parse=inputs.parse)
+    noise = np.random.default_rng(np.random.SeedSequence([design.base_seed, s, 3, u, pi, ti]))
+    synthesised = getattr(policy, "synthesised_walk", None)
+    anchor = getattr(policy, "anchor", None)
+    out = []
+    for t, (target, (word, basic)) in enumerate(zip(unit.targets, unit.minds)):
+        record = run_search(session, unit.user, KINDS[unit.people_kind], target, word, basic, bank, inputs.lexicon,
+                            inputs.phrasings, noise, design.max_turns, synthesised)
+        pick = np.random.default_rng(np.random.SeedSequence([design.base_seed, s, 4, u, t, pi, ti]))
+        wins, total = _compare(record, unit.user, space, bank, synthesised, anchor, pick)
+        d = true_distance(unit.user.weights, target.properties, bank.properties, bank.scale)
+        out.append((Outcome((s, u), target.id, record.turns, record.seconds, record.satisfaction, wins, total,
+                            record.gave_up, record.recognised, record.true, float(d.min()), float(d.mean()),
+                            tuple((line.meant, line.understood, line.own) for line in record.lines), record.found),
+                    record))
+    return out
+
+
+def run_study(inputs: Inputs, systems: Sequence[System], design: Design,
+              progress: Callable[[int], None] | None = None, workers: int = 1) -> StudyResult:
+    """Run every search of the study (module docstring); ``progress(n)`` after each unit's ``n`` searches.
+
+    ``workers`` > 1 runs the units in that many processes (:mod:`actorsh.evaluate.workers`);
+    the numbers are the same for any number of workers.
+    """
+    from actorsh.evaluate.workers import execute
+
+    result = StudyResult(design, list(systems))
+    for system in systems:
+        for pk, tk in design.cells:
+            result.outcomes[(system.name, pk, tk)] = []
+            result.records[(system.name, pk, tk)] = []
+    units = units_of(inputs, systems, design)
+    for unit, pairs in zip(units, execute(inputs, units, design, workers, progress or (lambda n: None))):
+        key = (unit.system.name, unit.people_kind, unit.target_kind)
+        for outcome, record in pairs:
+            result.outcomes[key].append(outcome)
+            result.records[key].append(record)
     return result
 
 

@@ -31,14 +31,13 @@ import numpy as np
 from actorsh.corpus.lexicon import BASIC_JA
 from actorsh.evaluate import timing
 from actorsh.evaluate.bank import WalkBank
+from actorsh.evaluate.defaults import DEFAULT_MAX_TURNS
 from actorsh.evaluate.people import Kind
 from actorsh.evaluate.phrasings import Phrasings, typed_emotion
 from actorsh.evaluate.targets import Target
 from actorsh.evaluate.users import SimulatedUser, perceived_distance, satisfaction, true_distance
 from actorsh.nlu.basics import BASICS
 
-DEFAULT_MAX_TURNS = 15
-"""Walks a person looks at before settling for the best one seen."""
 BUTTONS: dict[str, str] = {"coarse": "全然違う", "medium": "ちょっと違う", "fine": "惜しい", "refine": "惜しい"}
 """The paper's button phrases: what a person falls back on when a line is misread."""
 

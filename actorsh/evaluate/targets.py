@@ -25,13 +25,10 @@ import numpy as np
 
 from actorsh.corpus.lexicon import MAX_INTENSITY, Lexicon
 from actorsh.corpus.subjects import choose_basic, choose_word, dial, make_subjects
+from actorsh.evaluate.defaults import TARGET_KINDS  # noqa: F401 — the kinds' names
 from actorsh.evaluate.percept import visible_properties, walk_seconds
 from actorsh.motion import gait
 
-TARGET_KINDS: tuple[str, ...] = ("fresh", "changed", "mocap")
-"""``fresh`` protocol trials, a ``changed`` protocol, real motion capture (``mocap``)."""
-TARGET_CYCLES = 2
-TARGET_FPS = 30.0
 
 
 @dataclass(frozen=True)
@@ -127,8 +124,10 @@ def protocol_trials(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequenc
 
 
 def measured_target(kind: str, ident: str, params: dict[str, float], seed: int, **fields: Any) -> Target:
-    """Generate a walk (2 cycles, 30 fps) and measure it as a target."""
-    motion = gait.generate(params, cycles=TARGET_CYCLES, fps=TARGET_FPS, seed=seed)
+    """Generate a walk and measure it as a target (as every walk of a study is: :mod:`actorsh.evaluate.bank`)."""
+    from actorsh.evaluate.bank import MEASURE_CYCLES, MEASURE_FPS
+
+    motion = gait.generate(params, cycles=MEASURE_CYCLES, fps=MEASURE_FPS, seed=seed)
     return Target(kind, ident, properties=visible_properties(motion), cycle_seconds=walk_seconds(motion),
                   params=dict(params), seed=seed, **fields)
 

@@ -25,12 +25,10 @@ difference (:func:`seen_distance`).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
 import numpy as np
-from scipy.special import log_ndtr
 
 from actorsh.evaluate.percept import property_scale, visible_properties
 from actorsh.motion import gait
@@ -39,9 +37,6 @@ RIDGE = 1e-4
 """Ridge penalty of the property regression (× number of walks)."""
 BLUR = 0.25
 """Std of the log of perceived / system distance in the answer model (eye noise + metric mismatch)."""
-ANSWER_FLOOR = 1e-3
-"""Smallest probability of any answer (a slip of the tongue, a mis-judged walk)."""
-ORDER: tuple[str, ...] = ("accept", "fine", "medium", "coarse")
 
 
 def quadratic_design(units: np.ndarray) -> np.ndarray:
@@ -81,23 +76,10 @@ def protocol_bands(z: np.ndarray, words: np.ndarray, basics: np.ndarray) -> tupl
 
 
 def answer_loglik(kind: str, distance: np.ndarray, bands: tuple[float, float, float]) -> np.ndarray:
-    """Log-probability of an answer (``accept`` ``fine`` ``medium`` ``coarse``) at system distances.
+    """The shell's ordinal answer model (:func:`actorsh.shell.policies.geometry.answer_loglik`) with this oracle's blur."""
+    from actorsh.shell.policies.geometry import answer_loglik as shell_answer_loglik
 
-    The perceived distance is ``distance · exp(N(0, BLUR²))``; the answer is the band it
-    falls in. ``P = Φ(hi) − Φ(lo)`` in log units, floored at :data:`ANSWER_FLOOR`.
-    """
-    log_d = np.log(np.maximum(np.asarray(distance, dtype=float), 1e-6))
-    edges = [-math.inf, *map(math.log, bands), math.inf]
-    index = ORDER.index(kind)
-    lo, hi = edges[index], edges[index + 1]
-    # P(lo < log d + ε ≤ hi) = Φ((hi − log d)/s) − Φ((lo − log d)/s)
-    upper = log_ndtr((hi - log_d) / BLUR) if math.isfinite(hi) else np.zeros_like(log_d)
-    if math.isfinite(lo):
-        lower = log_ndtr((lo - log_d) / BLUR)
-        p = np.exp(upper) - np.exp(lower)
-    else:
-        p = np.exp(upper)
-    return np.log(np.maximum(p, ANSWER_FLOOR))
+    return shell_answer_loglik(kind, distance, bands, blur=BLUR)
 
 
 @dataclass(frozen=True)
@@ -131,8 +113,10 @@ class SeenGeometry:
         return quadratic_design(units) @ self.coef
 
     def measure(self, params: Mapping[str, float], seed: int) -> tuple[np.ndarray, Any]:
-        """Generate a walk (2 cycles, 30 fps) and return its standardised properties and the motion."""
-        motion = gait.generate(dict(params), cycles=2, fps=30.0, seed=int(seed))
+        """Generate a walk (as the study measures walks) and return its standardised properties and the motion."""
+        from actorsh.evaluate.bank import MEASURE_CYCLES, MEASURE_FPS
+
+        motion = gait.generate(dict(params), cycles=MEASURE_CYCLES, fps=MEASURE_FPS, seed=int(seed))
         return self.standardise(visible_properties(motion)), motion
 
 

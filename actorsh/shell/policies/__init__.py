@@ -11,6 +11,8 @@ Modules, one job each:
 * :mod:`~actorsh.shell.policies.belief` — ``belief``: feedback as rank constraints on a belief over corpus walks
 * :mod:`~actorsh.shell.policies.synth` — ``synth``: the same over in-between points of parameter space
 * :mod:`~actorsh.shell.policies.prior` — where a word's walk lies in parameter space, estimated from the corpus
+* :mod:`~actorsh.shell.policies.geometry` — the shell's own metric over the generator's controls, answer bands
+* :mod:`~actorsh.shell.policies.steer` — ``steer``, ``steer-corpus``: a particle belief over parameter space
 
 Registration is lazy: a policy's module is imported when the first instance is made, so the
 shell starts as fast as before.
@@ -26,6 +28,8 @@ from actorsh.shell.search import register_policy
 FACTORIES: dict[str, tuple[str, str]] = {
     "belief": ("actorsh.shell.policies.belief", "BeliefPolicy"),
     "synth": ("actorsh.shell.policies.synth", "SynthPolicy"),
+    "steer": ("actorsh.shell.policies.steer", "SteerPolicy"),
+    "steer-corpus": ("actorsh.shell.policies.steer", "SteerCorpusPolicy"),
 }
 """Policy name → (module, class) of every policy this package registers."""
 

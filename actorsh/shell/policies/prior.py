@@ -146,7 +146,8 @@ class Style:
         return Style(np.zeros_like(prior.style_spread), prior.style_spread ** 2)
 
 
-def update_style(style: Style, residual: np.ndarray, residual_var: np.ndarray, prior: ProtocolPrior) -> Style:
+def update_style(style: Style, residual: np.ndarray, residual_var: np.ndarray,
+                 prior: "ProtocolPrior | CorpusPrior") -> Style:
     """The style after one accepted walk (a Gaussian update per parameter).
 
     Parameters
@@ -182,3 +183,67 @@ def build_prior(corpus: Any, lexicon: Any) -> ProtocolPrior:
         names = tuple(word.headword for word in lexicon.words_of(b))
         word_counts[b] = (names, np.array([counted.get(n, 0) + 1.0 for n in names]))
     return ProtocolPrior(lexicon, intensities, noise, noise.std(axis=0), word_counts, style_spread)
+
+
+@dataclass(frozen=True)
+class CorpusPrior:
+    """A prior from the corpus walks alone — no lexicon prototype (for ``steer-corpus``).
+
+    A person typing a word imagines a walk like one of the corpus's walks of that word (of
+    the basic emotion, for a basic emotion alone, or when the corpus has no walk of the
+    word), moved by their style and by the dialing noise the corpus shows
+    shows (:data:`SMOOTHING` × the spread of the walks of one word around their mean, once
+    each subject's style is taken out) — estimated by :func:`build_corpus_prior` without any
+    lexicon prototype.
+
+    Attributes
+    ----------
+    units
+        ``(N, P)`` the corpus walks' parameter units.
+    words, basics, intensities
+        ``(N,)`` their labels.
+    spread, style_spread
+        ``(P,)``: the dialing noise and the spread of the subjects' styles.
+    """
+
+    units: np.ndarray = field(repr=False)
+    words: np.ndarray = field(repr=False)
+    basics: np.ndarray = field(repr=False)
+    intensities: np.ndarray = field(repr=False)
+    spread: np.ndarray = field(repr=False)
+    style_spread: np.ndarray = field(repr=False)
+
+    def sample(self, word: str | None, basic: str | None, m: int, rng: np.random.Generator,
+               style: "Style | None" = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``m`` imagined walks: ``units, intensity, word_index (0s), base`` as :meth:`ProtocolPrior.sample`."""
+        rows = np.flatnonzero(self.words == word) if word is not None else np.zeros(0, dtype=int)
+        if rows.size == 0 and basic is not None:
+            rows = np.flatnonzero(self.basics == basic)
+        if rows.size == 0:
+            rows = np.arange(len(self.words))
+        picks = rows[rng.integers(0, rows.size, m)]
+        base = self.units[picks]
+        known = style if style is not None else Style(np.zeros_like(self.style_spread), self.style_spread ** 2)
+        noise = rng.normal(0.0, 1.0, base.shape) * (SMOOTHING * self.spread)
+        noise = noise + known.mean + rng.normal(0.0, 1.0, base.shape) * np.sqrt(known.var)
+        return np.clip(base + noise, 0.0, 1.0), self.intensities[picks].copy(), np.zeros(m, dtype=int), base
+
+
+def build_corpus_prior(corpus: Any) -> CorpusPrior:
+    """The :class:`CorpusPrior` of a corpus, every spread from its walks alone (no prototype).
+
+    A walk's residual is its offset from the mean of the corpus walks of its word; a
+    subject's style is the mean residual of their walks; the noise is the rest.
+    """
+    walks = corpus.walks
+    units = np.array([to_unit(w.params) for w in walks])
+    words = np.array([w.word for w in walks])
+    residuals = units.copy()
+    for word in set(words.tolist()):
+        rows = words == word
+        residuals[rows] -= units[rows].mean(axis=0)
+    subjects = np.array([w.subject for w in walks])
+    styles = {name: residuals[subjects == name].mean(axis=0) for name in sorted(set(subjects.tolist()))}
+    noise = residuals - np.array([styles[name] for name in subjects])
+    return CorpusPrior(units, words, np.array([w.basic for w in walks]), np.array([float(w.intensity) for w in walks]),
+                       noise.std(axis=0), np.std(np.array(list(styles.values())), axis=0))

@@ -1,4 +1,4 @@
-"""Synthesised walks in the real shell: ``actorsh --policy synth --script - --json``."""
+"""Synthesised walks in the real shell: ``actorsh --policy synth|steer|steer-corpus --script - --json``."""
 
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ def _run(policy: str, out: Path, capsys: pytest.CaptureFixture[str], seed: int =
     return code, [json.loads(line) for line in capsys.readouterr().out.splitlines()]
 
 
-@pytest.mark.parametrize("policy", ["synth"])
+@pytest.mark.parametrize("policy", ["synth", "steer", "steer-corpus"])
 def test_script_gives_json_lines_and_valid_bvh(policy: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from actorsh.bvh import has_errors, validate_bvh_file
 
@@ -49,8 +49,8 @@ def test_script_gives_json_lines_and_valid_bvh(policy: str, tmp_path: Path, caps
 
 
 def test_same_seed_same_synthesised_walks(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    _, a = _run("synth", tmp_path / "a", capsys, seed=5)
-    _, b = _run("synth", tmp_path / "b", capsys, seed=5)
+    _, a = _run("steer", tmp_path / "a", capsys, seed=5)
+    _, b = _run("steer", tmp_path / "b", capsys, seed=5)
     assert [r["motion"]["id"] for r in a] == [r["motion"]["id"] for r in b]
     assert (tmp_path / "a" / "0003.bvh").read_text() == (tmp_path / "b" / "0003.bvh").read_text()
 
