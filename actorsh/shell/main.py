@@ -101,8 +101,12 @@ def _check_args(args: argparse.Namespace) -> None:
         raise UsageError("--fps は 10〜240 です", "--fps must be 10-240")
 
 
-def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
-    """Corpus, model, policy, lexicons, output folder, sinks and log → a :class:`~actorsh.shell.stage.Shell`."""
+def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None, sinks: Any = None) -> Any:
+    """Corpus, model, policy, lexicons, output folder, sinks and log → a :class:`~actorsh.shell.stage.Shell`.
+
+    ``sinks``: outputs to use instead of those of the options (``actorsh study`` shares one
+    web view between the shells of its two systems).
+    """
     from actorsh.atomic import remove_stale_temporaries
     from actorsh.bvh import format_bvh
     from actorsh.corpus.walks import walk_motion
@@ -152,7 +156,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     for place in (folder, user_data_dir(), *recent_session_folders(user_data_dir() / "sessions")):
         remove_stale_temporaries(place)  # leftovers of a killed earlier run
 
-    sinks = build_sinks(args)
+    sinks = sinks if sinks is not None else build_sinks(args)
     stage = Stage(folder, render, sinks)
     header = {"policy": args.policy, "weighted": weighted, "seed": seed, "corpus": corpus_hash,
               "model": model.content_hash, "lang": language(), "out": str(folder),

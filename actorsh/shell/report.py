@@ -1,10 +1,17 @@
-"""The paper's Table 1 from real session logs: time to the target walk, satisfaction, turns.
+"""The paper's Tables 1 and 2 from real logs: shell sessions (Table 1) and ``actorsh study`` (both).
+
+**Session logs** (``session.jsonl``, Table 1 only):
 
 A *search* runs from an emotion word to the next one (:mod:`actorsh.shell.session`); it *found its
 target* when it ended in 「決定」. For each such search: the time from its first line to
 its last acceptance (``elapsed`` in the log, seconds), the satisfaction given then (1–5,
 optional), the input lines it took and the walks it showed. Sessions are grouped by system:
 System I = unweighted tree, System II = weighted (the paper's names).
+
+**Study logs** (``study.jsonl`` of ``actorsh study``): per system the time from the target
+being shown to 「決定」, the satisfaction, and the share of comparisons in which the found walk
+was judged closer (Table 2), with 95 % intervals over people and targets
+(:func:`study_tables`).
 """
 
 from __future__ import annotations
@@ -174,3 +181,132 @@ def format_table1(table: dict[str, Any]) -> str:
     lines.append(tr("システム I = 重みなし、システム II = 重みあり。時間は探索の最初の入力から決定まで。",
                     "System I = unweighted, System II = weighted. Time: first input of a search to 決定."))
     return "\n".join(lines) + "\n"
+
+
+# ---------------------------------------------------------------------------------------
+# Tables 1 and 2 from the logs of ``actorsh study`` (real people)
+
+PAPER_TABLE2 = {"I": 95.99, "II": 97.57}
+"""Table 2 of the paper: comparisons in which the found walk was judged closer (%)."""
+STUDY_KIND = "actorsh-study"
+
+
+@dataclass(frozen=True)
+class StudySearch:
+    """One search of a study session, with its comparisons."""
+
+    participant: str
+    system: str
+    seconds: float
+    satisfaction: float
+    wins: int
+    comparisons: int
+
+
+def is_study_log(path: Path) -> bool:
+    """Whether a log file was written by ``actorsh study`` (its first record says so)."""
+    for record in read_log(Path(path)):
+        return record.get("event") == "start" and record.get("kind") == STUDY_KIND
+    return False
+
+
+def study_searches(paths: Iterable[Path], warn: Callable[[str], None] | None = None) -> tuple[list[StudySearch], dict[str, Any]]:
+    """Every search of the study logs, and counts (participants, complete sessions, orders).
+
+    A participant number seen in several logs is one person (their searches pooled).
+    """
+    searches: list[StudySearch] = []
+    people: set[str] = set()
+    complete, orders = 0, {"I,II": 0, "II,I": 0}
+    for path in paths:
+        header: dict[str, Any] = {}
+        found: dict[tuple[str, int], dict[str, Any]] = {}
+        wins: dict[tuple[str, int], list[int]] = {}
+        for record in read_log(Path(path), warn):
+            event = record.get("event")
+            if event == "start" and record.get("kind") == STUDY_KIND:
+                header = record
+                people.add(str(record.get("participant")))
+                key = ",".join(str(s) for s in record.get("order", []))
+                orders[key] = orders.get(key, 0) + 1
+            elif event == "search" and _score(record.get("satisfaction")):
+                found[(str(record.get("system")), int(record.get("target", 0)))] = record
+            elif event == "comparison":
+                row = wins.setdefault((str(record.get("system")), int(record.get("target", 0))), [0, 0])
+                row[0] += int(record.get("closer") == "found")
+                row[1] += 1
+            elif event == "end" and record.get("complete") is True:
+                complete += 1
+        for key, record in found.items():
+            won, total = wins.get(key, [0, 0])
+            searches.append(StudySearch(str(header.get("participant")), key[0], _seconds(record.get("seconds"), 0.0),
+                                        float(record["satisfaction"]), won, total))
+    return searches, {"participants": len(people), "complete_sessions": complete, "orders": orders}
+
+
+def study_tables(searches: Sequence[StudySearch], counts: dict[str, Any], replicates: int = 1000) -> dict[str, Any]:
+    """Tables 1 and 2 per system with 95 % intervals over people and targets, and II − I."""
+    import numpy as np
+
+    from actorsh.evaluate import bootstrap
+
+    body: dict[str, Any] = {"counts": counts}
+    for system in ("I", "II"):
+        rows = [s for s in searches if s.system == system]
+        if not rows:
+            body[system] = {"searches": 0}
+            continue
+        w = bootstrap.nested_weights([r.participant for r in rows], replicates)
+        seconds = np.array([r.seconds for r in rows])
+        score = np.array([r.satisfaction for r in rows])
+        won, total = np.array([r.wins for r in rows], float), np.array([r.comparisons for r in rows], float)
+
+        def stat(values: Any, point: float) -> dict[str, Any]:
+            low, high = bootstrap.percentile_interval(values)
+            return {"value": round(point, 4), "ci": [round(low, 4), round(high, 4)]}
+
+        with np.errstate(divide="ignore", invalid="ignore"):
+            percent = 100.0 * (w @ won) / (w @ total)
+        body[system] = {
+            "searches": len(rows), "comparisons": int(total.sum()),
+            "time": stat((w @ seconds) / w.sum(axis=1), float(seconds.mean())),
+            "satisfaction": stat((w @ score) / w.sum(axis=1), float(score.mean())),
+            "comparison_percent": stat(percent, 100.0 * float(won.sum() / total.sum()) if total.sum() else float("nan")),
+            "paper": {"time": PAPER_TABLE1[system]["time"], "satisfaction": PAPER_TABLE1[system]["satisfaction"],
+                      "comparison_percent": PAPER_TABLE2[system]},
+        }
+    return body
+
+
+def format_study_tables(table: dict[str, Any]) -> str:
+    """Tables 1 and 2 of the study for people."""
+    def cell(system: str, key: str) -> str:
+        stats = table.get(system, {}).get(key)
+        if not stats or stats["value"] is None:
+            return "-"
+        low, high = stats["ci"]
+        return f"{stats['value']:.2f} [{low:.2f}, {high:.2f}]"
+
+    def line(title: str, a: str, b: str) -> str:
+        return _pad(title, 22) + _pad(a, 26, right=True) + _pad(b, 26, right=True)
+
+    counts = table["counts"]
+    out = [tr("表 1: 目的動作生成までの時間と満足度（実験参加者。95 % 区間は人と目的動作のブートストラップ）",
+              "Table 1: time to the target walk and satisfaction (participants; 95 % intervals over people and targets)"),
+           line("", tr("システム I", "System I"), tr("システム II", "System II"))]
+    for title, key in ((tr("時間(秒)", "time (s)"), "time"), (tr("満足度(5段階)", "satisfaction (1-5)"), "satisfaction")):
+        out.append(line(title, cell("I", key), cell("II", key)))
+        out.append(line("  " + tr("(論文)", "(paper)"), *(f"{table[s]['paper'][key]:.2f}" if "paper" in table[s] else "-"
+                                                         for s in ("I", "II"))))
+    out.append(line(tr("探索数", "searches"), *(str(table[s].get("searches", 0)) for s in ("I", "II"))))
+    out += ["", tr("表 2: 比較結果（生成動作が目的動作に近いと判断された割合 %）",
+                   "Table 2: comparisons in which the found walk was judged closer (%)"),
+            line("", tr("システム I", "System I"), tr("システム II", "System II")),
+            line(tr("生成動作 [%]", "found walk [%]"), cell("I", "comparison_percent"), cell("II", "comparison_percent")),
+            line("  " + tr("(論文)", "(paper)"), f"{PAPER_TABLE2['I']:.2f}", f"{PAPER_TABLE2['II']:.2f}"),
+            line(tr("比較数", "comparisons"), *(str(table[s].get("comparisons", 0)) for s in ("I", "II"))), "",
+            tr(f"参加者 {counts['participants']} 人、完了したセッション {counts['complete_sessions']}、"
+               f"順序 I→II {counts['orders'].get('I,II', 0)} / II→I {counts['orders'].get('II,I', 0)}。",
+               f"{counts['participants']} participants, {counts['complete_sessions']} complete sessions, "
+               f"order I→II {counts['orders'].get('I,II', 0)} / II→I {counts['orders'].get('II,I', 0)}.")]
+    return "\n".join(out) + "\n"

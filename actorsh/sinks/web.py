@@ -9,6 +9,8 @@ The server is a :class:`http.server.ThreadingHTTPServer` in a daemon thread, bou
 ``/walk.bvh``      the current walk, as written (404 until the first walk)
 ``/info.json``     ``{"seq", "frames", "fps", "info": {word, basic, cluster18, …}}``
 ``/events``        server-sent events: one ``walk`` event (same JSON) per presented walk
+``/study``         the study page of ``actorsh study`` (two walks side by side, keys 1/2;
+                   its routes under ``/study/``: :mod:`actorsh.sinks.web_study`)
 =================  ====================================================================
 
 The page's assets are read into memory when the server starts; no request ever reaches
@@ -33,6 +35,9 @@ from urllib.parse import unquote, urlsplit
 from actorsh.i18n import tr
 from actorsh.sinks.base import PresentedWalk
 from actorsh.sinks.latest import LatestSlot
+from actorsh.sinks.web_study import PREFIX as STUDY_PREFIX
+from actorsh.sinks.web_study import PairState
+from actorsh.sinks.web_study import serve as serve_study
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765
@@ -48,6 +53,8 @@ ASSETS: dict[str, tuple[str, str]] = {
     "/index.html": ("index.html", "text/html; charset=utf-8"),
     "/viewer.js": ("viewer.js", "text/javascript; charset=utf-8"),
     "/style.css": ("style.css", "text/css; charset=utf-8"),
+    "/study": ("study.html", "text/html; charset=utf-8"),
+    "/study.js": ("study.js", "text/javascript; charset=utf-8"),
 }
 _FRAMES = re.compile(r"^Frames:\s*(\d+)\s*$", re.MULTILINE)
 _FRAME_TIME = re.compile(r"^Frame Time:\s*([0-9.eE+-]+)\s*$", re.MULTILINE)
@@ -125,6 +132,7 @@ class _Server(ThreadingHTTPServer):
     def __init__(self, address: tuple[str, int], state: WalkState, check_host: bool) -> None:
         self.address_family = socket.AF_INET6 if ":" in address[0] else socket.AF_INET
         self.state = state
+        self.study = PairState()
         self.check_host = check_host
         self.assets = load_assets()
         self.event_slots = threading.BoundedSemaphore(MAX_EVENT_CLIENTS)
@@ -243,6 +251,8 @@ class _Handler(BaseHTTPRequestHandler):
                 self._send(json.dumps(meta, ensure_ascii=False).encode("utf-8"), "application/json", head)
             elif path == "/events" and not head:
                 self._events()
+            elif path.startswith(STUDY_PREFIX):
+                serve_study(self, path, urlsplit(self.path).query, self.server.study, head)
             elif path == "/favicon.ico":
                 self._plain(HTTPStatus.NO_CONTENT, " ", head)
             else:
@@ -332,6 +342,8 @@ class WebSink:
         self._thread = threading.Thread(
             target=self.server.serve_forever, kwargs={"poll_interval": 0.2}, name="actorsh-web", daemon=True,
         )
+        self.study = self.server.study
+        """The study page's pair (:class:`~actorsh.sinks.web_study.PairState`)."""
         self._thread.start()
         if not loopback:
             warn("web:remote", tr(

@@ -429,6 +429,6 @@
   }, { passive: false });
   canvas.addEventListener("dblclick", () => Object.assign(camera, DEFAULT_VIEW));
 
-  window.actorshViewer = { parseBVH, pose, camera, state, cameraBasis, toView, toScreen, clip };
+  window.actorshViewer = { parseBVH, pose, camera, state, cameraBasis, toView, toScreen, clip, drawFigure, drawGrid, BACKGROUND };
   window.requestAnimationFrame(render);
 })();
