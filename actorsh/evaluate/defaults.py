@@ -1,8 +1,8 @@
 """The study's default design, importable without NumPy (``actorsh --help`` stays fast)."""
 
-N_PEOPLE = 6
+N_PEOPLE = 5
 """People per replication; each is run as every kind of person."""
-N_TARGETS = 3
+N_TARGETS = 2
 """Targets per person and kind of target."""
 N_SEEDS = 1
 BASE_SEED = 2006

@@ -138,7 +138,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None, sinks: 
         cycles, fps = args.cycles, args.fps
 
         def render(index: int) -> str:
-            if index >= len(walks):  # synthesised by the policy (e.g. --policy proto / synth)
+            if index >= len(walks):  # synthesised by the policy (e.g. --policy steer / synth)
                 params, walk_seed = policy.synthesised_walk(index)
                 return format_bvh(motion_to_document(gait.generate(params, cycles=cycles, fps=fps, seed=walk_seed)))
             return format_bvh(motion_to_document(walk_motion(walks[index], cycles=cycles, fps=fps)))

@@ -97,8 +97,17 @@ def test_stopping_keeps_what_was_done(tmp_path: Path) -> None:
     ["--participant", "1", "--script", "x", "--policy", "nope"],
     ["--participant", "1", "--script", "x", "--target-library", "/nonexistent", "--label-pattern", "x"],
 ])
-def test_usage_errors(argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+def test_usage_errors(argv: list[str], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from actorsh.cli import main
 
-    assert main(["study", *argv]) == 2
+    script = tmp_path / "x.txt"
+    script.write_text("うきうき\n", encoding="utf-8")
+    assert main(["study", *(str(script) if a == "x" else a for a in argv)]) == 2
     assert "Traceback" not in capsys.readouterr().err
+
+
+def test_a_missing_script_is_a_clear_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from actorsh.cli import main
+
+    assert main(["study", "--participant", "1", "--script", str(tmp_path / "none.txt"), "--out", str(tmp_path / "o")]) == 3
+    assert "none.txt" in capsys.readouterr().err and not (tmp_path / "o").exists()

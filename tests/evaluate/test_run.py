@@ -59,6 +59,14 @@ def test_summary_holds_tables_measures_and_criteria(small: Any) -> None:
     assert {"emotion", "accept"} <= set(summary["understood"])
 
 
+def test_worker_processes_give_the_same_numbers(inputs: Any) -> None:
+    tiny = Design(people_kinds=("drifting",), target_kinds=("changed",), n_people=2, n_targets=1, base_seed=5,
+                  max_turns=4)
+    one = run_study(inputs, systems_for(["steer"]), tiny, workers=1)
+    two = run_study(inputs, systems_for(["steer"]), tiny, workers=2)
+    assert one.outcomes == two.outcomes
+
+
 def test_tables_and_curves(small: Any) -> None:
     summary = summarise(small, 100)
     text = format_tables(summary)
@@ -76,7 +84,7 @@ def test_cli_json_and_svg(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
     from actorsh.cli import main
 
     code = main(["eval", "--json", "--users", "2", "--targets", "1", "--people-kinds", "first-sight",
-                 "--target-kinds", "fresh", "--replicates", "50", "--svg", str(tmp_path / "svg")])
+                 "--target-kinds", "fresh", "--replicates", "50", "--svg", str(tmp_path / "svg"), "--workers", "1"])
     out, err = capsys.readouterr()
     assert code == 0 and err == ""  # no progress bar without a terminal, nothing but JSON on stdout
     body = json.loads(out)

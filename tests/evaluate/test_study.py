@@ -70,10 +70,12 @@ def test_a_misread_feedback_line_is_retyped_as_the_button(inputs: Any) -> None:
     record, _ = _search(inputs, "first-sight", parse=strict_parse)
     own_feedback = [line for line in record.lines if line.own and line.meant in ("coarse", "medium", "fine")]
     assert own_feedback and not any(line.understood for line in own_feedback)
-    texts = list(record.texts)
-    for line in own_feedback:
-        following = texts[texts.index(line.text) + 1]
-        assert following == BUTTONS[line.meant]
+    lines = list(record.lines)
+    for i, line in enumerate(lines):
+        if line.own and line.meant in ("coarse", "medium", "fine") and line.intent == "unknown":
+            # nothing happened: the person says it again with the button ("あと少し…" may instead
+            # be read as a degree word and bring a walk, which the person then judges)
+            assert lines[i + 1].text == BUTTONS[line.meant] and not lines[i + 1].own
     assert record.found is not None and record.lines[-1].meant in ("satisfaction", "accept")
 
 

@@ -136,10 +136,8 @@ def runner(tmp_path_factory: pytest.TempPathFactory) -> Iterator[_Runner]:
 
 @pytest.fixture(scope="module")
 def proto_runner(tmp_path_factory: pytest.TempPathFactory) -> Iterator[_Runner]:
-    """The same, searching with the synthesising ``proto`` policy."""
-    import actorsh.commands.eval  # noqa: F401 — registers the evaluation's policies, as the CLI does
-
-    shared = _Runner(tmp_path_factory.mktemp("fuzz-proto"), policy="proto")
+    """The same, searching with the synthesising ``steer`` policy."""
+    shared = _Runner(tmp_path_factory.mktemp("fuzz-steer"), policy="steer")
     yield shared
     shared.close()
 
@@ -159,7 +157,7 @@ def test_any_script_keeps_the_json_contract(runner: _Runner, script: list[str], 
 @given(script=scripts, seed=st.integers(0, 2**31 - 1))
 def test_any_script_keeps_the_json_contract_with_synthesised_walks(proto_runner: _Runner, script: list[str],
                                                                     seed: int) -> None:
-    """≈100 scripts through ``--policy proto``: synthesised walks keep the contract too."""
+    """≈100 scripts through ``--policy steer``: synthesised walks keep the contract too."""
     proto_runner.run(script, seed)
 
 
