@@ -102,6 +102,21 @@ def _geometry(space: SearchSpace) -> tuple[np.ndarray, np.ndarray]:
     return found[1], found[2]
 
 
+def word_prior(space: SearchSpace, word: str | None, basic: str | None) -> tuple[str | None, np.ndarray | None]:
+    """The word's prior weight of every corpus walk ``(N,)`` (module docstring), and the word kept
+    (``None`` when the corpus has no walk of it); ``None`` weights when nothing can be searched."""
+    if word is not None and word not in space.by_word:
+        word = None
+    if word is None and (basic is None or basic not in space.by_basic):
+        return word, None
+    prior = np.full(space.n_walks, PRIOR_OTHER)
+    if basic is not None:
+        prior[np.array(space.basics) == basic] = PRIOR_BASIC if word is not None else 1.0
+    if word is not None:
+        prior[list(space.by_word[word])] = 1.0
+    return word, prior
+
+
 def answer_loglik(kind: str, ranks: np.ndarray) -> np.ndarray:
     """Log-likelihood of an answer for candidates at rank fractions ``ranks`` from the shown walk."""
     fine = 1.0 / (1.0 + np.exp(-(FINE_RANK - ranks) / SOFTNESS))
@@ -149,16 +164,9 @@ class BeliefPolicy(StatePolicy):
               reject_current: bool = False) -> Step:
         """A new belief from the word's prior; present its medoid."""
         space, previous = self.space, self.state.current
-        if word is not None and word not in space.by_word:
-            word = None
-        if word is None and (basic is None or basic not in space.by_basic):
+        word, prior = word_prior(space, word, basic)
+        if prior is None:
             return Step(None, "start")
-        prior = np.full(space.n_walks, PRIOR_OTHER)
-        basics = np.array(space.basics)
-        if basic is not None:
-            prior[basics == basic] = PRIOR_BASIC if word is not None else 1.0
-        if word is not None:
-            prior[list(space.by_word[word])] = 1.0
         self.state = _Belief(word, basic, np.log(prior), np.zeros(space.n_walks), previous)
         if reject_current and previous is not None:
             self.state.rejected.add(previous)

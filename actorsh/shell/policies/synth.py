@@ -36,7 +36,7 @@ from typing import Any
 import numpy as np
 
 from actorsh.corpus.subjects import from_unit, to_unit
-from actorsh.shell.policies.belief import LEVEL_OF, PRIOR_BASIC, PRIOR_OTHER, _shipped_features, answer_loglik
+from actorsh.shell.policies.belief import LEVEL_OF, _shipped_features, answer_loglik, word_prior
 from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step
 
 MIXES_PER_WALK = 6
@@ -163,16 +163,9 @@ class SynthPolicy(StatePolicy):
               reject_current: bool = False) -> Step:
         """A new belief from the word's prior."""
         space, previous = self.space, self.state
-        if word is not None and word not in space.by_word:
-            word = None
-        if word is None and (basic is None or basic not in space.by_basic):
+        word, prior = word_prior(space, word, basic)
+        if prior is None:
             return Step(None, "start")
-        prior = np.full(space.n_walks, PRIOR_OTHER)
-        basics = np.array(space.basics)
-        if basic is not None:
-            prior[basics == basic] = PRIOR_BASIC if word is not None else 1.0
-        if word is not None:
-            prior[list(space.by_word[word])] = 1.0
         m = self.cloud.units.shape[0]
         self.state = _State(word, basic, np.log(prior)[self.cloud.origin], np.zeros(m), previous.current,
                             previous.shown_candidate)
