@@ -128,8 +128,12 @@ def _check_args(args: argparse.Namespace) -> None:
         raise UsageError("--fps は 10〜240 です", "--fps must be 10-240")
 
 
-def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
-    """Corpus, model, policy, lexicons, output folder, sinks and log → a :class:`~actorsh.shell.stage.Shell`."""
+def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None, sinks: Any = None) -> Any:
+    """Corpus, model, policy, lexicons, output folder, sinks and log → a :class:`~actorsh.shell.stage.Shell`.
+
+    ``sinks``: outputs to use instead of those of the options (``actorsh study`` shares one
+    web view between the shells of its two systems).
+    """
     from actorsh.atomic import remove_stale_temporaries
     from actorsh.bvh import format_bvh
     from actorsh.corpus.walks import walk_motion
@@ -162,7 +166,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
         cycles, fps = args.shell_cycles, args.shell_fps
 
         def render(index: int) -> str:
-            if index >= len(walks):  # synthesised by the policy (e.g. --policy proto / synth)
+            if index >= len(walks):  # synthesised by the policy (e.g. --policy steer / synth)
                 params, walk_seed = policy.synthesised_walk(index)
                 return format_bvh(motion_to_document(gait.generate(params, cycles=cycles, fps=fps, seed=walk_seed)))
             return format_bvh(motion_to_document(walk_motion(walks[index], cycles=cycles, fps=fps)))
@@ -180,7 +184,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     for place in (folder, user_data_dir(), *recent_session_folders(user_data_dir() / "sessions")):
         remove_stale_temporaries(place)  # leftovers of a killed earlier run
 
-    sinks = build_sinks(args)
+    sinks = sinks if sinks is not None else build_sinks(args)
     stage = Stage(folder, render, sinks)
     header = {"policy": args.shell_policy, "weighted": weighted, "seed": seed, "corpus": corpus_hash,
               "model": model.content_hash, "lang": language(), "out": str(folder),

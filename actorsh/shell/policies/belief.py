@@ -20,7 +20,7 @@ answer, instead of walking the tree:
   paper's policy) are down-weighted by :data:`DEGREE_PENALTY`.
 
 The policy presents corpus walks only, so it works in the shell as is (``--policy belief``)
-and in ``actorsh eval --policy belief``. ``Step.level`` keeps the paper's vocabulary
+and in ``actorsh eval --policy belief`` (registered by :mod:`actorsh.shell.policies`). ``Step.level`` keeps the paper's vocabulary
 (``start`` ``18`` ``72`` ``leaf`` ``degree``) for the answer that led to the walk.
 """
 
@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step, register_policy
+from actorsh.shell.search import FEEDBACK_KINDS, SearchSpace, StatePolicy, Step
 
 PRIOR_BASIC = 0.25
 PRIOR_OTHER = 0.02
@@ -39,7 +39,7 @@ FINE_RANK = 0.12
 COARSE_RANK = 0.45
 SOFTNESS = 0.05
 DEGREE_PENALTY = 0.3
-LEVEL_OF: dict[str, str] = {"coarse": "18", "medium": "72", "fine": "leaf"}
+LEVEL_OF: dict[str, str] = {"coarse": "18", "medium": "72", "fine": "leaf", "refine": "leaf"}
 
 
 # ---------------------------------------------------------------------------------------
@@ -102,12 +102,28 @@ def _geometry(space: SearchSpace) -> tuple[np.ndarray, np.ndarray]:
     return found[1], found[2]
 
 
+def word_prior(space: SearchSpace, word: str | None, basic: str | None) -> tuple[str | None, np.ndarray | None]:
+    """The word's prior weight of every corpus walk ``(N,)`` (module docstring), and the word kept
+    (``None`` when the corpus has no walk of it); ``None`` weights when nothing can be searched."""
+    if word is not None and word not in space.by_word:
+        word = None
+    if word is None and (basic is None or basic not in space.by_basic):
+        return word, None
+    prior = np.full(space.n_walks, PRIOR_OTHER)
+    if basic is not None:
+        prior[np.array(space.basics) == basic] = PRIOR_BASIC if word is not None else 1.0
+    if word is not None:
+        prior[list(space.by_word[word])] = 1.0
+    return word, prior
+
+
 def answer_loglik(kind: str, ranks: np.ndarray) -> np.ndarray:
     """Log-likelihood of an answer for candidates at rank fractions ``ranks`` from the shown walk."""
     fine = 1.0 / (1.0 + np.exp(-(FINE_RANK - ranks) / SOFTNESS))
     coarse = 1.0 / (1.0 + np.exp(-(ranks - COARSE_RANK) / SOFTNESS))
     medium = np.clip(1.0 - fine - coarse, 0.0, 1.0)
-    p = {"fine": fine, "medium": medium, "coarse": coarse}[kind]
+    # 「いい感じ、もう少し」 (refine) says the shown walk is close: read as 惜しい
+    p = {"fine": fine, "refine": fine, "medium": medium, "coarse": coarse}[kind]
     return np.log(np.maximum(p, 1e-4))
 
 
@@ -148,16 +164,9 @@ class BeliefPolicy(StatePolicy):
               reject_current: bool = False) -> Step:
         """A new belief from the word's prior; present its medoid."""
         space, previous = self.space, self.state.current
-        if word is not None and word not in space.by_word:
-            word = None
-        if word is None and (basic is None or basic not in space.by_basic):
+        word, prior = word_prior(space, word, basic)
+        if prior is None:
             return Step(None, "start")
-        prior = np.full(space.n_walks, PRIOR_OTHER)
-        basics = np.array(space.basics)
-        if basic is not None:
-            prior[basics == basic] = PRIOR_BASIC if word is not None else 1.0
-        if word is not None:
-            prior[list(space.by_word[word])] = 1.0
         self.state = _Belief(word, basic, np.log(prior), np.zeros(space.n_walks), previous)
         if reject_current and previous is not None:
             self.state.rejected.add(previous)
@@ -229,5 +238,3 @@ class BeliefPolicy(StatePolicy):
         state.current = chosen
         return Step(chosen, level, exhausted, messages)
 
-
-register_policy("belief", BeliefPolicy)
