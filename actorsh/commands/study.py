@@ -97,10 +97,14 @@ def _script_lines(name: str) -> list[str]:
 
 
 def _shell_args(args: argparse.Namespace, system: str, folder: Path) -> argparse.Namespace:
-    return argparse.Namespace(script="study", shell_unweighted=system == "I", policy=args.study_policy,
-                              shell_seed=args.study_seed * 10 + (1 if system == "I" else 2), out=str(folder),
-                              cycles=4, fps=30.0, corpus=None, viewer=None, pipe=False, web=None, vmc=None,
-                              allow_remote=False)
+    """The options of the shell one system runs, parsed by the shell's own parser (its defaults)."""
+    from actorsh.cli import build_parser
+
+    seed = args.study_seed * 10 + (1 if system == "I" else 2)
+    argv = ["--script", "study", "--policy", args.study_policy, "--seed", str(seed), "--out", str(folder)]
+    if system == "I":
+        argv.append("--unweighted")
+    return build_parser().parse_args(argv)
 
 
 def run(args: argparse.Namespace) -> int:
