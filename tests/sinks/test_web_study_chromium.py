@@ -37,6 +37,7 @@ def test_study_page_shows_the_pair_and_takes_keys(tmp_path: Path) -> None:
     from actorsh.evaluate.human import PlannedTarget, StudyLog
     from actorsh.evaluate.human_session import (LineSource, SessionConfig, SharedSinks, Views, run_comparisons,
                                                 run_search)
+    from actorsh.cli import build_parser
     from actorsh.shell.main import build_shell
 
     binary = find_chromium()
@@ -45,9 +46,8 @@ def test_study_page_shows_the_pair_and_takes_keys(tmp_path: Path) -> None:
     sink = WebSink(port=0, notice=lambda line: None)
     sinks = SinkSet([sink])
     views = Views(sink.study, sinks, tmp_path)
-    shell_args = argparse.Namespace(script="study", shell_unweighted=False, policy="paper", shell_seed=5,
-                                    out=str(tmp_path / "II"), cycles=2, fps=30.0, corpus=None, viewer=None, pipe=False,
-                                    web=None, vmc=None, allow_remote=False)
+    shell_args = build_parser().parse_args(["--script", "study", "--seed", "5", "--out", str(tmp_path / "II"),
+                                            "--cycles", "2"])
     shell = build_shell(shell_args, sinks=SharedSinks(sinks, views))
     log = StudyLog(tmp_path / "study.jsonl", {"participant": 2})
     target_text = walk_text(cycles=2, seed=9, speed=0.8, head_pitch=20)
