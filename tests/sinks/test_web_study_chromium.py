@@ -7,7 +7,6 @@ Skips when Chromium is not installed (fails with ``ACTORSH_REQUIRE_ORACLES=1``).
 
 from __future__ import annotations
 
-import argparse
 import json
 import threading
 from pathlib import Path
