@@ -74,9 +74,22 @@ def test_the_wheel_holds_every_module_and_the_shipped_lexicon_and_data(wheel: Pa
 
 
 def _site_packages_pth(venv: Path) -> None:
-    """Let a new venv see this test environment's dependencies (numpy, fugashi …) offline."""
+    """Let a new venv see this test environment's dependencies (numpy, fugashi …) offline.
+
+    Only the dependencies: the test environment's own actorsh (a regular install in CI, an
+    editable one in a developer's venv) is left out, or it would shadow the copy under test and
+    make pip think actorsh is already installed.
+    """
     (site,) = venv.glob("lib/python*/site-packages")
-    (site / "_deps.pth").write_text(sysconfig.get_paths()["purelib"] + "\n", encoding="utf-8")
+    deps = venv / "deps"
+    deps.mkdir()
+    own = ("actorsh", "__editable__", "_actorsh", "__pycache__")
+    folders = {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]}
+    for folder in sorted(folders):
+        for entry in Path(folder).iterdir():
+            if not entry.name.startswith(own) and not (deps / entry.name).exists():
+                (deps / entry.name).symlink_to(entry)
+    (site / "_deps.pth").write_text(f"{deps}\n", encoding="utf-8")
 
 
 def _run_installed(python: Path, elsewhere: Path) -> dict[str, object]:
