@@ -62,24 +62,28 @@ def render(body: dict[str, Any]) -> str:
             lines.append(tr("形態素 (表層 品詞 語彙素 読み)", "tokens (surface POS lemma reading)") + ":")
             lines.extend(_tokens_text(step["tokens"]))
         elif kind == "phrases":
-            found = ", ".join(f"{m['surface']} → {m['intent']}:{m['value']}" for m in step["matches"]) or "-"
+            found = ", ".join(f"{m['surface']} → {m['act']}:{m['value']}" for m in step["matches"]) or "-"
             lines.append(tr("句", "phrases") + f": {found}")
-        elif kind == "degree":
-            lines.append(tr("程度", "degree") + f": {', '.join(step['words']) or '-'} → {step['intensity']}")
-        elif kind == "candidates":
-            units = ", ".join(f"{u['surface']}[{u['key']}]{'¬' if u['negated'] else ''}" for u in step["units"]) or "-"
-            lines.append(tr("候補", "candidates") + f": {units}")
-        elif kind == "resolve":
-            for hit in step["hits"]:
-                target = hit["word"] or "-"
-                basic = hit["basic"] or "?" + "/".join(hit["choices"])
-                extra = f" ({hit['detail']})" if hit["detail"] else ""
-                lines.append(tr("一致", "match") + f": {hit['surface']} → {target} [{basic}] "
-                             f"{hit['match']} via {hit['source']}{extra}{' ¬' if hit['negated'] else ''}")
+        elif kind == "acts":
+            shown = "  ".join(f"{k}={step[k]}" for k in ("intent", "feedback", "command", "steps", "score")
+                              if step.get(k) not in (None, False))
+            lines.append(tr("指示", "acts") + f": {shown or '-'}{' (weak)' if step.get('weak') else ''}")
+        elif kind == "feelings":
+            for m in step["mentions"]:
+                marks = "".join(mark for flag, mark in (("negated", " ¬"), ("double", " ¬¬"), ("compared", " <"),
+                                                        ("preferred", " !")) if m[flag])
+                lines.append(tr("一致", "match") + f": {m['surface']} → {m['word'] or '-'} [{'/'.join(m['basics'])}] "
+                             f"{m['match']}{marks}")
+            if step["degree"]["words"]:
+                lines.append(tr("程度", "degree") + f": {', '.join(step['degree']['words'])} → "
+                             f"{step['degree']['factor']}")
+            if step["gait"] or step["actions"]:
+                lines.append(tr("歩き方", "gait") + f": {step['gait']} {step['actions'] or ''}")
             if step["unresolved"]:
                 lines.append(tr("未知", "unknown") + f": {', '.join(step['unresolved'])}")
-        elif kind in ("whole", "symbols"):
-            lines.append(tr("全文一致", "whole input") + f": {step}")
+        elif kind in ("whole", "query"):
+            lines.append(tr("全文一致" if kind == "whole" else "質問", "whole input" if kind == "whole" else "question")
+                         + f": {step}")
     result = {k: body[k] for k in ("intent", "feedback", "word", "basic", "match", "intensity", "negated", "command")}
     shown = "  ".join(f"{k}={v}" for k, v in result.items() if v not in (None, False))
     lines.append(tr("結果", "result") + f": {shown}")

@@ -200,6 +200,20 @@ def _rows(path: Path, data: bytes, columns: tuple[str, ...]) -> Iterator[_Row]:
         raise _error(path, None, "見出し行がありません", "has no header row")
 
 
+def read_table(path: Path, columns: tuple[str, ...]) -> list[tuple[int, tuple[str, ...]]]:
+    """``(line, cells)`` of every data row of a lexicon TSV file, checked like the files above.
+
+    For the NLU's own tables in ``lexicon/`` (``actorsh.nlu.tables``): same header, comment and
+    empty-cell rules, same :class:`DataError` messages.
+    """
+    return [(row.line, row.cells) for row in _rows(path, _read_bytes(path), columns)]
+
+
+def table_error(path: Path, line: int | None, ja: str, en: str) -> DataError:
+    """A :class:`DataError` naming ``path`` and ``line`` (for rows :func:`read_table` returned)."""
+    return _error(path, line, ja, en)
+
+
 # ---------------------------------------------------------------------------------------
 # Parsing cells
 

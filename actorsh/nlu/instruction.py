@@ -1,59 +1,51 @@
 """From one line of free Japanese to an :class:`Instruction` — the NLU's single entry point.
 
-Order of reading (intent before emotion):
+Order of reading (intent before emotion; ``docs/nlu.md`` has the tables):
 
-1. normalise (:mod:`~actorsh.nlu.normalize`); nothing left → ``empty``; longer than
-   :data:`MAX_INPUT_CHARS` → ``unknown`` with a request to shorten it;
-2. fixed inputs (OK, help, ?, quit …, :data:`~actorsh.nlu.phrases.WHOLE_TEXT`);
-3. tokenize and find feedback/command phrases (:mod:`~actorsh.nlu.phrase_match`);
-4. the rest → content units, degree words, negation (:mod:`~actorsh.nlu.units`);
-5. resolve the units (:mod:`~actorsh.nlu.resolve`);
-6. decide:
-
-   - a feedback phrase → ``feedback`` (and the emotion too, when one is named:
-     「全然違う、もっと怒って」 is coarse feedback + angry ×1.3);
-   - else a resolved emotion → ``emotion`` (a command-like phrase beside it is ignored:
-     「もう一回嬉しそうに」 is joy);
-   - else accept / undo / replay / command (unknown words beside them are ignored:
-     「元に戻して」);
-   - else an emotion that needs a question (unknown, ambiguous, negated) → ``unknown``
-     with ``question``;
-   - else a "weak" fine phrase alone (もう少し, あとちょっと) → fine feedback;
-   - else ``unknown`` with a helpful question. Never a guess.
+1. the raw line over :data:`MAX_INPUT_CHARS` → ``unknown`` (asked to shorten it); normalise
+   (:mod:`~actorsh.nlu.normalize`, then the spellings of ``dialect.tsv``); nothing left → ``empty``;
+2. fixed inputs (OK, help, ?, quit …) and a whole line that is one lexicon word (満足げ);
+3. a question the person asks (:mod:`~actorsh.nlu.query`) → ``explain``;
+4. control phrases (:mod:`~actorsh.nlu.acts`): undo, replay, commands, feedback (incl. ``refine``),
+   accept;
+5. feelings (:mod:`~actorsh.nlu.mentions`): the lexicon, learned words and idioms first, then
+   gait requests (:mod:`~actorsh.nlu.gait`) and degree words (:mod:`~actorsh.nlu.degree`) claim
+   their words, then ML-Ask, situations (``events.tsv``) and kaomoji read what is left;
+6. decide: undo/replay/command; feedback (+ the feeling named); a feeling (``emotion``, with
+   its degree and any gait change); a mixed or unclear feeling → ``unknown`` with a question;
+   a pure negation → ``emotion`` without ``basic`` (the shell steers away from it); a gait
+   change → ``adjust``; accept; a weak phrase alone → fine feedback; a degree alone →
+   ``emotion`` without ``basic`` (the current feeling); small talk, another action, a word in a
+   feeling's place that nobody knows (asked about), or the general prompt → ``unknown``.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from actorsh.i18n import tr
-from actorsh.nlu.basics import BASICS, label, labels
+from actorsh.nlu import questions
+from actorsh.nlu.acts import Acts, is_final, read_acts
+from actorsh.nlu.degree import find_degree
+from actorsh.nlu.gait import GaitRequest, find_gait
+from actorsh.nlu.mentions import Feeling, decide
 from actorsh.nlu.mlask_index import MlaskIndex, default_index
-from actorsh.nlu.normalize import normalize
-from actorsh.nlu.phrase_match import PhraseMatch, find_phrases
-from actorsh.nlu.phrases import FEEDBACK_RANK, INTENSITY_RANGE, WHOLE_TEXT
-from actorsh.nlu.resolve import (
-    Hit,
-    LexiconLike,
-    learned_index,
-    lookup_symbols,
-    lookup_whole_text,
-    resolve_units,
-    word_index,
-)
-from actorsh.nlu.tokenize import Token, tokenize
-from actorsh.nlu.units import Unit, analyse, candidates
+from actorsh.nlu.normalize import clean_ime, normalize
+from actorsh.nlu.phrase_match import clause_ids, find_phrases, significant
+from actorsh.nlu.query import Query, find_query, is_question
+from actorsh.nlu.reading import Reading, read_feelings
+from actorsh.nlu.resolve import LexiconLike, learned_index, lookup_whole_text, word_index
+from actorsh.nlu.tables import Tables, load_tables
+from actorsh.nlu.tokenize import tokenize
 from actorsh.nlu.user_lexicon import UserLexicon
 
 MAX_INPUT_CHARS = 1000
-"""Longer inputs are not instructions; they get a request to shorten them."""
+"""Longer lines (as typed, before any folding) are not instructions; they get a request to shorten them."""
 
-INTENTS = ("emotion", "feedback", "accept", "undo", "replay", "command", "unknown", "empty")
-FEEDBACK_LEVELS = ("coarse", "medium", "fine")
-_POS_PRIORITY = {"副詞": 0, "形状詞": 1, "形容詞": 2, "動詞": 3, "名詞": 4}
+INTENTS = ("emotion", "feedback", "accept", "undo", "replay", "adjust", "explain", "command", "unknown", "empty")
+FEEDBACK_LEVELS = ("coarse", "medium", "fine", "refine")
 _TRAILING = " 。、.,!！~ー"
+_AFTER_WORD = "でにをもはがねよ、。 !?"
 
 
 @dataclass(frozen=True)
@@ -62,30 +54,42 @@ class Instruction:
 
     Attributes
     ----------
-    text
-        The input as typed.
-    normalized
-        The normalised text that was analysed.
+    text, normalized
+        The input as typed; the normalised text that was analysed.
     intent
-        ``emotion`` ``feedback`` ``accept`` ``undo`` ``replay`` ``command`` ``unknown``
-        ``empty`` (DESIGN §3).
+        One of :data:`INTENTS` (DESIGN §3).
     feedback
-        ``coarse`` ``medium`` ``fine`` or ``None``.
+        ``coarse`` ``medium`` ``fine`` ``refine`` or ``None``.
     word, basic, match
-        The lexicon headword (or ``None``), the basic emotion (or ``None``) and how they
-        were found (``exact`` ``lemma`` ``reading`` ``variant`` ``lexicon`` ``learned``).
+        The lexicon headword (or ``None``), the basic emotion (or ``None``) and how they were
+        found (``exact`` ``lemma`` ``reading`` ``variant`` ``lexicon`` ``learned`` ``idiom``
+        ``situation`` ``kaomoji``). An ``emotion`` without ``basic`` keeps the current feeling
+        (a degree alone) or steers away from :attr:`excluded` (a pure negation).
     intensity
-        Degree factor, 1.0 neutral, clamped to 0.5–1.5 (もっと 1.3, 少し 0.7 …).
+        Degree factor, 1.0 neutral, clamped to 0.5–1.5.
     negated
-        The emotion word was negated (嬉しくない); ``basic`` is then ``None``.
+        The line only rules feelings out (嬉しくない, イライラはなしで).
+    excluded
+        Basic emotions the line rules out (negated or compared), in number order.
+    adjust
+        Gait changes ``(parameter, steps)``: for ``adjust``, or beside a feeling.
     command
-        ``help`` ``quit`` ``replay`` ``undo`` ``accept`` or ``None``.
+        ``help`` ``quit`` ``replay`` ``undo`` or ``None``.
+    undo_steps
+        Undo: how many walks back (1 …) or ``"first"``.
+    score
+        Accept: a 1–5 satisfaction given on the line.
+    query
+        Explain: what was asked (:class:`~actorsh.nlu.query.Query`).
+    reply
+        For ``unknown``: ``chitchat`` ``scope`` ``prompt`` ``long`` ``degree`` ``word`` (a question
+        about a word or the choices) — which kind of answer the shell gives.
     question
-        What to ask the person (current language) when the input is unclear, else ``None``.
+        The sentence to show (current language) when the input is unclear, else ``None``.
     unknown_word
-        The words to learn from the answer (``UserLexicon.learn(unknown_word, basic)``).
+        The dictionary form to learn from the answer (``UserLexicon.learn(unknown_word, basic)``).
     choices
-        Basic emotions the question offers (all four when nothing narrows it).
+        Basic emotions the question offers, in number order.
     steps
         Trace records for ``actorsh lookup`` (JSON-ready dicts).
     """
@@ -99,7 +103,13 @@ class Instruction:
     match: str | None = None
     intensity: float = 1.0
     negated: bool = False
+    excluded: tuple[str, ...] = ()
+    adjust: tuple[tuple[str, float], ...] = ()
     command: str | None = None
+    undo_steps: int | str | None = None
+    score: int | None = None
+    query: Query | None = None
+    reply: str | None = None
     question: str | None = None
     unknown_word: str | None = None
     choices: tuple[str, ...] = ()
@@ -108,18 +118,13 @@ class Instruction:
     def to_json(self, *, steps: bool = False) -> dict[str, Any]:
         """The fields of DESIGN §3 (plus the NLU's own), ready for ``json.dumps``."""
         body: dict[str, Any] = {
-            "input": self.text,
-            "normalized": self.normalized,
-            "intent": self.intent,
-            "feedback": self.feedback,
-            "word": self.word,
-            "basic": self.basic,
-            "match": self.match,
-            "intensity": self.intensity,
-            "negated": self.negated,
-            "command": self.command,
-            "question": self.question,
-            "unknown_word": self.unknown_word,
+            "input": self.text, "normalized": self.normalized, "intent": self.intent, "feedback": self.feedback,
+            "word": self.word, "basic": self.basic, "match": self.match, "intensity": self.intensity,
+            "negated": self.negated, "excluded": list(self.excluded), "adjust": dict(self.adjust),
+            "command": self.command, "undo_steps": self.undo_steps, "score": self.score,
+            "query": None if self.query is None else {"topic": self.query.topic, "words": list(self.query.words),
+                                                      "about": self.query.about},
+            "reply": self.reply, "question": self.question, "unknown_word": self.unknown_word,
             "choices": list(self.choices),
         }
         if steps:
@@ -127,111 +132,17 @@ class Instruction:
         return body
 
 
-@dataclass
-class _Emotion:
-    """The emotion part of an input, before it is combined with phrases."""
-
-    hit: Hit | None = None
-    question: str | None = None
-    unknown_word: str | None = None
-    choices: tuple[str, ...] = ()
-    negated: bool = False
-
-
-def _unknown_question(word: str) -> str:
-    return tr(
-        f"『{word}』という言葉はまだ知りません。{labels(BASICS)}のどれに近いですか？"
-        f"（{labels(BASICS, numbered=True)}）",
-        f"I don't know “{word}” yet. Which is it closest to: {labels(BASICS)}? "
-        f"({labels(BASICS, numbered=True)})",
-    )
-
-
-def _choice_question(word: str, choices: tuple[str, ...]) -> str:
-    return tr(
-        f"『{word}』は{labels(choices)}のどれに近いですか？（{labels(choices, numbered=True)}）",
-        f"Is “{word}” closer to {labels(choices)}? ({labels(choices, numbered=True)})",
-    )
-
-
-def _negation_question(phrase: str, basic: str | None) -> str:
-    if basic is None:
-        return _unknown_question(phrase)
-    others = tuple(b for b in BASICS if b != basic)
-    return tr(
-        f"『{phrase}』は『{label(basic)}』の打ち消しですね。{labels(others)}のどれに近いですか？"
-        f"（{labels(others, numbered=True)}）",
-        f"“{phrase}” negates {label(basic)}. Which is it closest to: {labels(others)}? "
-        f"({labels(others, numbered=True)})",
-    )
-
-
-def _generic_question() -> str:
-    return tr(
-        "どんな気持ちで歩きましょうか？例：『うきうき』『とぼとぼ』『もっと怒って』『全然違う』（ヘルプは『?』）",
-        "How should the character feel? e.g. 『うきうき』『とぼとぼ』『もっと怒って』『全然違う』 ('?' for help)",
-    )
-
-
-def _negated_phrase(tokens: tuple[Token, ...], hit: Hit) -> str:
-    end = max((u.negation_end for u in hit.units if u.negation_end is not None), default=hit.units[-1].last)
-    while end + 1 < len(tokens) and (
-        tokens[end + 1].pos in ("助動詞", "接尾辞") or tokens[end + 1].pos2 == "助動詞語幹"
-    ):
-        end += 1
-    return "".join(t.surface for t in tokens[hit.units[0].first : end + 1])
-
-
-def _decide_emotion(tokens: tuple[Token, ...], hits: list[Hit], unresolved: list[Unit]) -> _Emotion:
-    if hits:
-        for hit in hits:
-            if hit.negated:
-                phrase = _negated_phrase(tokens, hit)
-                others = tuple(b for b in BASICS if b != hit.resolution.basic)
-                return _Emotion(
-                    question=_negation_question(phrase, hit.resolution.basic),
-                    unknown_word=phrase,
-                    choices=others if hit.resolution.basic else BASICS,
-                    negated=True,
-                )
-        for hit in hits:
-            if hit.resolution.ambiguous:
-                choices = hit.resolution.choices or BASICS
-                return _Emotion(
-                    question=_choice_question(hit.surface, choices), unknown_word=hit.surface, choices=choices
-                )
-        basics = tuple(dict.fromkeys(h.resolution.basic for h in hits if h.resolution.basic))
-        if len(basics) > 1:
-            words = "』『".join(h.surface for h in hits)
-            return _Emotion(
-                question=tr(
-                    f"『{words}』は気持ちが混ざっています。{labels(basics)}のどれにしますか？"
-                    f"（{labels(basics, numbered=True)}）",
-                    f"『{words}』 mix feelings. Which one: {labels(basics)}? ({labels(basics, numbered=True)})",
-                ),
-                choices=tuple(b for b in BASICS if b in basics),
-            )
-        best = next((h for h in hits if h.resolution.word), hits[0])
-        return _Emotion(hit=best)
-    if unresolved:
-        unit = min(unresolved, key=lambda u: (_POS_PRIORITY.get(u.pos, 9), u.first))
-        return _Emotion(question=_unknown_question(unit.surface), unknown_word=unit.surface, choices=BASICS)
-    return _Emotion()
-
-
-def _clamp(factor: float) -> float:
-    low, high = INTENSITY_RANGE
-    return round(float(min(high, max(low, factor))), 3)
-
-
-def _phrase_json(tokens: tuple[Token, ...], match: PhraseMatch) -> dict[str, Any]:
-    return {
-        "intent": match.rule.intent,
-        "value": match.rule.value,
-        "surface": "".join(tokens[i].surface for i in match.indices),
-        "whole": match.rule.whole,
-        "weak": match.rule.weak,
-    }
+def rewrite(text: str, tables: Tables) -> str:
+    """``text`` with the spellings of ``dialect.tsv`` (kind ``text``) replaced (あかん → だめ)."""
+    for variant, standard, at_end in tables.rewrites:
+        if at_end:  # a word at the end, after a particle or a break (でよろ, not よろよろ)
+            stripped = text.rstrip(_TRAILING)
+            before = stripped[-len(variant) - 1 : -len(variant)] if len(stripped) > len(variant) else ""
+            if stripped.endswith(variant) and (not before or before in _AFTER_WORD):
+                text = stripped[: len(stripped) - len(variant)] + standard + text[len(stripped):]
+        elif variant in text:
+            text = text.replace(variant, standard)
+    return clean_ime(text)
 
 
 def parse_instruction(
@@ -256,103 +167,161 @@ def parse_instruction(
     mlask
         The ML-Ask index (default: the installed mlask-official data, built once).
     trace
-        Record ``steps`` (for ``actorsh lookup``); off saves a few microseconds.
+        Record the trace (for ``actorsh lookup``); off saves a few microseconds.
     """
     steps: list[dict[str, Any]] = []
     record = steps.append if trace else (lambda _record: None)
-    norm = normalize(text)
-    record({"step": "normalize", "text": norm.text, "kana": norm.kana_text, "romaji": norm.romaji})
+    raw = text.rstrip("\r\n") if isinstance(text, str) else str(text)
+    if len(raw) > MAX_INPUT_CHARS:  # the raw line: ｢う｣ × 34000 folds to one character
+        return Instruction(text=text, normalized="", intent="unknown", reply="long",
+                           question=questions.too_long(len(raw), MAX_INPUT_CHARS))
+    tables = load_tables()
+    norm = normalize(raw)
+    kana = rewrite(norm.kana_text, tables)
+    record({"step": "normalize", "text": norm.text, "kana": kana, "romaji": norm.romaji})
 
     def done(intent: str, **fields: Any) -> Instruction:
-        record({"step": "result", "intent": intent, **{k: v for k, v in fields.items() if k != "choices"}})
-        return Instruction(text=text, normalized=norm.kana_text, intent=intent, steps=tuple(steps), **fields)
+        record({"step": "result", "intent": intent, **{k: v for k, v in fields.items()
+                                                         if k not in ("choices", "query", "adjust")}})
+        return Instruction(text=text, normalized=kana, intent=intent, steps=tuple(steps), **fields)
 
     if not norm.text:
-        return done(
-            "empty",
-            question=tr("何も入力されていません。例：『嬉しそうに歩いて』", "Nothing was typed. e.g. 『嬉しそうに歩いて』"),
-        )
-    if len(norm.text) > MAX_INPUT_CHARS:
-        return done(
-            "unknown",
-            question=tr(
-                f"入力が長すぎます（{len(norm.text)}文字）。{MAX_INPUT_CHARS}文字以内で言い直してください。",
-                f"That is too long ({len(norm.text)} characters); please say it in at most {MAX_INPUT_CHARS}.",
-            ),
-        )
-
-    fixed = WHOLE_TEXT.get(norm.text.lower().rstrip(_TRAILING)) or WHOLE_TEXT.get(norm.kana_text.rstrip(_TRAILING))
+        return done("empty", question=questions.nothing_typed())
+    fixed = tables.fixed.get(norm.text.lower().rstrip(_TRAILING)) or tables.fixed.get(kana.rstrip(_TRAILING))
     if fixed is not None:
-        record({"step": "phrases", "matches": [{"intent": fixed[0], "value": fixed[1], "surface": norm.text}]})
-        return _phrase_instruction(done, fixed[0], fixed[1])
+        record({"step": "phrases", "matches": [{"act": fixed[0], "value": fixed[1], "surface": norm.text}]})
+        return _act_instruction(done, Acts(*_fixed_act(fixed)))
 
-    tokens = tokenize(norm.kana_text)
+    tokens = tokenize(kana)
     record({"step": "tokens", "tokens": [t.to_json() for t in tokens]})
     index = word_index(lexicon)
-    mlask_source = (lambda: mlask) if mlask is not None else default_index
-    whole = lookup_whole_text(norm.kana_text.rstrip(_TRAILING), index)
-    if whole is not None:
+    whole = lookup_whole_text(kana.rstrip(_TRAILING), index)
+    if whole is not None and not whole.ambiguous:
         record({"step": "whole", "match": whole.match, "word": whole.word, "basic": whole.basic})
-        if not whole.ambiguous:
-            return done("emotion", word=whole.word, basic=whole.basic, match=whole.match)
+        return done("emotion", word=whole.word, basic=whole.basic, match=whole.match)
 
-    phrases = find_phrases(tokens)
-    strong = [p for p in phrases if not p.rule.weak]
-    weak = [p for p in phrases if p.rule.weak]
-    record({"step": "phrases", "matches": [_phrase_json(tokens, p) for p in phrases]})
+    query = find_query(norm.text, tokens)
+    if query is not None:
+        record({"step": "query", "topic": query.topic, "words": list(query.words), "about": query.about})
+        return done("explain", query=query)
 
-    skip = frozenset(i for p in strong for i in p.indices)
-    analysis = analyse(tokens, skip)
-    factor = math.prod(f for _, f in analysis.degrees)
-    intensity = _clamp(factor)
-    record({"step": "degree", "words": [w for w, _ in analysis.degrees], "factor": round(factor, 3),
-            "intensity": intensity})
-    units = candidates(analysis)
-    record({"step": "candidates", "units": [
-        {"surface": u.surface, "key": u.key, "pos": u.pos, "negated": u.negated} for u in units]})
+    sigs = significant(tokens, tables.dialect)
+    asking = is_question(norm.text, tokens)
+    phrases = find_phrases(tokens, tables, sigs)
+    record({"step": "phrases", "matches": [
+        {"act": m.rule.act, "value": m.rule.value, "surface": "".join(tokens[i].surface for i in m.indices),
+         "whole": m.rule.whole, "weak": m.rule.weak} for m in phrases]})
+    acts = read_acts(tokens, sigs, phrases, asking)
+    record({"step": "acts", "intent": acts.intent, "feedback": acts.feedback, "command": acts.command,
+            "weak": acts.weak, "steps": acts.steps, "score": acts.score})
+    mlask_source = (lambda: mlask) if mlask is not None else default_index
+    reading = read_feelings(tokens, sigs, clause_ids(tokens), tables, index, learned_index(user_lexicon),
+                            mlask_source, norm.text, acts)
+    record(reading.trace())
+    return _decide(done, acts, reading, tokens)
 
-    hits, unresolved = resolve_units(tokens, units, index, learned_index(user_lexicon), mlask_source)
-    record({"step": "resolve", "hits": [
-        {"surface": h.surface, "match": h.resolution.match, "source": h.resolution.source,
-         "word": h.resolution.word, "basic": h.resolution.basic, "choices": list(h.resolution.choices),
-         "detail": h.resolution.detail, "negated": h.negated} for h in hits],
-        "unresolved": [u.surface for u in unresolved]})
 
-    emotion = _decide_emotion(tokens, hits, unresolved)
-    emotion_fields: dict[str, Any] = {}
-    if emotion.hit is not None:
-        r = emotion.hit.resolution
-        emotion_fields = {"word": r.word, "basic": r.basic, "match": r.match, "intensity": intensity}
-    elif emotion.question is not None:
-        emotion_fields = {"question": emotion.question, "unknown_word": emotion.unknown_word,
-                          "choices": emotion.choices, "negated": emotion.negated, "intensity": intensity}
+def _fixed_act(fixed: tuple[str, str]) -> tuple[str | None, str | None, str | None]:
+    act, value = fixed
+    if act == "feedback":
+        return "feedback", value, None
+    if act in ("help", "quit"):
+        return "command", None, act
+    if act == "positive":
+        return "accept", None, None
+    return act, None, None
 
-    feedback = [p for p in strong if p.rule.intent == "feedback"]
-    if feedback:
-        level = max((p.rule.value for p in feedback), key=FEEDBACK_RANK.__getitem__)
-        return done("feedback", feedback=level, **emotion_fields)
-    if emotion.hit is not None:
-        return done("emotion", **emotion_fields)
-    if strong and not hits:
-        # Words left beside a command are part of it (元に戻して), not emotions to learn.
-        return _phrase_instruction(done, strong[0].rule.intent, strong[0].rule.value)
-    if emotion.question is not None:
-        return done("unknown", **emotion_fields)
-    if weak:
+
+def _act_instruction(done: Any, acts: Acts) -> Instruction:
+    if acts.intent == "feedback":
+        return done("feedback", feedback=acts.feedback)
+    if acts.intent == "command":
+        return done("command", command=acts.command)
+    if acts.intent == "undo":
+        return done("undo", command="undo", undo_steps=acts.steps or 1)
+    if acts.intent == "replay":
+        return done("replay", command="replay")
+    if acts.intent == "chitchat":
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())
+    return done("accept", score=acts.score)
+
+
+def _feeling_fields(feeling: Feeling, reading: Reading) -> dict[str, Any]:
+    intensity = reading.degree.factor
+    if feeling.factor != 1.0:
+        intensity = round(min(1.5, max(0.5, intensity * feeling.factor)), 3)
+    fields: dict[str, Any] = {"intensity": intensity, "excluded": feeling.excluded,
+                              "adjust": tuple(reading.gait.changes.items())}
+    if feeling.kind == "one":
+        fields.update(word=feeling.word, basic=feeling.basic, match=feeling.match)
+    elif feeling.kind in ("mixed", "ask"):
+        text = questions.mixed(feeling.choices) if feeling.kind == "mixed" else \
+            questions.closer_to(feeling.phrase, feeling.choices)
+        fields.update(question=text, choices=feeling.choices, reply="word",
+                      unknown_word=feeling.phrase if feeling.kind == "ask" else None)
+    return fields
+
+
+def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any) -> Instruction:
+    feeling = reading.feeling
+    fields = _feeling_fields(feeling, reading)
+    named = feeling.kind == "one"
+    if acts.intent in ("undo", "replay", "command") and not named:
+        return _act_instruction(done, acts)
+    if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts):
+        # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
+        return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
+                    intensity=reading.degree.factor)
+    if acts.intent == "feedback" and not acts.weak:
+        if feeling.kind in ("mixed", "ask", "negation") or not named:
+            fields = {k: v for k, v in fields.items() if k in ("intensity", "excluded")}
+            fields["negated"] = feeling.kind == "negation"
+        return done("feedback", feedback=acts.feedback, **fields)
+    if named:
+        return done("emotion", **fields)
+    if feeling.kind in ("mixed", "ask"):
+        return done("unknown", **fields)
+    if feeling.kind == "negation":
+        return done("emotion", negated=True, excluded=feeling.excluded, intensity=reading.degree.factor,
+                    choices=feeling.choices, unknown_word=feeling.phrase,
+                    question=questions.negated(feeling.phrase, feeling.excluded[0], feeling.choices)
+                    if feeling.excluded else None)
+    if reading.gait.changes:
+        return done("adjust", adjust=tuple(reading.gait.changes.items()), intensity=reading.degree.factor)
+    if reading.degree.directed and not reading.unknown:  # 「もうちょい大げさに」: a degree, not 「もう少し」
+        return done("emotion", intensity=reading.degree.factor)
+    if acts.intent in ("accept", "chitchat") or (acts.intent == "feedback" and acts.weak):
+        return _act_instruction(done, acts)
+    if acts.weak:
         return done("feedback", feedback="fine")
-    if analysis.degrees:
-        return done("unknown", intensity=intensity, question=tr(
-            "どんな気持ちを強めたり弱めたりしますか？例：『もっと嬉しそうに』『少し悲しく』",
-            "Which feeling should be stronger or weaker? e.g. 『もっと嬉しそうに』『少し悲しく』"))
-    symbols = lookup_symbols(norm.text, mlask_source)
-    if symbols is not None and not symbols.ambiguous and not units:
-        record({"step": "symbols", "detail": symbols.detail})
-        return done("emotion", basic=symbols.basic, match=symbols.match)
-    return done("unknown", question=_generic_question())
+    if reading.degree.factor != 1.0 and not reading.unknown:
+        return done("emotion", intensity=reading.degree.factor)
+    return _unknown(done, reading, tokens)
 
 
-def _phrase_instruction(done: Any, intent: str, value: str) -> Instruction:
-    if intent == "feedback":
-        return done("feedback", feedback=value)
-    command = None if intent == "accept" else value
-    return done(intent, command=command)
+def _topic_rejected(tokens: Any, acts: Acts) -> bool:
+    """「Xのは違う」「Xって違う」: the feedback phrase follows a topic marker after the feeling."""
+    start = min(acts.positions, default=0)
+    before = [t.surface for t in tokens[max(0, start - 2):start]]
+    return bool(before) and before[-1] in ("は", "って")
+
+
+def _unknown(done: Any, reading: Reading, tokens: Any) -> Instruction:
+    actions = [a for a in reading.gait.actions]
+    if actions:
+        return done("unknown", reply="scope", question=questions.scope_line(actions[0].param))
+    if reading.askable is not None:
+        word = reading.askable
+        return done("unknown", reply="word", question=questions.unknown_word(word), unknown_word=word,
+                    choices=("joy", "sad", "angry", "fear"))
+    if reading.request:
+        return done("unknown", reply="scope", question=questions.scope_line())
+    if reading.degree.factor != 1.0:
+        return done("unknown", reply="degree", intensity=reading.degree.factor,
+                    question=questions.degree_without_feeling())
+    if reading.statement:
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())
+    return done("unknown", reply="prompt", question=questions.general_prompt())
+
+
+__all__ = ["Instruction", "parse_instruction", "INTENTS", "FEEDBACK_LEVELS", "MAX_INPUT_CHARS", "is_final"]

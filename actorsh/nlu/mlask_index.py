@@ -14,22 +14,24 @@ Class mapping onto our four basic emotions (:data:`CLASS_TO_BASIC`):
 class      kanji  maps to      why
 =========  ====  ===========  ====================================================
 yorokobi   喜     joy          gladness
-suki       好     joy (weak)   liking/fondness; used only when no unclear class
-                                 is also listed (ふらふら is 好 + 厭 → ask)
+suki       好     (ask)        liking and longing: fond (好き → joy) or missing
+                                 someone (恋しい, 切ない思い → sad); the class does
+                                 not say which, so the person is asked (joy first)
 aware      哀     sad          sorrow
 ikari      怒     angry        anger
 kowa       怖     fear         fear
 iya        厭     (ask)        dislike spans anger, sadness and fatigue
                                  (へとへと, ぐったり are 厭 only)
 takaburi   昂     (ask)        excitement: eager joy, agitation or nervousness
-yasu       安     (ask)        relief/calm is not one of the four
+yasu       安     joy (weak)   relief and calm (ほっと, 安心): the pleasant side;
+                                 used only when no unclear class is listed too
 odoroki    驚     (ask)        surprise: joyful or fearful
 haji       恥     (ask)        shame/shyness: sad or fearful
 =========  ====  ===========  ====================================================
 
 Decision (:func:`basic_of_classes`): the strong classes (喜 哀 怒 怖) of an entry decide
 when they name exactly one basic emotion (しょんぼり = 哀 + 厭 → sad); two or more → ask
-between them; none → 好 alone gives joy, anything else → ask.
+between them; none → 安 alone gives joy, anything else → ask.
 """
 
 from __future__ import annotations
@@ -41,6 +43,7 @@ from pathlib import Path
 
 from actorsh.nlu.normalize import normalize
 from actorsh.nlu.tokenize import tokenize_uncached
+from actorsh.nlu.tables import load_tables
 from actorsh.nlu.units import analyse, candidates, chain_key
 
 CLASSES: tuple[str, ...] = (
@@ -51,23 +54,23 @@ CLASS_TO_BASIC: dict[str, str | None] = {
     "aware": "sad",
     "ikari": "angry",
     "kowa": "fear",
-    "suki": "joy",
+    "suki": None,
     "iya": None,
     "takaburi": None,
-    "yasu": None,
+    "yasu": "joy",
     "odoroki": None,
     "haji": None,
 }
 STRONG_CLASSES = frozenset({"yorokobi", "aware", "ikari", "kowa"})
-WEAK_CLASSES = frozenset({"suki"})
+WEAK_CLASSES = frozenset({"yasu"})
 CLASS_JA: dict[str, str] = {
     "yorokobi": "喜", "suki": "好", "aware": "哀", "ikari": "怒", "kowa": "怖",
     "iya": "厭", "takaburi": "昂", "yasu": "安", "odoroki": "驚", "haji": "恥",
 }
 UNCLEAR_HINTS: dict[str, tuple[str, ...]] = {
+    "suki": ("joy", "sad"),
     "iya": ("angry", "sad"),
     "takaburi": ("joy", "angry", "fear"),
-    "yasu": ("joy", "sad"),
     "odoroki": ("joy", "fear"),
     "haji": ("sad", "fear"),
 }
@@ -122,12 +125,13 @@ def build_index(entries: dict[str, set[str]]) -> MlaskIndex:
     """Re-index ``entries`` with our tagger (about 0.2 s for the 4,400 ML-Ask entries; built on first need)."""
     by_key: dict[str, set[str]] = {}
     by_surface: dict[str, set[str]] = {}
+    degree_words = load_tables().degree_words
     for entry, classes in entries.items():
         text = normalize(entry).kana_text
         if not text:
             continue
         by_surface.setdefault(text, set()).update(classes)
-        units = candidates(analyse(tokenize_uncached(text)))
+        units = candidates(analyse(tokenize_uncached(text), degree_words=degree_words))
         if units:
             by_key.setdefault(chain_key(units), set()).update(classes)
     return MlaskIndex(
@@ -166,5 +170,5 @@ def basic_of_classes(classes: frozenset[str]) -> tuple[str | None, tuple[str, ..
     for name in sorted(unclear):
         hints.extend(b for b in UNCLEAR_HINTS.get(name, ()) if b not in hints)
     if classes & WEAK_CLASSES and "joy" not in hints:
-        hints.insert(0, "joy")
+        hints.insert(0, "joy")  # relief beside an unclear class: joy is still offered
     return None, tuple(b for b in ("joy", "sad", "angry", "fear") if b in hints)

@@ -37,6 +37,10 @@ _REDUP_RE = re.compile(r"([ぁ-んァ-ヶ])[っッー]([ぁ-んァ-ヶ])\1\2")
 _JAPANESE_RE = re.compile(r"[ぁ-ゖァ-ヺ一-鿿㐀-䶿々〆]")
 _ASCII_WORD_RE = re.compile(r"[A-Za-z]+")
 _KANA_ONLY_RE = re.compile(r"^[ぁ-ゖー ]+$")
+_LAUGH_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿ー])\s*(?:[wｗ]+|\(笑\)|（笑）|笑)$")
+_STRAY_LETTER_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿])[A-Za-z](?=[ぁ-ゖァ-ヺ一-鿿]|$)")
+_SOKUON_RUN_RE = re.compile(r"[っッ]{2,}")
+_STRAY_SOKUON_RE = re.compile(r"(?<=し)っ(?=そう)")
 
 
 @dataclass(frozen=True)
@@ -133,6 +137,22 @@ def normalize(text: str) -> Normalized:
     if kana is not None:
         return Normalized(original=text, text=folded, kana_text=fold_elongation(kana), romaji=True)
     return Normalized(original=text, text=folded, kana_text=folded, romaji=False)
+
+
+def clean_ime(text: str) -> str:
+    """Undo common typing slips: a laugh mark at the end (ｗｗ, (笑)), one stray ASCII letter
+    between or after kana (もどしてt, びくびくいsながら), a doubled or stray っ (こわがっってる,
+    かなしっそう). Text without kana or kanji is left alone (ASCII commands, romaji).
+
+    >>> clean_ime("もどしてt"), clean_ime("ビビってる感じでw"), clean_ime("OK")
+    ('もどして', 'ビビってる感じで', 'OK')
+    """
+    if not has_japanese(text):
+        return text
+    text = _LAUGH_RE.sub("", text)
+    text = _STRAY_LETTER_RE.sub("", text)
+    text = _SOKUON_RUN_RE.sub("っ", text)
+    return _STRAY_SOKUON_RE.sub("", text)
 
 
 def to_hiragana(text: str) -> str:

@@ -1,31 +1,33 @@
-"""Find feedback and command phrases (:data:`actorsh.nlu.phrases.RULES`) in a token list."""
+"""Match lemma patterns (:mod:`actorsh.nlu.tables`) against the significant tokens of an input.
+
+*Significant* tokens are the content words: particles, auxiliaries, symbols and suffixes are
+skipped, and so is an auxiliary verb after て (怒ってみて, 伝わってこない). A dialect form that
+UniDic tags as an auxiliary (ちゃう) stands for its standard word (``dialect.tsv``) and counts;
+so does the suffix 過ぎ (やりすぎ, 違いすぎ). Each significant token knows whether a negation
+follows it before the next one (悪く|ない, 伝わっ|て|こ|ない).
+
+The light verb する after a word is skipped too (its negation belongs to the word: よそ見しない),
+and an adjective stem with the noun suffix さ is the noun (速さ, 強さ).
+
+A pattern element matches a token by lemma, surface, hiragana surface or dialect standard; an
+element marked ``¬`` must be negated, and a match whose last element is not so marked does not
+count when that token is negated (違わない is not 違う).
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable, Iterable, Sequence
 
 from actorsh.nlu.normalize import to_hiragana
-from actorsh.nlu.phrases import FILLER_LEMMAS, NEGATION_LEMMAS, RULES, PhraseRule
+from actorsh.nlu.phrases import FILLER_LEMMAS, NEGATION_LEMMAS
+from actorsh.nlu.tables import Pattern, PhraseRule, Tables
 from actorsh.nlu.tokenize import Token
 
 FUNCTION_POS = frozenset({"助詞", "助動詞", "補助記号", "記号", "空白", "接尾辞"})
 """Parts of speech skipped when phrases are matched (they carry no intent)."""
-
-
-@dataclass(frozen=True)
-class PhraseMatch:
-    """A rule found in the input.
-
-    Attributes
-    ----------
-    rule
-        The matching rule.
-    indices
-        Positions (in the token tuple) of the tokens the rule covers.
-    """
-
-    rule: PhraseRule
-    indices: tuple[int, ...]
+_KEPT_SUFFIXES = frozenset({"過ぎ", "過ぎる"})
+_TE = frozenset({"て", "で"})
 
 
 def is_function(token: Token) -> bool:
@@ -45,76 +47,204 @@ def is_negation(token: Token) -> bool:
     return token.pos == "助動詞"
 
 
-def token_keys(token: Token) -> frozenset[str]:
-    """The strings a pattern element may match: lemma, surface and hiragana surface."""
+def token_keys(token: Token, dialect: dict[str, str] | None = None) -> frozenset[str]:
+    """The strings a pattern element may match: lemma, surface, hiragana surface, dialect standard."""
     keys = {token.surface.lower(), to_hiragana(token.surface)}
     if token.lemma:
         keys.add(token.lemma.lower())
+    if dialect:
+        for key in tuple(keys):
+            standard = dialect.get(key)
+            if standard is not None:
+                keys.add(standard.lower())
     return frozenset(keys)
 
 
-def _negated_after(tokens: tuple[Token, ...], last: int) -> bool:
-    for token in tokens[last + 1 :]:
-        if is_negation(token):
-            return True
-        if token.pos not in ("助動詞", "接尾辞") and token.pos2 != "助動詞語幹":
-            return False
-    return False
+@dataclass(frozen=True)
+class Sig:
+    """A significant token: its position, match keys and whether a negation follows it."""
+
+    index: int
+    keys: frozenset[str]
+    negated: bool
+    token: Token
 
 
-def _derived(tokens: tuple[Token, ...], i: int) -> bool:
-    """Whether a suffix turns the token into another word (満足 + げ, 最高 + そう)."""
-    following = tokens[i + 1] if i + 1 < len(tokens) else None
-    return following is not None and following.pos2 in ("形状詞的", "動詞的", "助動詞語幹")
+@dataclass(frozen=True)
+class PhraseMatch:
+    """A rule found in the input: the rule and the token positions it covers."""
+
+    rule: PhraseRule
+    indices: tuple[int, ...]
 
 
-def _matches(rule: PhraseRule, keys: list[frozenset[str]]) -> bool:
-    return len(keys) == len(rule.pattern) and all(k & e for k, e in zip(keys, rule.pattern))
+def _is_significant(tokens: Sequence[Token], i: int, dialect: dict[str, str]) -> bool:
+    token = tokens[i]
+    if token.surface.lower() in dialect or (token.lemma or "").lower() in dialect:
+        return token.pos != "補助記号"
+    if token.pos == "接尾辞" and token.lemma in _KEPT_SUFFIXES:
+        return True
+    if is_function(token):
+        return False
+    if token.pos == "動詞" and token.pos2 == "非自立可能" and i > 0 and tokens[i - 1].surface in _TE \
+            and tokens[i - 1].pos2 == "接続助詞":
+        return False  # 〜てみる, 〜てくる, 〜ている: an auxiliary verb
+    if token.lemma == "為る" and i > 0 and not is_function(tokens[i - 1]):
+        return False  # the light verb of よそ見する, ぶらす: its negation belongs to the word before
+    return True
 
 
-def find_phrases(tokens: tuple[Token, ...]) -> list[PhraseMatch]:
-    """All non-overlapping rule matches in ``tokens``, in input order.
+def _nominal_keys(tokens: Sequence[Token], i: int) -> frozenset[str] | None:
+    """速さ, 強さ: an adjective stem with the noun suffix さ/み is the noun, not the adjective."""
+    if i + 1 < len(tokens) and tokens[i + 1].pos == "接尾辞" and tokens[i + 1].surface in ("さ", "み"):
+        surface = tokens[i].surface + tokens[i + 1].surface
+        return frozenset({surface, to_hiragana(surface)})
+    return None
 
-    ``whole`` rules are tried against the significant tokens of the full input (with and
-    without fillers); the other rules are matched left to right, longest pattern first.
-    A phrase directly followed by a negation (違わない, 戻さないで) does not count, nor a
-    ``whole`` phrase whose word takes a suffix (満足げ is an emotion, 満足 an acceptance).
-    """
-    significant = [i for i, token in enumerate(tokens) if not is_function(token)]
-    keys = {i: token_keys(tokens[i]) for i in significant}
-    found: list[PhraseMatch] = []
 
-    unfilled = [i for i in significant if not (keys[i] & FILLER_LEMMAS)]
-    for rule in RULES:
-        if not rule.whole or not significant:
+def significant(tokens: Sequence[Token], dialect: dict[str, str] | None = None) -> list[Sig]:
+    """The significant tokens of ``tokens`` (module docstring), in order."""
+    dialect = dialect or {}
+    flags = [_is_significant(tokens, i, dialect) for i in range(len(tokens))]
+    sigs = []
+    for i, token in enumerate(tokens):
+        if not flags[i] or (is_negation(token) and any(flags[:i])):  # やめる alone is a word
             continue
-        core = [e for e in rule.pattern if not (e & FILLER_LEMMAS)]
-        for candidate, pattern in ((significant, rule.pattern), (unfilled, tuple(core))):
-            if not candidate or len(candidate) != len(pattern):
-                continue
-            if (
-                all(keys[i] & e for i, e in zip(candidate, pattern))
-                and not _negated_after(tokens, candidate[-1])
-                and not any(_derived(tokens, i) for i in candidate)
-            ):
-                return [PhraseMatch(rule, tuple(candidate))]
-
-    used: set[int] = set()
-    position = 0
-    while position < len(significant):
-        matched = False
-        for rule in RULES:
-            if rule.whole:
-                continue
-            span = significant[position : position + len(rule.pattern)]
-            if any(i in used for i in span):
-                continue
-            if _matches(rule, [keys[i] for i in span]) and not _negated_after(tokens, span[-1]):
-                found.append(PhraseMatch(rule, tuple(span)))
-                used.update(span)
-                position += len(span)
-                matched = True
+        negated = False
+        for j in range(i + 1, len(tokens)):
+            if flags[j] and not is_negation(tokens[j]):
                 break
-        if not matched:
+            if is_negation(tokens[j]):
+                negated = not negated
+        keys = _nominal_keys(tokens, i) if token.pos == "形容詞" else None
+        sigs.append(Sig(i, keys or token_keys(token, dialect), negated, token))
+    return sigs
+
+
+def match_at(pattern: Pattern, sigs: Sequence[Sig], start: int,
+             transparent: Callable[[Sig], bool] | None = None, negatable: bool = False) -> list[int] | None:
+    """Positions in ``sigs`` a ``pattern`` covers when it starts at ``start``, or ``None``.
+
+    ``transparent`` sigs (e.g. degree words inside a gait phrase) may sit between elements;
+    ``negatable``: a negated last token still matches (the caller flips the meaning).
+    """
+
+    def walk(e: int, s: int, taken: list[int]) -> list[int] | None:
+        if e == len(pattern):
+            return taken
+        element = pattern[e]
+        position = s
+        while position < len(sigs):
+            sig = sigs[position]
+            if sig.keys & element.keys and (not element.negated or sig.negated):
+                if e + 1 < len(pattern) or element.negated or negatable or not sig.negated:
+                    found = walk(e + 1, position + 1, [*taken, position])
+                    if found is not None:
+                        return found
+            if taken and transparent is not None and transparent(sig):
+                position += 1
+                continue
+            break
+        if element.optional:
+            return walk(e + 1, s, taken)
+        return None
+
+    found = walk(0, start, [])
+    return found if found else None
+
+
+def find_rules(sigs: Sequence[Sig], rules: Iterable[Pattern], used: set[int] | None = None,
+               transparent: Callable[[Sig], bool] | None = None, negatable: bool = False
+               ) -> list[tuple[int, list[int]]]:
+    """Non-overlapping matches ``(rule number, sig positions)``, left to right, first rule first.
+
+    ``rules`` should be ordered longest first; ``used`` positions (into ``sigs``) are never
+    matched.
+    """
+    patterns = list(rules)
+    taken: set[int] = set(used or ())
+    found: list[tuple[int, list[int]]] = []
+    position = 0
+    while position < len(sigs):
+        if position in taken:
             position += 1
+            continue
+        for number, pattern in enumerate(patterns):
+            span = match_at(pattern, sigs, position, transparent, negatable)
+            if span is not None and not taken.intersection(span):
+                found.append((number, span))
+                taken.update(span)
+                break
+        position += 1
     return found
+
+
+def is_derived(tokens: Sequence[Token], i: int, *, seems: bool = True) -> bool:
+    """Whether a suffix turns the token into another word (満足 + げ, 最高 + そう).
+
+    ``seems=False``: そう/よう/みたい ("it seems") do not count (違うようです is still 違う).
+    """
+    following = tokens[i + 1] if i + 1 < len(tokens) else None
+    kinds = ("形状詞的", "動詞的", "助動詞語幹") if seems else ("形状詞的", "動詞的")
+    return following is not None and following.pos2 in kinds
+
+
+def _covers_whole(rule: PhraseRule, sigs: Sequence[Sig], fillers: frozenset[str]) -> list[int] | None:
+    """Sig positions of a whole-line match: the rule covers every sig that is not a filler
+    (fillers may stand anywhere around it: 「うん、これ」 is 此れ though 此れ is a filler too);
+    the rule's own filler elements may be missing from the line (一度 for もう 一度)."""
+    filler = lambda sig: bool(sig.keys & fillers)  # noqa: E731
+    bare = tuple(e for e in rule.pattern if not (e.keys & fillers))
+    for pattern in (rule.pattern, bare):
+        if not pattern:
+            continue
+        for start in range(len(sigs)):
+            span = match_at(pattern, sigs, start, transparent=filler)
+            if span is not None and all(filler(sigs[i]) for i in range(len(sigs)) if i not in span):
+                return span
+            if not filler(sigs[start]):
+                break
+    return None
+
+
+def find_phrases(tokens: Sequence[Token], tables: Tables, sigs: Sequence[Sig] | None = None) -> list[PhraseMatch]:
+    """The phrases of ``phrases.tsv`` in ``tokens``, in input order.
+
+    A ``whole`` rule must cover every significant token but fillers (はい, もう, ください …,
+    the keigo formulas of ``dialect.tsv``) and its words must not take a suffix (満足げ is an
+    emotion, 満足 an acceptance); the first whole rule that fits is the only match. Otherwise
+    the other rules are matched left to right, longest first.
+    """
+    sigs = list(sigs if sigs is not None else significant(tokens, tables.dialect))
+    if not sigs:
+        return []
+    fillers = FILLER_LEMMAS | tables.fillers
+    for rule in tables.phrases:
+        if not rule.whole:
+            continue
+        span = _covers_whole(rule, sigs, fillers)
+        if span is not None and not any(is_derived(tokens, sigs[i].index) for i in span):
+            return [PhraseMatch(rule, tuple(sigs[i].index for i in span))]
+    partial = [rule for rule in tables.phrases if not rule.whole]
+    return [PhraseMatch(partial[number], tuple(sigs[i].index for i in span))
+            for number, span in find_rules(sigs, (r.pattern for r in partial))]
+
+
+_BOUNDARY_SURFACES = frozenset("、。,.!?！？;；:：…・")
+
+
+def is_boundary(token: Token) -> bool:
+    """Whether ``token`` ends a clause: punctuation, a space, a conjunction other than て/で."""
+    if token.pos == "空白" or token.surface in _BOUNDARY_SURFACES:
+        return True
+    return token.pos == "助詞" and token.pos2 == "接続助詞" and token.surface not in _TE
+
+
+def clause_ids(tokens: Sequence[Token]) -> list[int]:
+    """Clause number of every token (:func:`is_boundary` tokens start the next clause)."""
+    ids, clause = [], 0
+    for token in tokens:
+        if is_boundary(token):
+            clause += 1
+        ids.append(clause)
+    return ids

@@ -11,14 +11,20 @@ alias         the typed characters equal an alias (トボトボ, ﾄﾎﾞﾄﾎ
 lemma         lemma chain equals a headword's (嬉しそうに → 嬉しい)      lemma
 alias lemma   lemma chain equals an alias's                               variant
 kana          hiragana of the typed characters equals a headword's        variant
-reading       hiragana lemma reading equals a word's (≥ 3 kana; おこってる)    reading
+reading       hiragana reading of a verb/adjective or unknown word equals a  reading
+              word's (≥ 3 kana; おこってる → 怒って, never さっき → 殺気)
 learned       the person's own lexicon                                    learned
 basic name    喜び, 悲しみ, 怒り, 恐怖, joy … (``word`` stays ``None``)    exact
+idiom         ``idioms.tsv`` and ``expressions.tsv`` (肩を落とす, 逆ギレ)    idiom
 ML-Ask        the ML-Ask dictionary, mapped onto the 4 basic emotions     lexicon
 ============  =========================================================  ==========
 
-A key that points at words of different basic emotions is ambiguous: the resolution
-carries ``choices`` and the instruction asks instead of guessing.
+The layers down to *idiom* are the **strong** phase, ML-Ask the **weak** one
+(:func:`resolve_units` runs one phase at a time: the instruction lets a gait request such as
+胸を張って claim its words before ML-Ask may read them as a feeling). A key that points at
+words of different basic emotions is ambiguous: the resolution carries ``choices`` and the
+instruction asks instead of guessing. :func:`event_votes` reads what is left as a situation
+(``events.tsv``).
 """
 
 from __future__ import annotations
@@ -30,6 +36,7 @@ from actorsh.nlu.mlask_index import CLASS_JA, MlaskIndex, basic_of_classes
 from actorsh.nlu.normalize import normalize, to_hiragana
 from actorsh.nlu.phrase_match import is_function, is_negation
 from actorsh.nlu.phrases import BASIC_NAMES
+from actorsh.nlu.tables import Tables, TextEntry, load_tables
 from actorsh.nlu.tokenize import Token, tokenize
 from actorsh.nlu.units import Unit, analyse, base_chain_key, candidates, chain_key
 from actorsh.nlu.user_lexicon import UserLexicon
@@ -119,8 +126,47 @@ class WordIndex:
 
 
 def entry_units(text: str) -> list[Unit]:
-    """Candidate units of a dictionary entry (headword, alias, learned word)."""
-    return candidates(analyse(tokenize(normalize(text).kana_text)))
+    """Candidate units of a dictionary entry (headword, alias, learned word, idiom, cue)."""
+    tables = load_tables()
+    return candidates(analyse(tokenize(normalize(text).kana_text), degree_words=tables.degree_words,
+                              stop_words=tables.fillers))
+
+
+@dataclass(frozen=True)
+class TextIndex:
+    """Entries of a text table by normalised text and by unit chain key."""
+
+    by_text: dict[str, tuple[TextEntry, ...]]
+    by_key: dict[str, tuple[TextEntry, ...]]
+
+
+_TEXT_INDEX: dict[tuple[int, str], tuple[object, TextIndex]] = {}
+
+
+def text_index(tables: Tables, name: str) -> TextIndex:
+    """The ``idioms`` + ``expressions`` (``name="idioms"``) or ``events`` index, built once per tables."""
+    cached = _TEXT_INDEX.get((id(tables), name))
+    if cached is not None and cached[0] is tables:
+        return cached[1]
+    entries = (*tables.idioms, *tables.expressions) if name == "idioms" else tables.events
+    by_text: dict[str, list[TextEntry]] = {}
+    by_key: dict[str, list[TextEntry]] = {}
+    for entry in entries:
+        by_text.setdefault(normalize(entry.text).kana_text, []).append(entry)
+        units = entry_units(entry.text)
+        if units:
+            by_key.setdefault(chain_key(units), []).append(entry)
+    index = TextIndex({k: tuple(v) for k, v in by_text.items()}, {k: tuple(v) for k, v in by_key.items()})
+    _TEXT_INDEX[(id(tables), name)] = (tables, index)
+    return index
+
+
+def _from_entries(entries: tuple[TextEntry, ...], match: str, negation_included: bool = False) -> Resolution:
+    basics = tuple(b for b in ("joy", "sad", "angry", "fear") if any(b in e.basics for e in entries))
+    detail = entries[0].kind + ": " + entries[0].text
+    if len(basics) == 1:
+        return Resolution(None, basics[0], match, entries[0].kind, detail=detail, negation_included=negation_included)
+    return Resolution(None, None, match, entries[0].kind, basics, detail=detail, negation_included=negation_included)
 
 
 def _add(table: dict[str, list[WordLike]], key: str, word: WordLike) -> None:
@@ -241,14 +287,18 @@ def lookup(
     index: WordIndex,
     learned: LearnedIndex,
     mlask: Callable[[], MlaskIndex],
+    phase: str = "all",
 ) -> Resolution | None:
     """Resolve one run of units through the layers (module docstring), or ``None``.
 
-    ``mlask`` is called only when every other layer failed (the index is built lazily).
+    ``phase``: ``strong`` (down to the idioms), ``weak`` (ML-Ask only) or ``all``. ``mlask`` is
+    called only when every other layer failed (the index is built lazily).
     """
     texts = _span_texts(tokens, units)
     base = base_chain_key(units)
     negated = units[-1].negated
+    if phase == "weak":
+        return _lookup_mlask(units, texts, base, negated, mlask)
     if negated:
         neg_key = chain_key(units)
         if neg_key in learned.by_key:
@@ -273,7 +323,8 @@ def lookup(
         if hira in index.kana:
             return _from_words(index.kana[hira], "variant", "words", detail=hira)
     reading = "".join(unit.reading for unit in units)
-    if len(reading) >= MIN_READING_CHARS and reading in index.reading:
+    conjugating = all(unit.pos in ("動詞", "形容詞") or tokens[unit.first].unknown for unit in units)
+    if conjugating and len(reading) >= MIN_READING_CHARS and reading in index.reading:
         return _from_words(index.reading[reading], "reading", "words", detail=reading)
     if base in learned.by_key:
         return Resolution(None, learned.by_key[base], "learned", "user")
@@ -284,6 +335,21 @@ def lookup(
         basic = BASIC_NAMES.get(text.lower())
         if basic is not None:
             return Resolution(None, basic, "exact", "basic")
+    idioms = text_index(load_tables(), "idioms")
+    if negated and chain_key(units) in idioms.by_key:
+        return _from_entries(idioms.by_key[chain_key(units)], "idiom", negation_included=True)
+    for text in texts[:1]:
+        if normalize(text).kana_text in idioms.by_text:
+            return _from_entries(idioms.by_text[normalize(text).kana_text], "idiom")
+    if base in idioms.by_key:
+        return _from_entries(idioms.by_key[base], "idiom")
+    if phase == "strong":
+        return None
+    return _lookup_mlask(units, texts, base, negated, mlask)
+
+
+def _lookup_mlask(units: tuple[Unit, ...], texts: list[str], base: str, negated: bool,
+                  mlask: Callable[[], MlaskIndex]) -> Resolution | None:
     ml = mlask()
     if negated and chain_key(units) in ml.by_key:
         return _mlask(ml.by_key[chain_key(units)], negation_included=True)
@@ -305,6 +371,7 @@ def resolve_units(
     index: WordIndex,
     learned: LearnedIndex,
     mlask: Callable[[], MlaskIndex],
+    phase: str = "all",
 ) -> tuple[list[Hit], list[Unit]]:
     """Greedy longest-first lookup over each clause: (hits, units left unresolved)."""
     hits: list[Hit] = []
@@ -317,7 +384,7 @@ def resolve_units(
         while start < len(clause_units):
             for length in range(min(MAX_WINDOW, len(clause_units) - start), 0, -1):
                 run = tuple(clause_units[start : start + length])
-                resolution = lookup(tokens, run, index, learned, mlask)
+                resolution = lookup(tokens, run, index, learned, mlask, phase)
                 if resolution is not None:
                     surface = "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1])
                     hits.append(Hit(run, surface, resolution))
@@ -348,3 +415,34 @@ def lookup_symbols(text: str, mlask: Callable[[], MlaskIndex]) -> Resolution | N
     """An input that ML-Ask lists verbatim (kaomoji such as ``(>_<)``), or ``None``."""
     classes = mlask().by_surface.get(text)
     return _mlask(classes) if classes else None
+
+
+def event_votes(units: Sequence[Unit], tables: Tables) -> tuple[dict[str, float], list[tuple[Unit, TextEntry]]]:
+    """Situation cues (``events.tsv``) among ``units``: weight per basic emotion, and the cues found.
+
+    Runs of up to three units of one clause are looked up longest first (足を踏まれる before
+    踏まれる); a negated unit only matches a cue written with its negation (謝られない), so
+    負けなかった is no cue of 負ける. A cue of two emotions gives each half its weight.
+    """
+    index = text_index(tables, "events")
+    votes: dict[str, float] = {}
+    found: list[tuple[Unit, TextEntry]] = []
+    by_clause: dict[int, list[Unit]] = {}
+    for unit in units:
+        by_clause.setdefault(unit.clause, []).append(unit)
+    for clause_units in by_clause.values():
+        start = 0
+        while start < len(clause_units):
+            for length in range(min(3, len(clause_units) - start), 0, -1):
+                run = clause_units[start : start + length]
+                entries = index.by_key.get(chain_key(run))
+                if entries:
+                    entry = entries[0]
+                    for basic in entry.basics:
+                        votes[basic] = votes.get(basic, 0.0) + entry.weight / len(entry.basics)
+                    found.append((run[0], entry))
+                    start += length
+                    break
+            else:
+                start += 1
+    return votes, found

@@ -23,6 +23,7 @@ if TYPE_CHECKING:  # pragma: no cover
     import fugashi
 
 _KATAKANA_RE = re.compile(r"^[ァ-ヺー]+$")
+_GRAMMAR = frozenset({"助詞", "助動詞"})
 _tagger: "fugashi.Tagger | None" = None
 
 
@@ -113,10 +114,12 @@ def _raw_tokens(text: str) -> list[Token]:
 
 
 def _rejoin_katakana(tokens: list[Token]) -> list[Token]:
-    """Re-read a katakana run split around a prefix or symbol (オシイ → オ|シイ) in hiragana.
+    """Re-read a katakana run in hiragana when that reads better.
 
-    The hiragana reading replaces the run only when it is fully known and shorter
-    (おしい → 惜しい).
+    A run split around a prefix or symbol (オシイ → オ|シイ) is replaced when the hiragana
+    reading is fully known and shorter (おしい → 惜しい); a whole sentence typed in katakana
+    (ｺﾚﾃﾞｲｲ → コレ|デ|イイ, ﾓﾄﾞｼﾃ → モド|シテ) when the hiragana reading is fully known and
+    has the particles and auxiliaries the katakana one lacks (これ|で|いい, もどし|て).
     """
     result: list[Token] = []
     i = 0
@@ -125,9 +128,11 @@ def _rejoin_katakana(tokens: list[Token]) -> list[Token]:
         while j < len(tokens) and _KATAKANA_RE.match(tokens[j].surface):
             j += 1
         run = tokens[i:j]
-        if len(run) >= 2 and any(t.pos in ("接頭辞", "記号", "補助記号") or t.unknown for t in run):
+        if len(run) >= 2:
             retry = _raw_tokens(jaconv.kata2hira("".join(t.surface for t in run)))
-            if retry and len(retry) < len(run) and not any(t.unknown for t in retry):
+            odd = any(t.pos in ("接頭辞", "記号", "補助記号") or t.unknown for t in run)
+            grammar = any(t.pos in _GRAMMAR for t in retry) and not any(t.pos in _GRAMMAR for t in run)
+            if retry and not any(t.unknown for t in retry) and ((odd and len(retry) < len(run)) or grammar):
                 result.extend(retry)
                 i = j
                 continue
@@ -150,7 +155,10 @@ def tokenize_uncached(text: str) -> tuple[Token, ...]:
     if not text:
         return ()
     tokens: list[Token] = []
-    for token in _rejoin_katakana(_raw_tokens(text)):
+    raw: list[Token] = []
+    for chunk in text.split(" "):  # a space separates words: a katakana run never crosses it
+        raw.extend(_rejoin_katakana(_raw_tokens(chunk)) if chunk else ())
+    for token in raw:
         if (token.unknown or token.pos in ("補助記号", "記号")) and _KATAKANA_RE.match(token.surface):
             retry = _raw_tokens(jaconv.kata2hira(token.surface))
             if retry and not any(t.unknown for t in retry):

@@ -12,13 +12,12 @@ import re
 from dataclasses import dataclass, field
 
 from actorsh.nlu.normalize import to_hiragana
-from actorsh.nlu.phrase_match import is_function, is_negation
-from actorsh.nlu.phrases import A_LITTLE_MORE, DEGREE, MORE_PREFIX_LEMMAS, STOP_LEMMAS
+from actorsh.nlu.phrase_match import is_boundary, is_function, is_negation
+from actorsh.nlu.phrases import COMPARE_MARKERS, PASSIVE, PASSIVE_LEMMAS, PREFER_SUFFIXES, SCOPE_NEGATORS, STOP_LEMMAS
 from actorsh.nlu.tokenize import Token
 
-_BOUNDARY_SURFACES = frozenset("、。,.!?！？;；:：…・")
-_CONTINUING_CONJUNCTIVES = frozenset({"て", "で"})
 _NOISE_RE = re.compile(r"^[\x00-\x2f\x3a-\x40\x5b-\x60\x7b-\x7f\d]+$")
+_QUIET_POS = frozenset({"副詞", "形状詞", "形容詞", "名詞", "接頭辞"})
 
 
 @dataclass
@@ -41,10 +40,14 @@ class Unit:
         Clause number; windows never join units of different clauses.
     stop
         Never an emotion candidate (歩く, 感じ, 為る …).
-    negated
-        A negation (ない, ず, やめる …) follows it in its clause.
+    negations
+        How many negations (ない, ず, やめる, なし, NG …) follow it in its clause; odd = negated.
     negation_end
-        Token position of that negation (the phrase to ask about ends there).
+        Token position of the last negation (the phrase to ask about ends there).
+    compared
+        The feeling the walk should be less like (「AよりB」「AっていうよりB」).
+    preferred
+        Marked as the one meant (「悲しみ寄り」「むしろ…」).
     """
 
     key: str
@@ -55,22 +58,27 @@ class Unit:
     last: int
     clause: int
     stop: bool = False
-    negated: bool = False
+    negations: int = 0
     negation_end: int | None = None
+    compared: bool = False
+    preferred: bool = False
+
+    @property
+    def negated(self) -> bool:
+        """An odd number of negations follows it in its clause (嬉しくない; not 嬉しくなくもない)."""
+        return self.negations % 2 == 1
+
+    @property
+    def double_negated(self) -> bool:
+        """Negated twice (嬉しくなくもない, 怖くないわけじゃない): weakly asserted."""
+        return self.negations >= 2 and self.negations % 2 == 0
 
 
 @dataclass
 class Analysis:
-    """Units plus the degree words found around them."""
+    """The content units of a token list."""
 
     units: list[Unit] = field(default_factory=list)
-    degrees: list[tuple[str, float]] = field(default_factory=list)
-
-
-def _is_boundary(token: Token) -> bool:
-    if token.pos == "空白" or token.surface in _BOUNDARY_SURFACES:
-        return True
-    return token.pos == "助詞" and token.pos2 == "接続助詞" and token.surface not in _CONTINUING_CONJUNCTIVES
 
 
 def _key(token: Token) -> str:
@@ -79,20 +87,6 @@ def _key(token: Token) -> str:
 
 def _reading(token: Token) -> str:
     return token.reading if token.reading else to_hiragana(token.surface)
-
-
-def _degree(tokens: tuple[Token, ...], i: int) -> tuple[float, int] | None:
-    """(factor, tokens used) when a degree word starts at ``i``."""
-    key = _key(tokens[i])
-    if key in MORE_PREFIX_LEMMAS and i + 1 < len(tokens):
-        following = _key(tokens[i + 1])
-        if DEGREE.get(following, 1.0) < 1.0:
-            return A_LITTLE_MORE, 2
-    if key in DEGREE:
-        return DEGREE[key], 1
-    if tokens[i].surface in DEGREE:
-        return DEGREE[tokens[i].surface], 1
-    return None
 
 
 def _is_noise(token: Token) -> bool:
@@ -124,8 +118,37 @@ def _fragmented_reduplication(tokens: tuple[Token, ...], i: int, skip: frozenset
     return best
 
 
-def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset()) -> Analysis:
-    """Content units and degree words of ``tokens``, ignoring positions in ``skip``.
+def _quiet_degree(token: Token, degree_words: frozenset[str]) -> bool:
+    """A degree adverb or adjective (もっと, 少し, 控えめ): never a unit, for input and entries alike."""
+    return token.pos in _QUIET_POS and bool({token.lemma or "", token.surface} & degree_words)
+
+
+def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
+    """なし/NG/駄目 after a feeling (イライラはなしで), or 嘘 in 「…と言ったら嘘になる」."""
+    token = tokens[i]
+    lemma = token.lemma or token.surface
+    if token.surface in SCOPE_NEGATORS or lemma in SCOPE_NEGATORS:
+        return token.pos in ("名詞", "形状詞", "形容詞")
+    if lemma == "嘘":
+        return any((t.lemma or "") == "成る" for t in tokens[i + 1 : i + 4])
+    return False
+
+
+def _compare_marker(tokens: tuple[Token, ...], i: int) -> int:
+    """Tokens used by a comparison marker at ``i`` (より; っていうか, というか), else 0."""
+    token = tokens[i]
+    if token.surface in COMPARE_MARKERS and (token.pos in ("助詞", "副詞")):
+        return 1
+    if token.surface in ("って", "と") and i + 2 < len(tokens) and (tokens[i + 1].lemma == "言う") \
+            and tokens[i + 2].surface in ("か", "より"):
+        return 3
+    return 0
+
+
+def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
+            quiet: frozenset[int] = frozenset(), degree_words: frozenset[str] = frozenset(),
+            stop_words: frozenset[str] = frozenset()) -> Analysis:
+    """Content units of ``tokens``, ignoring positions in ``skip`` and ``quiet``.
 
     Parameters
     ----------
@@ -133,14 +156,29 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset()) -> An
         Tokens of the normalised input (or of a dictionary entry).
     skip
         Token positions already used by a feedback/command phrase; they also end a clause.
+    quiet
+        Positions used by a gait request or a degree phrase: ignored, the clause goes on.
+    degree_words
+        Degree adverbs and adjectives (``degrees.tsv``): never units, in input and entries.
+    stop_words
+        More lemmas that are never feelings (the keigo formulas of ``dialect.tsv``: 恐れ入る).
+
+    A passive verb's key gets :data:`~actorsh.nlu.phrases.PASSIVE` (踏まれる is ``踏む[受身]``);
+    negations are counted per unit (:attr:`Unit.negations`); 「AよりB」「AっていうかB」 mark A
+    :attr:`~Unit.compared`; 寄り/系 after a unit and むしろ before one mark it
+    :attr:`~Unit.preferred`.
     """
     result = Analysis()
     clause = 0
+    prefer_next = False
     i = 0
     while i < len(tokens):
         token = tokens[i]
-        if i in skip or _is_boundary(token):
+        if i in skip or is_boundary(token):
             clause += 1
+            i += 1
+            continue
+        if i in quiet:
             i += 1
             continue
         end = _fragmented_reduplication(tokens, i, skip)
@@ -149,45 +187,81 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset()) -> An
             result.units.append(Unit(to_hiragana(surface), surface, to_hiragana(surface), "副詞", i, end - 1, clause))
             i = end
             continue
-        degree = _degree(tokens, i)
-        if degree is not None and not any(j in skip for j in range(i, i + degree[1])):
-            factor, used = degree
-            result.degrees.append(("".join(t.surface for t in tokens[i : i + used]), factor))
+        if _quiet_degree(token, degree_words):
+            i += 1
+            continue
+        if is_negation(token) or (result.units and _scope_negator(tokens, i)):
+            _negate_last(result.units, clause, i)
+            i += 1
+            continue
+        used = _compare_marker(tokens, i)
+        if used:
+            _mark_last(result.units, clause, "compared")
             i += used
             continue
-        if is_negation(token):
-            _negate_last(result.units, clause, i)
+        if (token.lemma or token.surface) in ("寧ろ", "むしろ"):
+            prefer_next = True
             i += 1
             continue
         emoji_like = token.unknown and token.pos == "補助記号" and not _is_noise(token)
         if (is_function(token) and not emoji_like) or _is_noise(token):
             if result.units and result.units[-1].clause == clause and result.units[-1].last == i - 1:
                 last = result.units[-1]
+                if token.pos == "助動詞" and token.lemma in PASSIVE_LEMMAS and last.pos == "動詞" \
+                        and not last.key.endswith(PASSIVE):
+                    last.key += PASSIVE
+                if (token.lemma or token.surface) in PREFER_SUFFIXES:
+                    last.preferred = True
+                if token.surface == "度" and token.pos == "接尾辞":
+                    last.stop = True  # 満足度, 幸福度: a measure, not the feeling
                 if token.pos in ("接尾辞",) or token.pos2 == "助動詞語幹":
                     last.surface += token.surface
                     last.last = i
+            i += 1
+            continue
+        if token.surface == "度" and token.pos == "名詞" and result.units and result.units[-1].last == i - 1:
+            result.units[-1].stop = True  # 満足度 as two words: still a measure
+            i += 1
+            continue
+        if (token.lemma or token.surface) in PREFER_SUFFIXES and token.pos in ("名詞", "接尾辞") and result.units \
+                and result.units[-1].clause == clause and result.units[-1].last == i - 1:
+            result.units[-1].preferred = True
             i += 1
             continue
         if token.pos == "接頭辞" and i + 1 < len(tokens) and i + 1 not in skip and not is_function(tokens[i + 1]):
             head = tokens[i + 1]
             key = _key(token) + _key(head)
             unit = Unit(key, token.surface + head.surface, _reading(token) + _reading(head), head.pos, i, i + 1, clause)
+            unit.stop = _key(head) in STOP_LEMMAS
             i += 2
         else:
             unit = Unit(_key(token), token.surface, _reading(token), token.pos, i, i, clause)
             i += 1
-        unit.stop = unit.key in STOP_LEMMAS or token.pos2 == "数詞" or token.pos in ("代名詞", "接続詞", "感動詞")
+            unit.stop = (unit.key in STOP_LEMMAS or unit.key in stop_words or token.pos2 == "数詞"
+                         or token.pos in ("代名詞", "接続詞", "感動詞"))
+        if prefer_next and not unit.stop:
+            unit.preferred, prefer_next = True, False
         result.units.append(unit)
     return result
 
 
-def _negate_last(units: list[Unit], clause: int, position: int) -> None:
-    """Mark the nearest non-stop unit of ``clause`` as negated (嬉しい感じじゃない → 嬉しい)."""
+def _mark_last(units: list[Unit], clause: int, flag: str) -> None:
+    """Set ``flag`` on the nearest non-stop unit of ``clause``."""
     for unit in reversed(units):
         if unit.clause != clause:
             return
         if not unit.stop:
-            unit.negated = True
+            setattr(unit, flag, True)
+            return
+
+
+def _negate_last(units: list[Unit], clause: int, position: int) -> None:
+    """Count a negation on the nearest non-stop unit of ``clause`` (嬉しい感じじゃない → 嬉しい)."""
+    for unit in reversed(units):
+        if unit.clause != clause:
+            return
+        if not unit.stop:
+            unit.negations += 1
             unit.negation_end = position
             return
 

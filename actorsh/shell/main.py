@@ -6,6 +6,9 @@ here — corpus, model, policy, person's lexicon, output folder, sinks, session 
 handed to :class:`actorsh.shell.stage.Shell`; the REPL lives in :mod:`actorsh.shell.repl`, the
 script runner in :mod:`actorsh.shell.script`.
 
+Learned words are saved to the person's lexicon in the interactive shell; a script run keeps
+them for that run only unless ``--learn`` is given.
+
 Exit codes of a script run (``docs/shell.md`` §4): 0 every line processed (unknown input
 included); 2 bad usage (``--json`` with ``--pipe``, a script file that cannot be opened);
 3 a data file (corpus, model, lexicon) missing or damaged; 4 a walk or the log could not be
@@ -59,6 +62,9 @@ def add_shell_options(parser: argparse.ArgumentParser) -> None:
         "VMC (OSC) で送信(既定 127.0.0.1:39539)", "stream over VMC (OSC) (default 127.0.0.1:39539)"))
     group.add_argument("--allow-remote", action="store_true", help=tr(
         "ローカル以外のアドレスを許可", "allow non-local addresses for --web/--vmc"))
+    group.add_argument("--learn", action="store_true", help=tr(
+        "スクリプト実行でも覚えた言葉を自分の辞書に保存する(対話シェルでは常に保存)",
+        "save the words a script teaches into your own lexicon (the interactive shell always does)"))
     group.add_argument("--cycles", type=int, default=DEFAULT_CYCLES, metavar="N", help=tr(
         f"歩行の周期数(既定 {DEFAULT_CYCLES})", f"gait cycles per walk (default {DEFAULT_CYCLES})"))
     group.add_argument("--fps", type=float, default=DEFAULT_FPS, metavar="F", help=tr(
@@ -120,6 +126,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     warn = warn or sys.stderr
     lexicon = shipped_lexicon()
     weighted = not args.shell_unweighted
+    gaits = None  # an imported library's clips cannot be regenerated: no adjust
     if getattr(args, "corpus", None):
         space, render, corpus_hash, model = _library_space(args, weighted)
     else:
@@ -133,7 +140,17 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
         walks = corpus.walks
         cycles, fps = args.cycles, args.fps
 
+        def gaits(index: int) -> tuple[dict[str, float], int] | None:
+            """Generator parameters and seed of a walk the policy presents (for ``adjust``)."""
+            if index < len(walks):
+                return dict(walks[index].params), walks[index].seed
+            made = getattr(policy, "synthesised_walk", None)
+            return made(index) if callable(made) else None
+
         def render(index: int) -> str:
+            if session.adjuster.owns(index):  # the walk shown, adjusted (「もっとゆっくり」)
+                params, walk_seed = session.adjuster.synthesised_walk(index)
+                return format_bvh(motion_to_document(gait.generate(params, cycles=cycles, fps=fps, seed=walk_seed)))
             if index >= len(walks):  # synthesised by the policy (e.g. --policy proto / synth)
                 params, walk_seed = policy.synthesised_walk(index)
                 return format_bvh(motion_to_document(gait.generate(params, cycles=cycles, fps=fps, seed=walk_seed)))
@@ -148,6 +165,9 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     user = UserLexicon.load(strict=False)
     if user.problem:
         print(tr(f"警告: {user.problem}", f"warning: {user.problem}"), file=warn)
+    if args.script is not None and not getattr(args, "learn", False):
+        # A script run reads the person's words but keeps what it is taught for this run only.
+        user = UserLexicon(path=None, words=user.words, learned_at=user.learned_at, problem=user.problem)
     folder = Path(args.out) if args.out else session_folder(user_data_dir() / "sessions")
     for place in (folder, user_data_dir(), *recent_session_folders(user_data_dir() / "sessions")):
         remove_stale_temporaries(place)  # leftovers of a killed earlier run
@@ -162,7 +182,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     except Exception:
         stage.close()
         raise
-    session = Session(space, policy, lexicon, user)
+    session = Session(space, policy, lexicon, user, gaits=gaits)
     return Shell(session, stage, log)
 
 

@@ -30,6 +30,7 @@ class _State:
     rejected: set[int] = field(default_factory=set)
     rejected18: set[int] = field(default_factory=set)
     rejected72: set[int] = field(default_factory=set)
+    direction: int = 0
 
 
 class PaperPolicy(StatePolicy):
@@ -54,6 +55,10 @@ class PaperPolicy(StatePolicy):
       over the searched walks) and a goal ``r·f``; every pool is narrowed to walks with
       intensity ≥ the goal (``f`` > 1) or ≤ it (``f`` < 1), or to its most / least intense
       walks when none qualifies. The factor holds until the next word.
+    * **Refine** (「いい感じ、もう少し」, DESIGN §3 ``refine``; beyond the paper): the last move
+      went the right way, so go on that way, finer: the unrejected walk nearest in leaf order
+      on the side the last move went (left or right), inside the current 72-cluster first,
+      then anywhere; with no last move, or nothing on that side, it is 「惜しい」.
     * **Everything rejected**: cluster rejections are lifted first (message), then walk
       rejections (message); the search goes on.
 
@@ -66,6 +71,8 @@ class PaperPolicy(StatePolicy):
     """
 
     name = "paper"
+    feedback_kinds = (*FEEDBACK_KINDS, "refine")
+    """The feedback this policy moves on (the session sends ``fine`` for others' ``refine``)."""
 
     def __init__(self, space: SearchSpace, seed: int | None = None) -> None:
         self.space = space
@@ -103,7 +110,7 @@ class PaperPolicy(StatePolicy):
 
     def feedback(self, kind: str, intensity: float | None = None) -> Step:
         """Move per the feedback level (see the class docstring)."""
-        if kind not in FEEDBACK_KINDS:
+        if kind not in self.feedback_kinds:
             raise ValueError(f"unknown feedback {kind!r}")
         state = self.state
         if state.current is None:
@@ -119,6 +126,8 @@ class PaperPolicy(StatePolicy):
         if kind == "medium":
             state.rejected72.add(self.space.cluster72[current])
             return self._retry(self._medium)
+        if kind == "refine":
+            return self._retry(self._refine)
         return self._retry(self._fine)
 
     def adjust(self, intensity: float) -> Step:
@@ -177,6 +186,19 @@ class PaperPolicy(StatePolicy):
             return self._nearest_walk(outside, current), "leaf", notes
         return None, "leaf", notes
 
+    def _refine(self) -> tuple[int | None, str, list[_Note]]:
+        space, state = self.space, self.state
+        current = state.current
+        assert current is not None
+        if state.direction:
+            side = lambda i: (space.rank[i] - space.rank[current]) * state.direction > 0  # noqa: E731
+            home72 = space.cluster72[current]
+            for pool in ([i for i in space.leaf_order if space.cluster72[i] == home72 and self._allowed(i) and side(i)],
+                         [i for i in space.leaf_order if self._allowed(i) and side(i)]):
+                if pool:
+                    return self._nearest_walk(pool, current), "leaf", []
+        return self._fine()
+
     # ------------------------------------------------------------------ helpers
     def _retry(self, move: Callable[[], tuple[int | None, str, list[_Note]]]) -> Step:
         """Run a move; when nothing is left, lift cluster rejections, then walk rejections."""
@@ -199,6 +221,9 @@ class PaperPolicy(StatePolicy):
 
     def _present(self, chosen: int | None, level: str, notes: Sequence[_Note]) -> Step:
         if chosen is not None:
+            previous = self.state.current
+            if previous is not None and chosen != previous:
+                self.state.direction = 1 if self.space.rank[chosen] > self.space.rank[previous] else -1
             self.state.current = chosen
         exhausted = tuple(dict.fromkeys(code for code, _ in notes if code))
         return Step(chosen, level, exhausted, tuple(dict.fromkeys(text for _, text in notes)))

@@ -162,7 +162,7 @@ def make_prompt_session(shell: Any, index: WordIndex | Callable[[], WordIndex], 
     from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 
     def toolbar() -> str:
-        return toolbar_text(shell_info(shell), shell.session.line + 1)
+        return toolbar_text(shell_info(shell), shell.session.turns + 1)
 
     return PromptSession(
         completer=make_completer(index), complete_while_typing=True, history=history_for(history_path),
@@ -176,7 +176,7 @@ def shell_info(shell: Any) -> dict[str, Any] | None:
     from actorsh.shell.session import motion_info
 
     current = shell.session.current
-    return None if current is None else motion_info(shell.session.space, current, shell.session.policy)
+    return None if current is None else motion_info(shell.session.space, current, shell.session)
 
 
 def run_repl(shell: Any, console: Any, prompt_session: Any, *, weighted: bool, policy: str) -> int:

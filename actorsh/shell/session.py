@@ -1,27 +1,31 @@
-"""The shell's core: one input line in, one :class:`Turn` out. No terminal, no files.
+"""The shell's core: one input line in, one :class:`~actorsh.shell.turns.Turn` out. No terminal, no files.
 
 :class:`Session` reads a line with the NLU (:func:`actorsh.nlu.instruction.parse_instruction`),
 asks the search policy (:mod:`actorsh.shell.search`) for a walk and says what happened. It keeps
 the little conversation state a person expects: a question waiting for its answer
-(「『てくてく』は 1 喜び / 2 悲しみ … のどれ？」 → 「1」), the satisfaction asked after
-「決定」, and the walks shown so far (for 「戻して」). The REPL (:mod:`actorsh.shell.repl`), the
-script runner and the tests all drive this same object; writing walks and logs is the job
-of :class:`actorsh.shell.stage.Stage` and :class:`actorsh.shell.log.SessionLog`, glued together
-by :class:`actorsh.shell.stage.Shell`.
+(「『てくてく』は … のどれ？」 → 「1」; a new instruction instead is taken as that instruction;
+an empty line cancels it), the satisfaction asked after 「決定」, the walks shown so far (for
+「戻して」, 「二つ前に戻して」) and the gait changes of the search (:mod:`actorsh.shell.adjust`).
+The REPL, the script runner and the tests all drive this same object; writing walks and logs is
+the job of :class:`actorsh.shell.stage.Shell`.
 """
 
 from __future__ import annotations
 
 import re
 import unicodedata
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any, Callable
 
 from actorsh.errors import ActorshError
 from actorsh.i18n import tr
-from actorsh.nlu.basics import BASICS, label, labels, parse_basic_answer
+from actorsh.nlu.basics import BASICS, label, parse_basic_answer
 from actorsh.nlu.instruction import Instruction, parse_instruction
+from actorsh.nlu.questions import numbered
+from actorsh.shell import explain
+from actorsh.shell.adjust import Adjuster
 from actorsh.shell.search import Policy, SearchSpace, Step
+from actorsh.shell.turns import Turn, motion_info, turn_json
 
 SATISFACTION_RANGE = (1, 5)
 """満足度: 5 大変満足, 4 満足, 3 どちらとも言えない, 2 不満, 1 大変不満 (the paper's scale)."""
@@ -31,56 +35,6 @@ UNDO_LIMIT = 1000
 
 _TRAILING_DIGIT = re.compile(r"^(?P<head>.*?)[\s、,:：]*(?P<digit>[1-5])\s*[点。.!！]?$")
 _SATISFACTION_ONLY = re.compile(r"^\s*(?P<digit>[1-5])\s*[点。.!！]?\s*$")
-
-
-@dataclass(frozen=True)
-class Turn:
-    """What one input line did.
-
-    Attributes
-    ----------
-    line
-        1-based input line number.
-    text
-        The input as typed.
-    intent, feedback, word, basic, match
-        DESIGN §3 fields (``word``/``basic``/``match`` of a feedback, accept, undo or
-        replay line are those of the running search).
-    walk
-        The walk presented after this line (corpus index), ``None`` if none yet.
-    presented
-        A walk was (re)presented by this line: it must be written and sent to the sinks.
-    message
-        For people, in the current language ("" when there is nothing to say).
-    level, exhausted
-        From the policy's :class:`~actorsh.shell.search.Step` (``None`` / ``()`` otherwise).
-    satisfaction
-        1–5 when this line gave one.
-    learned
-        The word learned from this line's answer (saved in the person's lexicon).
-    command
-        ``help`` or ``quit`` for those commands.
-    search
-        Number of the search this line belongs to (1 for the first word, 0 before it).
-    """
-
-    line: int
-    text: str
-    intent: str
-    feedback: str | None = None
-    word: str | None = None
-    basic: str | None = None
-    match: str | None = None
-    walk: int | None = None
-    presented: bool = False
-    message: str = ""
-    level: str | None = None
-    exhausted: tuple[str, ...] = ()
-    satisfaction: int | None = None
-    learned: str | None = None
-    command: str | None = None
-    search: int = 0
-    question: bool = False
 
 
 @dataclass(frozen=True)
@@ -99,22 +53,35 @@ class _Pending:
     choices: tuple[str, ...] = ()
 
 
+@dataclass(frozen=True)
+class _Moment:
+    """What undo restores: the policy's state, the walk on stage, the search, its gait offsets."""
+
+    state: object
+    shown: int | None
+    target: _Target | None
+    search: int
+    offsets: dict[str, float] = field(default_factory=dict)
+
+
 def help_text() -> str:
     """What the shell understands, for ``help`` / ``ヘルプ`` / ``?``."""
     return tr(
         "気持ちを日本語で伝えると、その気持ちで歩きます。\n"
-        "  気持ち     うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って\n"
-        "  違うとき   全然違う（別の大きなグループへ）\n"
-        "             ちょっと違う（近いグループへ）/ 惜しい（すぐ隣の歩き方へ）\n"
+        "  気持ち     うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って / 怒りより悲しみ寄りで\n"
+        "  違うとき   全然違う（別の大きなグループへ）/ ちょっと違う（近いグループへ）\n"
+        "             惜しい（すぐ隣の歩き方へ）/ いい感じ、もう少し（その方向でもっと細かく）\n"
+        "  歩き方     もっとゆっくり / 大股で / 背筋を伸ばして / 腕をもっと振って（今の歩行を調整）\n"
         "  決める     決定 / いいね / OK（続けて満足度 1〜5、例『決定 4』）\n"
-        "  その他     戻して（一つ前へ）/ もう一回（再生）/ ヘルプ / 終わり（Ctrl-D）\n"
+        "  その他     戻して / 二つ前に戻して / もう一回 / 『しょんぼり』ってどんな感じ？ / 終わり（Ctrl-D）\n"
         "知らない言葉は 1 喜び / 2 悲しみ / 3 怒り / 4 恐怖 のどれか尋ねて覚えます。",
         "Tell a feeling in Japanese and the character walks with it.\n"
-        "  feelings   うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って\n"
+        "  feelings   うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って / 怒りより悲しみ寄りで\n"
         "  not it     全然違う (another big group) / ちょっと違う (a nearby group)\n"
-        "             惜しい (the walk right next to it)\n"
+        "             惜しい (the next walk) / いい感じ、もう少し (that way, finer)\n"
+        "  the walk   もっとゆっくり / 大股で / 背筋を伸ばして / 腕をもっと振って (changes the walk shown)\n"
         "  done       決定 / いいね / OK (then satisfaction 1-5, e.g. 『決定 4』)\n"
-        "  other      戻して (back one) / もう一回 (replay) / help / 終わり (Ctrl-D)\n"
+        "  other      戻して / 二つ前に戻して / もう一回 / 『しょんぼり』ってどんな感じ？ / 終わり (Ctrl-D)\n"
         "Unknown words: you are asked which of 1 joy / 2 sadness / 3 anger / 4 fear\n"
         "is closest, and the answer is learned.",
     )
@@ -132,36 +99,51 @@ class Session:
     lexicon
         The shipped lexicon (:func:`actorsh.corpus.lexicon.load_lexicon`).
     user_lexicon
-        The person's learned words (:class:`~actorsh.nlu.user_lexicon.UserLexicon`); a
-        learned answer is saved through it. ``None``: nothing is learned.
+        The person's learned words (:class:`~actorsh.nlu.user_lexicon.UserLexicon`); a learned
+        answer is saved through it (an in-memory lexicon keeps it for the session only).
+        ``None``: nothing is learned.
     parse
         The NLU (default :func:`~actorsh.nlu.instruction.parse_instruction`).
+    gaits
+        ``walk index → (generator parameters, seed)`` of the walks the policy presents, for
+        ``adjust``; ``None``: the walks are clips that cannot be regenerated.
     """
 
     def __init__(self, space: SearchSpace, policy: Policy, lexicon: Any, user_lexicon: Any = None,
-                 parse: Callable[..., Instruction] | None = None) -> None:
+                 parse: Callable[..., Instruction] | None = None,
+                 gaits: Callable[[int], Any] | None = None) -> None:
         self.space = space
         self.policy = policy
         self.lexicon = lexicon
         self.user_lexicon = user_lexicon
         self._parse = parse or parse_instruction
+        self.adjuster = Adjuster(gaits, synthesising=callable(getattr(policy, "synthesised_walk", None)))
         self.line = 0
+        self.turns = 0
         self.search = 0
         self.target: _Target | None = None
         self.pending: _Pending | None = None
-        self.history: list[tuple[object, int | None, _Target | None, int]] = []
+        self.history: list[_Moment] = []
+        self.shown: int | None = None
+        self.offsets: dict[str, float] = {}
         self.quit = False
 
     # ------------------------------------------------------------------ state for views
     @property
     def current(self) -> int | None:
-        """The walk shown now (corpus index)."""
-        return self.policy.current
+        """The walk shown now (corpus index, or a synthesised index ≥ N)."""
+        return self.shown
 
     @property
     def prompt_kind(self) -> str:
         """What the next line is expected to be: ``instruction`` ``basic`` ``satisfaction``."""
         return "instruction" if self.pending is None else self.pending.kind
+
+    def describe(self, walk: int) -> dict[str, Any]:
+        """``motion_info`` of a synthesised walk (adjusted here, or made by the policy)."""
+        if self.adjuster.owns(walk):
+            return self.adjuster.describe(walk, motion_info(self.space, self.adjuster.base(walk), self.policy))
+        return motion_info(self.space, walk, self.policy)
 
     # ------------------------------------------------------------------ one line
     def handle(self, text: str) -> Turn:
@@ -169,6 +151,10 @@ class Session:
         self.line += 1
         text = text.rstrip("\r\n")
         pending, self.pending = self.pending, None
+        if not text.strip():
+            message = tr("質問を取り消しました。", "The question was cancelled.") if pending else ""
+            return self._turn(text, "empty", message=message, counted=False, **self._target_fields())
+        self.turns += 1
         try:
             if pending is not None:
                 answered = self._answer(pending, text)
@@ -187,14 +173,13 @@ class Session:
             return self._turn(text, "accept", satisfaction=score, **self._target_fields(),
                               message=tr(f"満足度 {score} を記録しました。", f"Satisfaction {score} recorded."))
         basic = parse_basic_answer(text)
-        if basic is None:
+        if basic is None:  # not an answer: a new instruction (the question is dropped)
             return None
         if pending.choices and basic not in pending.choices:  # e.g. 喜び for 嬉しくない: ask again
             self.pending = pending
-            offered = labels(pending.choices, numbered=True)
-            return self._turn(text, "unknown", question=True, message=tr(
-                f"『{label(basic)}』は選べません。{offered} から選んでください。",
-                f"{label(basic)} is not one of the choices; choose from {offered}."))
+            return self._turn(text, "unknown", question=True, choices=pending.choices, message=tr(
+                f"『{label(basic)}』は選べません。{numbered(pending.choices)} から選んでください。",
+                f"{label(basic)} is not one of the choices; choose from {numbered(pending.choices)}."))
         learned, notes = None, []
         if pending.word and self.user_lexicon is not None:
             try:
@@ -213,29 +198,39 @@ class Session:
             return self._accept(text, accept_score)
         ins = self._parse(text, self.lexicon, self.user_lexicon, trace=False)
         intent = ins.intent
-        if intent == "empty":
-            return self._turn(text, "empty")
+        if intent == "emotion" and ins.basic is not None:
+            return self._start(text, ins.word, ins.basic, ins.match, ins.intensity, adjust=dict(ins.adjust))
+        if intent == "emotion" and ins.negated:
+            return self._negation(text, ins)
         if intent == "emotion":
-            return self._start(text, ins.word, ins.basic, ins.match, ins.intensity)
+            return self._degree(text, ins)
         if intent == "feedback":
             return self._feedback(text, ins)
         if intent == "accept":
-            return self._accept(text, None)
+            return self._accept(text, ins.score)
         if intent == "undo":
-            return self._undo(text)
+            return self._undo(text, ins.undo_steps or 1)
         if intent == "replay":
             return self._replay(text)
+        if intent == "adjust":
+            return self._adjust(text, dict(ins.adjust), intent="adjust")
+        if intent == "explain":
+            return self._explain(text, ins)
         if intent == "command":
             if ins.command == "quit":
                 self.quit = True
                 return self._turn(text, "command", command="quit", message=tr("終わります。", "Bye."))
             return self._turn(text, "command", command=ins.command or "help", message=help_text())
+        if intent == "empty":  # only control or format characters
+            self.turns -= 1
+            return self._turn(text, "empty", counted=False)
         return self._unknown(text, ins)
 
     # ------------------------------------------------------------------ intents
     def _start(self, text: str, word: str | None, basic: str | None, match: str | None, intensity: float, *,
                notes: list[str] | None = None, learned: str | None = None, reject_current: bool = False,
-               intent: str = "emotion", feedback: str | None = None, extra: str = "") -> Turn:
+               intent: str = "emotion", feedback: str | None = None, adjust: dict[str, float] | None = None,
+               negated: tuple[str, ...] = ()) -> Turn:
         if basic is None:
             return self._turn(text, "unknown", message=tr("どの気持ちか分かりませんでした。", "Which feeling is it?"))
         self._remember()
@@ -246,12 +241,16 @@ class Session:
                               message=" ".join([*(notes or []), *step.messages]))
         self.search += 1
         self.target = _Target(word, basic, match)
+        self.offsets = {}
         messages = [*(notes or []), *step.messages]
-        if extra:
-            messages.append(extra)
-        return self._turn(text, intent, feedback=feedback, word=word, basic=basic, match=match, walk=step.walk,
+        changes: dict[str, float] = {}
+        if adjust and self.adjuster.can_adjust:
+            self.offsets = self.adjuster.add_steps({}, adjust, step.walk)
+            changes = dict(self.offsets)
+        self.shown = self.adjuster.dress(step.walk, self.offsets)
+        return self._turn(text, intent, feedback=feedback, word=word, basic=basic, match=match, walk=self.shown,
                           presented=True, level=step.level, exhausted=step.exhausted, learned=learned,
-                          message=" ".join(messages))
+                          message=" ".join(messages), intensity=intensity, adjust=changes, negated=negated)
 
     def _feedback(self, text: str, ins: Instruction) -> Turn:
         kind = ins.feedback or "fine"
@@ -260,28 +259,104 @@ class Session:
                 "まだ歩行を見せていません。まず気持ちを教えてください（例：うきうき、とぼとぼ）。",
                 "No walk has been shown yet. Tell a feeling first (e.g. うきうき, とぼとぼ)."))
         target = self.target
+        if ins.negated and target is not None and target.basic in ins.excluded:  # 「楽しそうなのは違う」
+            return replace(self._negation(text, ins), intent="feedback", feedback=kind)
         named = ins.basic is not None and (
             target is None or ins.basic != target.basic or (ins.word is not None and ins.word != target.word))
         if named:  # 「全然違う、もっと怒って」: the shown walk is wrong and the feeling is another
             return self._start(text, ins.word, ins.basic, ins.match, ins.intensity, reject_current=True,
                                intent="feedback", feedback=kind)
         self._remember()
-        step = self.policy.feedback(kind, ins.intensity if ins.intensity != 1.0 else None)
-        question = ""
-        if ins.question:
-            question = ins.question
-            if ins.unknown_word or ins.choices:
-                self.pending = _Pending("basic", ins.unknown_word, tuple(ins.choices) or BASICS)
-        return self._moved(text, "feedback", step, feedback=kind, extra=question)
+        kinds = getattr(self.policy, "feedback_kinds", ("coarse", "medium", "fine"))
+        move = kind if kind in kinds else "fine"  # refine: a policy without it takes its finest step
+        step = self.policy.feedback(move, ins.intensity if ins.intensity != 1.0 else None)
+        return self._moved(text, "feedback", step, feedback=kind, intensity=ins.intensity)
 
-    def _moved(self, text: str, intent: str, step: Step, *, feedback: str | None = None, extra: str = "") -> Turn:
+    def _moved(self, text: str, intent: str, step: Step, *, feedback: str | None = None, extra: str = "",
+               intensity: float = 1.0) -> Turn:
         messages = [*step.messages, *([extra] if extra else [])]
         if step.walk is None:
             self.history.pop()
             return self._turn(text, intent, feedback=feedback, **self._target_fields(), message=" ".join(messages))
-        return self._turn(text, intent, feedback=feedback, **self._target_fields(), walk=step.walk, presented=True,
+        self.shown = self.adjuster.dress(step.walk, self.offsets)
+        return self._turn(text, intent, feedback=feedback, **self._target_fields(), walk=self.shown, presented=True,
                           level=step.level, exhausted=step.exhausted, message=" ".join(messages),
-                          question=bool(extra))
+                          intensity=intensity)
+
+    def _degree(self, text: str, ins: Instruction) -> Turn:
+        """「もっと」「控えめに」 alone: more or less of the current feeling."""
+        if self.current is None or self.target is None:
+            return self._turn(text, "unknown", message=tr(
+                "どんな気持ちを強めたり弱めたりしますか？例：『もっと嬉しそうに』『少し悲しく』",
+                "Which feeling should be stronger or weaker? e.g. 『もっと嬉しそうに』『少し悲しく』"))
+        self._remember()
+        step = self.policy.adjust(ins.intensity)
+        more = ins.intensity > 1.0
+        note = tr("もっと強めにします。" if more else "控えめにします。", "Stronger." if more else "Milder.")
+        turn = self._moved(text, "emotion", step, intensity=ins.intensity)
+        if ins.adjust and turn.presented:  # 「もっと大げさに、大股で」
+            turn = self._adjust(text, dict(ins.adjust), intent="emotion", remember=False)
+        return replace(turn, message=" ".join(m for m in (note, turn.message) if m))
+
+    def _negation(self, text: str, ins: Instruction) -> Turn:
+        """「悲しそうなのはやめて」: steer away from the feelings ruled out (DESIGN §3 negation)."""
+        excluded = tuple(ins.excluded)
+        names = "・".join(label(b) for b in excluded)
+        if self.current is None or self.target is None:
+            if ins.question:
+                self.pending = _Pending("basic", ins.unknown_word, tuple(ins.choices) or BASICS)
+            return self._turn(text, "unknown", message=ins.question or "", question=self.pending is not None,
+                              negated=excluded, choices=tuple(ins.choices))
+        if self.target.basic not in excluded:
+            return self._turn(text, "emotion", **self._target_fields(), negated=excluded, message=tr(
+                f"はい、{names}は入れません。今の{label(str(self.target.basic))}の歩き方のままにします。",
+                f"Right, no {names}: the {label(str(self.target.basic))} walk stays."))
+        basic = self._nearest_other(excluded)
+        others = "『" + "』『".join(label(b) for b in BASICS if b not in excluded and b != basic) + "』"
+        note = tr(f"{names}ではない歩き方にします（近いのは{label(basic)}）。違えば{others}などと言ってください。",
+                  f"Not {names}: the nearest other feeling is {label(basic)}. Say {others} otherwise.")
+        return self._start(text, None, basic, "answer", ins.intensity, notes=[note], reject_current=True,
+                           negated=excluded)
+
+    def _nearest_other(self, excluded: tuple[str, ...]) -> str:
+        """The basic emotion of the walk nearest the shown one in the tree's leaf order, not ``excluded``."""
+        space = self.space
+        here = self.adjuster.base(self.current) if self.current is not None else 0
+        rank = space.rank[here] if here < space.n_walks else 0
+        order = space.leaf_order
+        for distance in range(1, len(order)):
+            for position in (rank - distance, rank + distance):
+                if 0 <= position < len(order) and space.basics[order[position]] not in excluded:
+                    return space.basics[order[position]]
+        return next(b for b in BASICS if b not in excluded)
+
+    def _adjust(self, text: str, steps: dict[str, float], *, intent: str, remember: bool = True) -> Turn:
+        if self.current is None:
+            return self._turn(text, intent, message=tr(
+                "まだ歩行を見せていません。まず気持ちを教えてください。歩き方の調整はその歩行に加えます。",
+                "No walk has been shown yet. Tell a feeling first; adjustments change the walk shown."))
+        if not self.adjuster.can_adjust:
+            return self._turn(text, intent, **self._target_fields(), message=tr(
+                "ごめんなさい、取り込んだライブラリのクリップは作り直せないので、歩き方の細かい調整はできません。"
+                "『全然違う』『ちょっと違う』や気持ちの言葉で近い歩行を探してください。",
+                "Sorry: an imported library's clips cannot be regenerated, so the walk cannot be adjusted. "
+                "Use 『全然違う』『ちょっと違う』 or a feeling word to find a nearer clip."))
+        before = self.current
+        offsets = self.adjuster.add_steps(self.offsets, steps, before)
+        walk = self.adjuster.dress(before, offsets)
+        applied = self.adjuster.applied(before, walk)
+        if not applied:
+            return self._turn(text, intent, **self._target_fields(), message=tr(
+                "これ以上は変えられません（生成器の範囲の端です）。", "That is as far as the generator goes."))
+        if remember:
+            self._remember()
+        self.offsets, self.shown = offsets, walk
+        from actorsh.motion.params import SPEC_BY_NAME
+
+        said = "、".join(f"{SPEC_BY_NAME[name].ja}を{'上げ' if delta > 0 else '下げ'}" for name, delta in applied.items())
+        return self._turn(text, intent, **self._target_fields(), walk=walk, presented=True, adjust=applied,
+                          message=tr(f"今の歩き方の{said}ました。", "Adjusted: " + ", ".join(
+                              f"{name} {delta:+g}" for name, delta in applied.items()) + "."))
 
     def _accept(self, text: str, score: int | None) -> Turn:
         if self.current is None:
@@ -299,17 +374,32 @@ class Session:
         return self._turn(text, "accept", satisfaction=score, **self._target_fields(), message=message,
                           question=score is None)
 
-    def _undo(self, text: str) -> Turn:
-        if not self.history:
-            return self._turn(text, "undo", **self._target_fields(),
-                              message=tr("戻れる歩行がありません。", "There is nothing to go back to."))
-        state, _walk, target, search = self.history.pop()
-        self.policy.restore(state)
-        self.target, self.search = target, search
-        if self.current is None:
-            return self._turn(text, "undo", message=tr("最初に戻りました。", "Back to the start."))
-        return self._turn(text, "undo", **self._target_fields(), walk=self.current, presented=True,
-                          message=tr("一つ前の歩行に戻りました。", "Back to the previous walk."))
+    def _undo(self, text: str, steps: int | str) -> Turn:
+        earlier = [moment for moment in self.history if moment.shown is not None]
+        if not earlier:  # never back to an empty stage: the only walk stays
+            message = tr("これより前の歩行はありません。", "There is no earlier walk.") if self.current is not None \
+                else tr("戻れる歩行がありません。", "There is nothing to go back to.")
+            return self._turn(text, "undo", **self._target_fields(), message=message, steps=steps)
+        wanted = len(earlier) if steps == "first" else int(steps)
+        count = min(wanted, len(earlier))
+        moment = None
+        while count:
+            moment = self.history.pop()
+            if moment.shown is not None:
+                count -= 1
+        assert moment is not None
+        self.policy.restore(moment.state)
+        self.shown, self.target, self.search, self.offsets = moment.shown, moment.target, moment.search, dict(moment.offsets)
+        if steps == "first":
+            message = tr("最初の歩行に戻りました。", "Back to the first walk.")
+        elif wanted > len(earlier):
+            message = tr(f"{len(earlier)}つ前までしか戻れないので、いちばん前の歩行に戻りました。",
+                         f"Only {len(earlier)} walk(s) back are possible; back to the earliest.")
+        else:
+            message = tr("一つ前の歩行に戻りました。" if wanted == 1 else f"{wanted}つ前の歩行に戻りました。",
+                         "Back to the previous walk." if wanted == 1 else f"Back {wanted} walks.")
+        return self._turn(text, "undo", **self._target_fields(), walk=self.shown, presented=True, message=message,
+                          steps=steps)
 
     def _replay(self, text: str) -> Turn:
         if self.current is None:
@@ -317,20 +407,21 @@ class Session:
         return self._turn(text, "replay", **self._target_fields(), walk=self.current, presented=True,
                           message=tr("もう一度見せます。", "Showing it again."))
 
+    def _explain(self, text: str, ins: Instruction) -> Turn:
+        def parse(word: str) -> Instruction:
+            return self._parse(word, self.lexicon, self.user_lexicon, trace=False)
+
+        info = None if self.current is None else motion_info(self.space, self.current, self)
+        message, word, basic = explain.answer(ins.query, text, parse, self.lexicon, info)
+        return self._turn(text, "explain", word=word, basic=basic, match=None, message=message)
+
     def _unknown(self, text: str, ins: Instruction) -> Turn:
-        degree_only = ins.intensity != 1.0 and not ins.unknown_word and not ins.choices and not ins.negated
-        if degree_only and self.current is not None and self.target is not None:  # 「もっと」「少し」 alone
-            self._remember()
-            step = self.policy.adjust(ins.intensity)
-            more = ins.intensity > 1.0
-            note = tr("もっと強めにします。" if more else "控えめにします。", "Stronger." if more else "Milder.")
-            turn = self._moved(text, "emotion", step)
-            return replace(turn, message=" ".join(m for m in (note, turn.message) if m))
-        if ins.unknown_word or ins.choices:
-            self.pending = _Pending("basic", ins.unknown_word, tuple(ins.choices) or BASICS)
+        if ins.choices and ins.reply == "word":
+            self.pending = _Pending("basic", ins.unknown_word, tuple(ins.choices))
         message = ins.question or tr("よく分かりませんでした。『ヘルプ』で使い方を表示します。",
                                      "I did not understand that; type 『help』 for how to use the shell.")
-        return self._turn(text, "unknown", message=message, question=self.pending is not None)
+        return self._turn(text, "unknown", message=message, question=self.pending is not None,
+                          choices=tuple(ins.choices) if self.pending is not None else ())
 
     # ------------------------------------------------------------------ helpers
     def _accept_with_score(self, text: str) -> int | None:
@@ -342,7 +433,7 @@ class Session:
         return int(found["digit"]) if head.intent == "accept" else None
 
     def _remember(self) -> None:
-        self.history.append((self.policy.snapshot(), self.current, self.target, self.search))
+        self.history.append(_Moment(self.policy.snapshot(), self.shown, self.target, self.search, dict(self.offsets)))
         if len(self.history) > UNDO_LIMIT:  # a long session must not keep every snapshot
             del self.history[0]
 
@@ -354,59 +445,6 @@ class Session:
     def _turn(self, text: str, intent: str, **fields: Any) -> Turn:
         fields.setdefault("walk", self.current)
         return Turn(line=self.line, text=text, intent=intent, search=self.search, **fields)
-
-
-def motion_info(space: SearchSpace, walk: int, policy: Any = None) -> dict[str, Any]:
-    """Labels of a walk: ``id word basic cluster18 cluster72 leaf`` (leaf = rank in leaf order).
-
-    A walk index ≥ ``space.n_walks`` was synthesised by ``policy``: its labels come from the
-    policy's ``describe(walk)`` (id ``sNNNN``, the search's word and basic emotion, the
-    clusters and leaf of the nearest corpus walk, ``synthesised: True``).
-    """
-    if walk >= space.n_walks:
-        describe = getattr(policy, "describe", None)
-        if callable(describe):
-            return dict(describe(walk))
-        return {"id": f"s{walk - space.n_walks + 1:04d}", "word": None, "basic": None, "cluster18": None,
-                "cluster72": None, "leaf": None, "synthesised": True}
-    return {
-        "id": str(space.model.ids[walk]),  # type: ignore[attr-defined]
-        "word": space.words[walk],
-        "basic": space.basics[walk],
-        "cluster18": space.cluster18[walk],
-        "cluster72": space.cluster72[walk],
-        "leaf": space.rank[walk] + 1,
-    }
-
-
-def turn_json(turn: Turn, space: SearchSpace, bvh_path: str | None, policy: Any = None) -> dict[str, Any]:
-    """The DESIGN §3 ``--json`` object of a turn (``bvh_path``: where its walk was written).
-
-    ``policy`` describes synthesised walks (:func:`motion_info`); their ``motion`` also
-    carries ``"synthesised": true``.
-    """
-    motion = None
-    if turn.walk is not None:
-        info = motion_info(space, turn.walk, policy)
-        motion = {"id": info["id"], "word": info["word"], "basic": info["basic"],
-                  "cluster18": info["cluster18"], "cluster72": info["cluster72"], "bvh": bvh_path}
-        if info.get("synthesised"):
-            motion["synthesised"] = True
-    body: dict[str, Any] = {
-        "line": turn.line, "input": turn.text, "intent": turn.intent, "feedback": turn.feedback,
-        "word": turn.word, "basic": turn.basic, "match": turn.match, "motion": motion, "message": turn.message,
-    }
-    if turn.level is not None:
-        body["level"] = turn.level
-    if turn.exhausted:
-        body["exhausted"] = list(turn.exhausted)
-    if turn.satisfaction is not None:
-        body["satisfaction"] = turn.satisfaction
-    if turn.learned is not None:
-        body["learned"] = turn.learned
-    if turn.command is not None:
-        body["command"] = turn.command
-    return body
 
 
 __all__ = ["Session", "Turn", "help_text", "motion_info", "turn_json", "SATISFACTION_RANGE"]

@@ -173,7 +173,7 @@ class Shell:
         path = self._paths.get(turn.walk) if turn.walk is not None else None
         message = turn.message
         if turn.presented and turn.walk is not None:
-            info = {**motion_info(self.session.space, turn.walk, self.session.policy), "turn": turn.line}
+            info = {**motion_info(self.session.space, turn.walk, self.session), "turn": turn.line}
             try:
                 path = self.stage.present(turn.walk, info)
                 self._paths[turn.walk] = path
@@ -181,7 +181,7 @@ class Shell:
                 self.output_failed = True
                 path = None
                 message = " ".join(m for m in (message, exc.message) if m)
-        record = turn_json(turn, self.session.space, str(path) if path is not None else None, self.session.policy)
+        record = turn_json(turn, self.session.space, str(path) if path is not None else None, self.session)
         record["message"] = message
         self.last, self.last_path = turn, path
         if self.log is not None:

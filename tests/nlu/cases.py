@@ -233,25 +233,26 @@ CASES: list[tuple[str, dict[str, object]]] = [
     ("へとへと", {"intent": Q, "basic": None, "unknown_word": "へとへと"}),
     ("びっくり", {"intent": Q, "basic": None}),
     ("恥ずかしい", {"intent": Q, "basic": None}),
-    ("ほっとして", {"intent": Q, "basic": None}),
+    ("ほっとして", {"intent": E, "basic": "joy", "match": "idiom"}),  # relief: the pleasant side
     ("しくしく", {"intent": E, "basic": "sad"}),
     ("😊", {"intent": E, "basic": "joy", "match": "lexicon"}),
     ("😡", {"intent": E, "basic": "angry", "match": "lexicon"}),
     ("😱", {"intent": E, "basic": "fear", "match": "lexicon"}),
     ("😊な感じ", {"intent": E, "basic": "joy"}),
     # --- negation: never the emotion itself ---
-    ("嬉しくない", {"intent": Q, "basic": None, "negated": True, "unknown_word": "嬉しくない"}),
-    ("楽しくなさそう", {"intent": Q, "basic": None, "negated": True, "unknown_word": "楽しくなさそう"}),
-    ("全然嬉しくない", {"intent": Q, "basic": None, "negated": True}),
-    ("悲しくない", {"intent": Q, "basic": None, "negated": True}),
-    ("怖くない感じで", {"intent": Q, "basic": None, "negated": True}),
-    ("怒らないで", {"intent": Q, "basic": None, "negated": True}),
-    ("怖がらずに", {"intent": Q, "basic": None, "negated": True}),
-    ("嬉しい感じじゃない", {"intent": Q, "basic": None, "negated": True}),
-    ("うきうきじゃない", {"intent": Q, "basic": None, "negated": True}),
-    ("怒るのやめて", {"intent": Q, "basic": None, "negated": True}),
+    # (a pure negation is an emotion without basic: the shell steers away from ``excluded``)
+    ("嬉しくない", {"intent": E, "basic": None, "negated": True, "excluded": ["joy"], "unknown_word": "嬉しくない"}),
+    ("楽しくなさそう", {"intent": E, "basic": None, "negated": True, "unknown_word": "楽しくなさそう"}),
+    ("全然嬉しくない", {"intent": E, "basic": None, "negated": True, "excluded": ["joy"]}),
+    ("悲しくない", {"intent": E, "basic": None, "negated": True, "excluded": ["sad"]}),
+    ("怖くない感じで", {"intent": E, "basic": None, "negated": True, "excluded": ["fear"]}),
+    ("怒らないで", {"intent": E, "basic": None, "negated": True, "excluded": ["angry"]}),
+    ("怖がらずに", {"intent": E, "basic": None, "negated": True, "excluded": ["fear"]}),
+    ("嬉しい感じじゃない", {"intent": E, "basic": None, "negated": True}),
+    ("うきうきじゃない", {"intent": E, "basic": None, "negated": True, "excluded": ["joy"]}),
+    ("怒るのやめて", {"intent": E, "basic": None, "negated": True, "excluded": ["angry"]}),
     ("ちょっと違う、嬉しくない", {"intent": F, "feedback": "medium", "basic": None, "negated": True}),
-    ("嬉しくなく", {"intent": Q, "basic": None, "negated": True}),
+    ("嬉しくなく", {"intent": E, "basic": None, "negated": True}),
     # --- accept ---
     ("いいね", {"intent": A, "basic": None}),
     ("いいね！", {"intent": A}),
@@ -322,8 +323,9 @@ CASES: list[tuple[str, dict[str, object]]] = [
     # --- unknown words: ask, remember later ---
     ("てくてく", {"intent": Q, "basic": None, "unknown_word": "てくてく"}),
     ("てくてく歩いて", {"intent": Q, "basic": None, "unknown_word": "てくてく"}),
-    ("すたすた", {"intent": Q, "unknown_word": "すたすた"}),
-    ("ぴょこぴょこ", {"intent": Q, "basic": None}),
+    ("すたすた", {"intent": "adjust", "adjust": {"speed": 1.0}}),  # a gait word (gait.tsv)
+    ("ぴょこぴょこ", {"intent": "adjust", "adjust": {"vertical_bounce": 1.0}}),
+    ("かさかさ歩いて", {"intent": Q, "basic": None, "unknown_word": "かさかさ"}),
     ("眠い", {"intent": Q, "basic": None}),
     ("ふにゃふにゃ歩いて", {"intent": Q, "basic": None}),
     # unidic-lite breaks these into one-kana pieces (ぴ ょ ろ …): still one word to ask about;
@@ -331,17 +333,101 @@ CASES: list[tuple[str, dict[str, object]]] = [
     ("ぴょろぴょろ", {"intent": Q, "basic": None, "unknown_word": "ぴょろぴょろ", "choices": ["joy", "sad", "angry", "fear"]}),
     ("ぴょろぴょろと歩いて", {"intent": Q, "basic": None, "unknown_word": "ぴょろぴょろ"}),
     ("とぼとぼとぼとぼとぼとぼ", {"intent": "emotion", "basic": "sad"}),
-    ("全然違う、てくてく", {"intent": F, "feedback": "coarse", "basic": None, "unknown_word": "てくてく"}),
+    # a feedback line carried out leaves no question about a leftover word (issue 15)
+    ("全然違う、てくてく", {"intent": F, "feedback": "coarse", "basic": None, "unknown_word": None}),
     # --- unclear or mixed: ask ---
     ("嬉しいけど悲しい", {"intent": Q, "basic": None}),
     ("うきうきだけどとぼとぼ", {"intent": Q, "basic": None}),
-    ("もっと", {"intent": Q, "basic": None, "intensity": 1.3}),
+    ("もっと", {"intent": E, "basic": None, "intensity": 1.3}),  # the current feeling, more
     ("歩いて", {"intent": Q, "basic": None}),
     ("あいうえお", {"intent": Q, "basic": None}),
     ("xyz", {"intent": Q, "basic": None}),
     ("12345", {"intent": Q, "basic": None}),
     ("w", {"intent": E, "basic": "joy", "match": "lexicon"}),  # ML-Ask modern: w = laughter
     ("😀😀😀😀😀😀", {"intent": E, "basic": "joy"}),
+
+    # --- control phrases by meaning (issue 15): degree, accept, undo with a count, feedback, refine ---
+    ("もうちょっと強めに", {"intent": E, "basic": None, "intensity": 1.245}),
+    ("やや抑え気味で", {"intent": E, "basic": None, "intensity": 0.82}),
+    ("オーバーに", {"intent": E, "basic": None, "intensity": 1.35}),
+    ("トーン落として", {"intent": E, "basic": None, "intensity": 0.7}),
+    ("もっと控えめに", {"intent": E, "basic": None, "intensity": 0.61}),
+    ("もっと悲しそうに、でも大げさすぎずに", {"intent": E, "basic": "sad"}),
+    ("オッケー、それ採用", {"intent": A}),
+    ("いいじゃん、これで", {"intent": A}),
+    ("これで決まり。5点", {"intent": A, "score": 5}),
+    ("満足度は3かな、これでOK", {"intent": A, "score": 3}),
+    ("二つ前のがよかった", {"intent": U, "undo_steps": 2}),
+    ("三つ前に戻して", {"intent": U, "undo_steps": 3}),
+    ("最初のに戻して", {"intent": U, "undo_steps": "first"}),
+    ("さっきのやつ", {"intent": U, "undo_steps": 1}),
+    ("駅に戻るところ", {"intent": Q}),  # a scene, not an undo
+    ("ちゃうちゃう、そやない", {"intent": F, "feedback": "coarse"}),
+    ("まるで別人", {"intent": F, "feedback": "coarse"}),
+    ("雰囲気は合ってるけど", {"intent": F, "feedback": "fine"}),
+    ("あとひと息", {"intent": F, "feedback": "fine"}),
+    ("あかん", {"intent": F, "feedback": "medium"}),
+    ("いい感じ、もう少し", {"intent": F, "feedback": "refine"}),
+    ("その調子", {"intent": F, "feedback": "refine"}),
+    ("悪くない、さらに詰めて", {"intent": F, "feedback": "refine"}),
+    ("いいね、もっと悲しそうに", {"intent": E, "basic": "sad", "intensity": 1.3}),  # a degree, not refine
+    # --- negation and contrast by scope ---
+    ("怒りはナシで", {"intent": E, "basic": None, "negated": True, "excluded": ["angry"]}),
+    ("嬉しいんじゃなくて悲しい", {"intent": E, "basic": "sad", "excluded": ["joy"]}),
+    ("怖いっていうより怒ってる", {"intent": E, "basic": "angry", "excluded": ["fear"]}),
+    ("悲しいというより寂しい", {"intent": E, "basic": "sad"}),
+    ("怒りより怖さ寄り", {"intent": E, "basic": "fear", "excluded": ["angry"]}),
+    ("嬉しくなくはない", {"intent": E, "basic": "joy", "intensity": 0.85}),
+    ("悲しくないわけじゃない", {"intent": E, "basic": "sad", "intensity": 0.85}),
+    ("腹が立たないわけがない", {"intent": E, "basic": "angry", "intensity": 1.2}),  # rhetorical
+    ("嬉しいけど怖い", {"intent": Q, "choices": ["joy", "fear"]}),
+    ("悲しいし腹立つし", {"intent": Q, "choices": ["sad", "angry"]}),
+    # --- situations and idioms (lexicon/events.tsv, lexicon/idioms.tsv) ---
+    ("合格発表で自分の番号を見つけた帰り", {"intent": E, "basic": "joy", "match": "situation"}),
+    ("上司に理不尽に叱られたあと", {"intent": E, "basic": "angry", "match": "situation"}),
+    ("恋人と別れた夜", {"intent": E, "basic": "sad"}),
+    ("夜の墓地をひとりで", {"intent": E, "basic": "fear"}),
+    ("うなだれて", {"intent": E, "basic": "sad"}),
+    ("意気揚々と", {"intent": E, "basic": "joy"}),
+    ("肩をいからせて", {"intent": E, "basic": "angry"}),
+    ("腰が引けた感じで", {"intent": E, "basic": "fear"}),
+    ("背筋が凍る思いで", {"intent": E, "basic": "fear", "match": "idiom"}),
+    ("身の毛がよだつような", {"intent": E, "basic": "fear", "match": "idiom"}),
+    ("膝が笑って", {"intent": Q, "choices": ["sad", "fear"]}),  # tired or trembling: asked
+    ("恋しそうに", {"intent": E, "basic": "sad"}),  # missing someone (ML-Ask 好) is not joy
+    ("懐かしそうに", {"intent": Q, "choices": ["joy", "sad"]}),  # ML-Ask 好 alone: asked, never joy
+    ("不安な気持ちで", {"intent": E, "basic": "fear"}),  # 気持ち is no joy word
+    ("悲しみ気味で", {"intent": E, "basic": "sad"}),  # 気味 carries no feeling of its own
+    # --- adjust (gait.tsv) ---
+    ("もっとゆっくり", {"intent": "adjust", "adjust": {"speed": -1.3}}),
+    ("大股で", {"intent": "adjust", "adjust": {"walk_ratio": 1.0}}),
+    ("背筋を伸ばして", {"intent": "adjust", "adjust": {"trunk_lean": -1.0}}),
+    ("腕をもっと振って", {"intent": "adjust", "adjust": {"arm_swing": 1.3}}),
+    ("もうちょっと歩幅を狭く", {"intent": "adjust", "adjust": {"walk_ratio": -0.7}}),
+    ("かなり速く", {"intent": "adjust", "adjust": {"speed": 1.3}}),
+    ("腕は振らずに", {"intent": "adjust", "adjust": {"arm_swing": -1.0}}),
+    ("重心を低くして", {"intent": "adjust", "adjust": {"knee_crouch": 1.0}}),
+    ("怖がって早足で", {"intent": E, "basic": "fear", "adjust": {"speed": 1.0}}),
+    # --- explain, out of scope, small talk, nonsense ---
+    ("しょんぼりってどんな感じ？", {"intent": "explain", "query": {"topic": "word", "words": ["しょんぼり"], "about": None}}),
+    ("『激怒』ってどういう意味？", {"intent": "explain"}),
+    ("今のは何の感情？", {"intent": "explain", "query": {"topic": "walk", "words": [], "about": None}}),
+    ("戻すことってできる？", {"intent": "explain", "query": {"topic": "shell", "words": [], "about": "undo"}}),
+    ("どうやってやめるの？", {"intent": "explain", "query": {"topic": "shell", "words": [], "about": "quit"}}),
+    ("歌って", {"intent": Q, "reply": "scope"}),
+    ("逆立ちして", {"intent": Q, "reply": "scope"}),
+    ("踊るように歩いて", {"intent": E, "basic": "joy"}),  # a manner, not a request to dance
+    ("こんにちは", {"intent": Q, "reply": "chitchat"}),
+    ("元気？", {"intent": Q, "reply": "chitchat"}),
+    ("天ぷら", {"intent": Q, "reply": "prompt", "unknown_word": None}),
+    # --- dialect, casual, keigo, typos ---
+    ("めっちゃ嬉しいわ", {"intent": E, "basic": "joy", "intensity": 1.5}),
+    ("おとろしそうに", {"intent": E, "basic": "fear"}),
+    ("ムカつく感じでw", {"intent": E, "basic": "angry"}),
+    ("悲しそうに歩いていただけますでしょうか", {"intent": E, "basic": "sad"}),
+    ("恐縮ですが、嬉しそうにお願いします", {"intent": E, "basic": "joy"}),
+    ("もどしてｔ", {"intent": U}),
+    ("ｺﾚﾃﾞｲｲ", {"intent": A}),
     # --- empty, whitespace, control characters ---
     ("", {"intent": X}),
     ("   ", {"intent": X}),
@@ -357,6 +443,8 @@ CASES: list[tuple[str, dict[str, object]]] = [
     ("う" * 10000, {"intent": Q}),
     ("嬉しい" * 3400, {"intent": Q}),
     ("全然違う" * 2500, {"intent": Q}),
-    ("😊" * 10000, {"intent": E, "basic": "joy"}),  # repeated emoji fold to one
+    ("😊" * 10000, {"intent": Q, "reply": "long"}),  # the limit applies to the line as typed
+    ("😊" * 1000, {"intent": E, "basic": "joy"}),  # repeated emoji fold to one
+    ("う" * 34000, {"intent": Q, "reply": "long"}),
     ("とぼとぼ" * 100, {"intent": E, "basic": "sad"}),
 ]

@@ -21,7 +21,7 @@ def test_lookup_json(capsys: pytest.CaptureFixture[str]) -> None:
 def test_lookup_text(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["lookup", "うれしそうに歩いて"]) == 0
     out = capsys.readouterr().out
-    for needle in ("正規化", "形態素", "嬉しい", "候補", "一致", "結果: intent=emotion", "basic=joy"):
+    for needle in ("正規化", "形態素", "嬉しい", "一致", "結果: intent=emotion", "basic=joy"):
         assert needle in out
 
 

@@ -18,7 +18,7 @@ INJECTED = [
     ("肩を落とした", "肩を落として", "sad", "lemma"),
     ("おこってる", "怒って", "angry", "reading"),
     ("ノシノシ", "のしのし", "angry", "exact"),
-    ("こわごわ", None, "fear", "lexicon"),
+    ("こわごわ", None, "fear", "idiom"),  # idioms.tsv (before ML-Ask, which also has it)
     ("喜び", None, "joy", "exact"),
 ]
 
@@ -50,11 +50,12 @@ def test_mlask_class_mapping_is_total() -> None:
         ({"aware", "iya"}, "sad", ()),
         ({"ikari", "iya"}, "angry", ()),
         ({"kowa", "odoroki"}, "fear", ()),
-        ({"suki"}, "joy", ()),
+        ({"suki"}, None, ("joy", "sad")),  # fond or longing: 恋しい is not joy
         ({"suki", "iya"}, None, ("joy", "sad", "angry")),
         ({"iya"}, None, ("sad", "angry")),
         ({"takaburi"}, None, ("joy", "angry", "fear")),
-        ({"yasu"}, None, ("joy", "sad")),
+        ({"yasu"}, "joy", ()),  # relief: the pleasant side
+        ({"yasu", "odoroki"}, None, ("joy", "fear")),
         ({"odoroki"}, None, ("joy", "fear")),
         ({"haji"}, None, ("sad", "fear")),
         ({"yorokobi", "aware"}, None, ("joy", "sad")),
@@ -95,6 +96,8 @@ def test_every_headword_and_alias_resolves_to_itself(lexicon) -> None:  # type: 
 
 
 def test_no_headword_reads_as_a_feedback_phrase(lexicon) -> None:  # type: ignore[no-untyped-def]
+    from actorsh.nlu.tables import load_tables
+
     feedback = [w.headword for w in lexicon.words if any(
-        m.rule.intent == "feedback" and not m.rule.weak for m in find_phrases(tokenize(w.headword)))]
+        m.rule.act == "feedback" and not m.rule.weak for m in find_phrases(tokenize(w.headword), load_tables()))]
     assert feedback == []

@@ -10,7 +10,7 @@ import pytest
 from actorsh.nlu.instruction import FEEDBACK_LEVELS, INTENTS, parse_instruction
 from tests.nlu.cases import CASES
 
-MATCHES = {"exact", "lemma", "reading", "variant", "lexicon", "learned", None}
+MATCHES = {"exact", "lemma", "reading", "variant", "lexicon", "learned", "idiom", "situation", "kaomoji", None}
 
 
 def test_tagger_is_unidic_lite() -> None:
@@ -37,8 +37,13 @@ def test_case(text: str, expected: dict[str, object], lexicon) -> None:  # type:
     assert 0.5 <= body["intensity"] <= 1.5
     if body["intent"] == "unknown":
         assert body["question"], "an unknown input always gets a helpful question"
-    if body["intent"] == "emotion":
+    if body["intent"] == "emotion" and body["basic"] is not None:
         assert body["basic"] in ("joy", "sad", "angry", "fear") and body["match"]
+    if body["intent"] == "emotion" and body["basic"] is None:  # a degree alone or a pure negation
+        assert body["negated"] or body["intensity"] != 1.0
     if body["negated"]:
         assert body["basic"] is None
+    assert body["choices"] == [b for b in ("joy", "sad", "angry", "fear") if b in body["choices"]], "number order"
+    if body["question"] and len(body["choices"]) == 2:
+        assert "どれ" not in body["question"], "two choices: どちら"
     json.dumps(instruction.to_json(steps=True), ensure_ascii=False)

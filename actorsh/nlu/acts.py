@@ -1,0 +1,201 @@
+"""What a line says about the walk shown: the phrases of ``phrases.tsv`` combined into one intent.
+
+A line may hold several phrases (「いいね、さらに磨いて」「ほとんどそれ、あとちょっと」); they
+combine like this (first rule that applies):
+
+==========================================  ===================================================
+phrases found                               intent
+==========================================  ===================================================
+undo (as the line's own request)            ``undo`` (with a count: 二つ前 → 2, 最初 → first)
+replay                                      ``replay``
+help / quit                                 ``command``
+continue, or positive/fine + a "more"       ``feedback: refine`` (「いい感じ、もう少し」: right
+(もっと, もう少し)                           direction, go finer — DESIGN §3)
+feedback                                    ``feedback`` at the strongest level found
+positive / accept                           ``accept`` (with a 1–5 score when one is given)
+chit-chat                                   ``chitchat`` (one polite line)
+a weak phrase alone (もう少し)               ``feedback: fine`` — only when no feeling is named
+==========================================  ===================================================
+
+An undo verb counts only as the line's own request: 戻して, 戻そう, 戻していただけますか —
+not 「ロッカールームに戻るところ」, where a noun follows it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+from actorsh.nlu.phrase_match import PhraseMatch, Sig, is_derived, is_function
+from actorsh.nlu.phrases import FEEDBACK_RANK
+from actorsh.nlu.tokenize import Token
+
+_KANJI_NUMBERS = {"一": 1, "二": 2, "三": 3, "四": 4, "五": 5, "六": 6, "七": 7, "八": 8, "九": 9, "十": 10}
+_COUNTERS = frozenset({"つ", "個", "回", "手", "歩", "段", "段階", "ステップ", "分", "コ", "度", "番"})
+_SCORE_WORDS = frozenset({"評価", "満足度", "満足", "星", "スコア", "点数", "採点"})
+_REQUEST_TAIL = frozenset({"下さる", "頂く", "くれる", "貰う", "欲しい", "見る", "為る", "頼む", "願う", "御", "置く",
+                           "良い", "宜しい", "出来る", "頂ける"})
+_MORE = frozenset({"もっと", "更に", "さらに", "もう", "少し", "一寸", "ちょい", "一声"})
+_PREDICATES = frozenset({"undo", "accept", "positive", "chitchat"})
+"""Acts that count only as the line's own predicate (is_final)."""
+_CONCESSIVE = frozenset({"けど", "けれど", "けれども", "が", "のに", "ものの", "だけど"})
+
+
+@dataclass(frozen=True)
+class Acts:
+    """The control part of an input.
+
+    Attributes
+    ----------
+    intent
+        ``feedback`` ``accept`` ``undo`` ``replay`` ``command`` ``chitchat`` or ``None``.
+    feedback
+        ``coarse`` ``medium`` ``fine`` ``refine`` (for ``feedback``).
+    command
+        ``help`` or ``quit`` (for ``command``).
+    weak
+        Only a weak phrase was found (もう少し alone; いいね + もっと): feedback only when no
+        feeling is named, else the words are a degree.
+    positions
+        Token positions the phrases cover.
+    steps
+        Undo: how many walks back (``1`` …) or ``"first"``; ``None`` otherwise.
+    score
+        Accept: the 1–5 satisfaction given on the line (「4点」「評価は2で」), else ``None``.
+    """
+
+    intent: str | None = None
+    feedback: str | None = None
+    command: str | None = None
+    weak: bool = False
+    positions: frozenset[int] = frozenset()
+    steps: int | str | None = None
+    score: int | None = None
+
+
+def _number(token: Token) -> int | None:
+    text = token.surface
+    if text.isdigit():
+        return int(text)
+    return _KANJI_NUMBERS.get(token.lemma or "") or _KANJI_NUMBERS.get(text)
+
+
+def undo_steps(tokens: Sequence[Token]) -> int | str | None:
+    """二つ前 / 3個前 / ５回分 → the count; 最初 → ``"first"``; ``None`` when none is given."""
+    for i, token in enumerate(tokens):
+        if (token.lemma or token.surface) in ("最初", "初め", "一番最初", "始め"):
+            return "first"
+        if token.pos2 == "数詞" or token.surface.isdigit():
+            value = _number(token)
+            following = tokens[i + 1] if i + 1 < len(tokens) else None
+            if value is not None and following is not None and (following.surface in _COUNTERS
+                                                                 or following.lemma in _COUNTERS
+                                                                 or (following.lemma or "") == "前"):
+                return value
+    return None
+
+
+def satisfaction_score(tokens: Sequence[Token]) -> int | None:
+    """A 1–5 score on an accepting line: 「4点」, 「評価は2で」, 「満足度5」; 100点 → 5 (of 100)."""
+    words_seen = False
+    for i, token in enumerate(tokens):
+        if (token.lemma or token.surface) in _SCORE_WORDS:
+            words_seen = True
+        if not token.surface.isdigit():
+            continue
+        value = int(token.surface)
+        following = tokens[i + 1] if i + 1 < len(tokens) else None
+        if following is not None and following.surface == "点":
+            if 1 <= value <= 5:
+                return value
+            if 5 < value <= 100:
+                return max(1, min(5, round(value / 20)))
+        elif words_seen and 1 <= value <= 5:
+            return value
+    return None
+
+
+def is_final(tokens: Sequence[Token], index: int, *, walking: bool = False) -> bool:
+    """Whether the word at ``index`` is its clause's request: only function words, request
+    verbs (下さる, 頂く …) and sentence endings follow it before the clause ends.
+
+    ``walking``: 歩く may follow too (後ろ向きに歩いて), but not after a simile
+    (踊るように歩いて is a manner of walking, not a request to dance).
+    """
+    for position, token in enumerate(tokens[index + 1:], start=index + 1):
+        if walking and token.lemma == "歩く" and not any(
+                (t.lemma or "") in ("様", "みたい", "ながら") for t in tokens[index + 1 : position]):
+            continue
+        if token.surface in "、。,.!?！？…" or (token.pos == "助詞" and token.pos2 == "接続助詞"
+                                               and token.surface not in ("て", "で")):
+            return True
+        if is_function(token) or token.pos in ("感動詞",):
+            continue
+        if (token.lemma or token.surface) in _REQUEST_TAIL:
+            continue
+        return False
+    return True
+
+
+def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[PhraseMatch],
+              question: bool) -> Acts:
+    """Combine the phrase matches of one input (module docstring)."""
+    found: dict[str, list[PhraseMatch]] = {}
+    for match in matches:
+        if match.rule.ask and not question:
+            continue
+        if is_derived(tokens, match.indices[-1], seems=False):
+            continue  # 満足げに, 最高そう: another word than the phrase's
+        act = match.rule.act
+        if not match.rule.whole and act in _PREDICATES and not is_final(tokens, match.indices[-1]) \
+                and (act != "undo" or _verb_undo(tokens, match)):
+            continue  # 「OKもらった帰り」「ロッカールームに戻るところ」: part of a scene, not a request
+        if act == "positive" and _conceded(tokens, match.indices[-1]):
+            act = "concede"  # 「雰囲気は合ってるけど」: right direction, not there yet
+        found.setdefault(act, []).append(match)
+    strong_feedback = [m for m in found.get("feedback", []) if not m.rule.weak]
+    weak = [m for m in found.get("feedback", []) if m.rule.weak]
+    positions = frozenset(i for group in found.values() for m in group for i in m.indices if not m.rule.weak)
+    if "undo" in found:
+        return Acts("undo", positions=positions, steps=undo_steps(tokens) or 1)
+    if "replay" in found:
+        return Acts("replay", positions=positions)
+    for command in ("quit", "help"):
+        if command in found:
+            return Acts("command", command=command, positions=positions)
+    more = weak or any(s.keys & _MORE for s in sigs if s.index not in positions)
+    hopeful = "positive" in found  # ほとんどそれ、あとちょっと is fine, いいね、もう少し refine
+    if "continue" in found:
+        return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
+    if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)
+        return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs))
+    if strong_feedback:
+        level = max((m.rule.value for m in strong_feedback), key=FEEDBACK_RANK.__getitem__)
+        return Acts("feedback", level, positions=positions)
+    if "concede" in found:
+        return Acts("feedback", "fine", positions=positions)
+    if "positive" in found or "accept" in found:
+        return Acts("accept", positions=positions, score=satisfaction_score(tokens))
+    if "chitchat" in found:
+        return Acts("chitchat", positions=positions)
+    if weak:
+        return Acts(None, "fine", weak=True, positions=positions)
+    return Acts(positions=positions)
+
+
+def _conceded(tokens: Sequence[Token], index: int) -> bool:
+    """A concessive conjunction (けど, けれど, が, のに, ものの) follows the word at ``index``."""
+    for token in tokens[index + 1:]:
+        if token.pos == "助詞" and token.pos2 == "接続助詞":
+            return token.surface in _CONCESSIVE
+        if not is_function(token):
+            return False
+    return False
+
+
+def _verb_undo(tokens: Sequence[Token], match: PhraseMatch) -> bool:
+    return tokens[match.indices[-1]].pos == "動詞"
+
+
+def _more_positions(sigs: Sequence[Sig]) -> frozenset[int]:
+    return frozenset(s.index for s in sigs if s.keys & _MORE)

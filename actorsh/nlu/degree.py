@@ -1,0 +1,79 @@
+"""How much of the feeling: the degree words of ``lexicon/degrees.tsv`` → one intensity factor.
+
+Two roles (the table's ``role`` column):
+
+* a **modifier** (もっと, 少し, かなり) alone is its factor (もっと = 1.3, 少し = 0.7; several
+  multiply: もっともっと = 1.69 → 1.5);
+* a **direction** (控えめ, 大げさ, 抑える, MAX, やりすぎ) is a change of its own; the modifiers
+  beside it scale that change: factor = 1 + (Σ direction changes) × Π modifier scales, so
+  「もう少し抑えて」 is 1 − 0.3 × 0.7 = 0.79 and 「もっと控えめに」 1 − 0.3 × 1.3 = 0.61 — never
+  the 1.3 × 0.7 of multiplying the two words as if both were modifiers.
+
+The result is clamped to :data:`~actorsh.nlu.phrases.INTENSITY_RANGE`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+from actorsh.nlu.phrase_match import Sig, find_rules
+from actorsh.nlu.phrases import INTENSITY_RANGE
+from actorsh.nlu.tables import DegreeRule, Tables
+
+
+@dataclass(frozen=True)
+class Degree:
+    """The degree of one input.
+
+    Attributes
+    ----------
+    factor
+        Intensity factor, 1.0 neutral, clamped.
+    words
+        The degree words found (typed text), in order.
+    positions
+        Token positions they cover.
+    directed
+        A direction word was found (控えめ, 大げさ …), not only modifiers.
+    """
+
+    factor: float = 1.0
+    words: tuple[str, ...] = ()
+    positions: frozenset[int] = frozenset()
+    directed: bool = False
+
+
+def clamp(factor: float) -> float:
+    """``factor`` inside the intensity range, rounded to 3 decimals."""
+    low, high = INTENSITY_RANGE
+    return round(float(min(high, max(low, factor))), 3)
+
+
+def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None
+                   ) -> list[tuple[DegreeRule, list[int]]]:
+    """Degree rules found in ``sigs`` (positions into ``sigs``), skipping ``used`` positions."""
+    rules = tables.degrees
+    return [(rules[number], span) for number, span in find_rules(sigs, (r.pattern for r in rules), used)]
+
+
+def combine(found: Sequence[DegreeRule]) -> tuple[float, bool]:
+    """(factor before clamping, directed) of the rules found (module docstring)."""
+    mods = [rule for rule in found if rule.role == "mod"]
+    dirs = [rule for rule in found if rule.role == "dir"]
+    if dirs:
+        scale = math.prod(rule.scale for rule in mods)
+        return 1.0 + sum(rule.factor - 1.0 for rule in dirs) * scale, True
+    return math.prod(rule.factor for rule in mods), False
+
+
+def find_degree(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None) -> Degree:
+    """The degree of the significant tokens ``sigs`` (those at ``used`` positions excluded)."""
+    matches = degree_matches(sigs, tables, used)
+    if not matches:
+        return Degree()
+    factor, directed = combine([rule for rule, _ in matches])
+    positions = frozenset(sigs[i].index for _, span in matches for i in span)
+    words = tuple(" ".join(sigs[i].token.surface for i in span) for _, span in matches)
+    return Degree(clamp(factor), words, positions, directed)

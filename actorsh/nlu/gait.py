@@ -1,0 +1,149 @@
+"""Requests to change the walk itself (intent ``adjust``): ``lexicon/gait.tsv`` over the input.
+
+Per clause (:func:`~actorsh.nlu.phrase_match.clause_ids`):
+
+1. **phrases** name a parameter and a direction (ゆっくり = speed −, 胸を張る = trunk_lean −);
+   degree words may sit inside (足をもっと高く上げて);
+2. a **part** (歩幅, 腕, 重心) takes the nearest **size** word after it (大きく, 低め): the
+   direction is the product of their signs (重心を低く: − × − = knee_crouch +); a **keep**
+   word (そのまま) after a part leaves it alone (速さはそのままで);
+3. a negation flips the direction (腕を振らないで = arm_swing −, よそ見しない = glance −);
+4. the clause's degree modifiers scale the step (もうちょい 0.7, かなり 1.3; default 1).
+
+**Actions** other than walking (踊る, 座る, 服の色) are reported separately: the shell answers
+them with one polite line. The result is in *steps*; the shell turns a step into a share of
+the parameter's range (:mod:`actorsh.shell.adjust`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+from actorsh.nlu.degree import degree_matches
+from actorsh.nlu.phrase_match import Sig, find_rules
+from actorsh.nlu.tables import GaitRule, Tables
+from actorsh.nlu.tokenize import Token
+
+MAX_STEPS = 2.5
+"""Largest change one line may ask of one parameter (in steps)."""
+
+
+@dataclass(frozen=True)
+class GaitRequest:
+    """What an input asks of the walk.
+
+    Attributes
+    ----------
+    changes
+        Parameter name → signed steps (``{"speed": -1.0}``), in the order asked.
+    actions
+        Other actions than walking found (踊る → the rule), for the polite line.
+    kept
+        Parameters the input says to leave alone (速さはそのまま).
+    positions
+        Token positions the request covers (degree words of its clauses included).
+    words
+        The typed phrases, for messages.
+    action_positions
+        Token position of the last word of each action (is it the line's request?).
+    """
+
+    changes: dict[str, float] = field(default_factory=dict)
+    actions: tuple[GaitRule, ...] = ()
+    kept: tuple[str, ...] = ()
+    positions: frozenset[int] = frozenset()
+    words: tuple[str, ...] = ()
+    action_positions: tuple[int, ...] = ()
+
+
+def _flip(sig: Sig) -> int:
+    return -1 if sig.negated else 1
+
+
+def _text(sigs: Sequence[Sig], span: Sequence[int]) -> str:
+    return "".join(sigs[i].token.surface for i in span)
+
+
+def find_actions(tokens: Sequence[Token], sigs: Sequence[Sig], tables: Tables) -> list[tuple[GaitRule, list[int]]]:
+    """Other actions than walking that are the line's request (踊って, 後ろ向きに歩いて), with sig spans."""
+    from actorsh.nlu.acts import is_final
+
+    rules = [rule for rule in tables.gait if rule.kind == "action"]
+    return [(rules[n], span) for n, span in find_rules(sigs, (r.pattern for r in rules))
+            if is_final(tokens, sigs[span[-1]].index, walking=True)]
+
+
+def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
+              used: set[int] | None = None, *, actions: bool = True) -> GaitRequest:
+    """The gait request of an input (module docstring); ``used`` sig positions are skipped.
+
+    ``actions=False``: the caller found the actions already (:func:`find_actions`).
+    """
+    blocked = set(used or ())
+    degree_sigs = {i for rule, span in degree_matches(sigs, tables, blocked) if rule.role == "mod" for i in span}
+    by_kind: dict[str, list[GaitRule]] = {}
+    for rule in tables.gait:
+        by_kind.setdefault(rule.kind, []).append(rule)
+    changes: dict[str, float] = {}
+    kept: list[str] = []
+    found_actions: list[GaitRule] = []
+    action_at: list[int] = []
+    covered: set[int] = set()
+    words: list[str] = []
+    clause_of = [clauses[s.index] for s in sigs]
+    for clause in dict.fromkeys(clause_of):
+        members = [i for i, c in enumerate(clause_of) if c == clause and i not in blocked]
+        if not members:
+            continue
+        view = [sigs[i] for i in members]
+        local_degree = {k for k, i in enumerate(members) if i in degree_sigs}
+        transparent = lambda sig: sigs.index(sig) in degree_sigs  # noqa: E731
+        taken: set[int] = set()
+        found: list[tuple[str, int]] = []
+        for number, span in find_rules(view, (r.pattern for r in by_kind.get("phrase", [])), taken | local_degree,
+                                       transparent, negatable=True):
+            rule = by_kind["phrase"][number]
+            found.append((str(rule.param), rule.sign * _flip(view[span[-1]])))
+            taken.update(span)
+            words.append(_text(view, span))
+        for number, span in find_rules(view, (r.pattern for r in by_kind.get("action", []) if actions),
+                                       taken | local_degree):
+            found_actions.append(by_kind["action"][number])
+            action_at.append(view[span[-1]].index)
+            taken.update(span)
+        parts = find_rules(view, (r.pattern for r in by_kind.get("part", [])), taken | local_degree)
+        for number, span in parts:
+            taken.update(span)
+        sizes = find_rules(view, (r.pattern for r in by_kind.get("size", [])), taken | local_degree,
+                           negatable=True)
+        keeps = find_rules(view, (r.pattern for r in by_kind.get("keep", [])), taken | local_degree, negatable=True)
+        markers = sorted([(span[0], "size", by_kind["size"][n].sign * _flip(view[span[-1]]), span) for n, span in sizes]
+                         + [(span[0], "keep", 0, span) for _, span in keeps])
+        for p, (number, span) in enumerate(parts):
+            rule = by_kind["part"][number]
+            limit = parts[p + 1][1][0] if p + 1 < len(parts) else len(view)
+            after = [m for m in markers if span[-1] < m[0] < limit]
+            if not after:
+                continue
+            position, kind, sign, marker_span = after[0]
+            taken.update(marker_span)
+            if kind == "keep":
+                kept.append(str(rule.param))
+            else:
+                found.append((str(rule.param), rule.sign * sign))
+            words.append(_text(view, span) + _text(view, marker_span))
+        if not found and not found_actions:
+            continue
+        scale = math.prod(rule.scale for rule, span in degree_matches(view, tables)
+                          if rule.role == "mod" and any(k in local_degree for k in span)) or 1.0
+        for param, sign in found:
+            if param in kept:
+                continue
+            total = changes.get(param, 0.0) + sign * scale
+            changes[param] = max(-MAX_STEPS, min(MAX_STEPS, round(total, 3)))
+        covered.update(members[k] for k in taken | local_degree)
+    changes = {k: v for k, v in changes.items() if v != 0.0}
+    return GaitRequest(changes, tuple(found_actions), tuple(dict.fromkeys(kept)),
+                       frozenset(sigs[i].index for i in covered), tuple(words), tuple(action_at))

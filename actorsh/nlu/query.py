@@ -1,0 +1,125 @@
+"""Questions the person asks (intent ``explain``): about a word, about the walk shown, about the shell.
+
+Read before any instruction, so 「前に戻すことってできる？」 is a question, not an undo, and
+「どうやって終わるの？」 never quits. Three kinds:
+
+* **word** — a word quoted (「しょげる」『憤慨』) or put before って/とは, with a question about
+  its meaning: 意味, どんな, どういう, 何が違う, ってこと, …に入る;
+* **walk** — 今の/これ + 何の感情/気持ち;
+* **shell** — a question of ability or method (できる, 変えられる, どうやって, どうすれば, 方法),
+  with its topic read from the words (戻す → undo, 腕/速さ/歩幅 → adjust, 終わる → quit,
+  以外/ほか → scope). A polite request is not a question: お願いできますか, 戻していただけますか.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Sequence
+
+from actorsh.nlu.tokenize import Token
+
+_QUOTE_RE = re.compile(r"[「『\"“'‘]([^」』\"”'’]{1,30})[」』\"”'’]")
+_MEANING = frozenset({"意味", "どんな", "どういう", "どう", "何", "なに", "違い", "違う", "入る", "近い",
+                      "含む", "属する", "感じ", "気持ち", "感情", "指す", "例えば"})
+_ABILITY = frozenset({"出来る", "できる", "可能", "方法", "やり方"})
+_HOW = ("どうやって", "どうしたら", "どうやったら")
+_WALK_REF = frozenset({"今", "此れ", "これ", "此の", "この"})
+_WALK_ASK = frozenset({"感情", "気持ち", "言葉", "気分", "何", "どんな"})
+_REQUEST = frozenset({"願う", "頂く", "頂ける", "貰う", "もらえる", "下さる", "くれる"})
+_TOPICS: tuple[tuple[str, frozenset[str]], ...] = (
+    ("undo", frozenset({"戻す", "戻る", "前", "取り消す", "やり直す"})),
+    ("quit", frozenset({"終わる", "終わり", "終了", "止める", "やめる", "終える"})),
+    ("adjust", frozenset({"腕", "振り", "速さ", "早い", "速い", "歩幅", "姿勢", "変える", "背筋", "速度", "スピード",
+                          "足", "調整", "パラメータ"})),
+    ("replay", frozenset({"もう一度", "再生", "見直す"})),
+    ("scope", frozenset({"以外", "他", "ほか", "走る", "踊る", "喋る"})),
+)
+
+
+@dataclass(frozen=True)
+class Query:
+    """A question the person asked.
+
+    Attributes
+    ----------
+    topic
+        ``word`` ``walk`` or ``shell``.
+    words
+        For ``word``: the words asked about, as typed (quotes removed), in order.
+    about
+        For ``shell``: ``undo`` ``quit`` ``adjust`` ``replay`` ``scope`` or ``help``.
+    """
+
+    topic: str
+    words: tuple[str, ...] = ()
+    about: str | None = None
+
+
+def is_question(text: str, tokens: Sequence[Token]) -> bool:
+    """A question mark, or a final か/の after a verb or adjective (終わるの, できますか)."""
+    stripped = text.rstrip(" 。.")
+    if stripped.endswith(("?", "？")):
+        return True
+    if tokens and tokens[-1].surface in ("か", "の") and tokens[-1].pos == "助詞":
+        return not any((t.lemma or "") in _REQUEST for t in tokens)
+    return False
+
+
+def _lemmas(tokens: Sequence[Token]) -> set[str]:
+    return {t.lemma or t.surface for t in tokens} | {t.surface for t in tokens}
+
+
+def _topic_end(tokens: Sequence[Token]) -> int | None:
+    """Position of the topic marker って / とは / というのは, or ``None``."""
+    for i, token in enumerate(tokens):
+        if token.surface == "って":
+            return i
+        if token.surface == "と" and i + 1 < len(tokens) and tokens[i + 1].surface in ("は", "いう"):
+            return i
+    return None
+
+
+def _topic_words(text: str, tokens: Sequence[Token]) -> tuple[str, ...]:
+    """The words asked about: quoted ones, else those before って/とは (「AとBって」 gives two)."""
+    quoted = tuple(m.group(1).strip() for m in _QUOTE_RE.finditer(text) if m.group(1).strip())
+    if quoted:
+        return quoted
+    end = _topic_end(tokens)
+    if end is None:
+        return ()
+    words, current = [], ""
+    for token in tokens[:end]:
+        if token.surface == "と" and token.pos == "助詞":
+            words.append(current)
+            current = ""
+        elif token.pos != "補助記号":
+            current += token.surface
+    words.append(current)
+    return tuple(w for w in words if w)
+
+
+def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
+    """The question ``text`` asks (module docstring), or ``None`` when it asks none."""
+    if not tokens:
+        return None
+    lemmas = _lemmas(tokens)
+    question = is_question(text, tokens)
+    marked = bool(_QUOTE_RE.search(text)) or any(t.surface in ("って", "とは") for t in tokens)
+    meaning = bool(lemmas & _MEANING) or "ってこと" in text or "とは" in text
+    if marked and (question or "意味" in lemmas) and meaning:
+        if lemmas & _WALK_REF and lemmas & _WALK_ASK and not _QUOTE_RE.search(text):
+            return Query("walk")
+        words = _topic_words(text, tokens)
+        if words and not (set(words) & _WALK_REF):
+            return Query("word", words=words)
+    if question and lemmas & _WALK_REF and lemmas & _WALK_ASK and ("感情" in lemmas or "気持ち" in lemmas):
+        return Query("walk")
+    ability = lemmas & _ABILITY or any(t.lemma in ("られる", "れる") and t.pos == "助動詞" for t in tokens) \
+        or any(how in text for how in _HOW)
+    if question and ability and not lemmas & _REQUEST:
+        for about, cue in _TOPICS:
+            if lemmas & cue:
+                return Query("shell", about=about)
+        return Query("shell", about="help")
+    return None

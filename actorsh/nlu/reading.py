@@ -1,0 +1,194 @@
+"""Read the feelings, the gait request and the degree of one line, in the order that lets each claim its words.
+
+1. kaomoji (``expressions.tsv``, found anywhere in the text) claim their characters;
+2. the lexicon, learned words and idioms resolve content units (the *strong* phase of
+   :func:`~actorsh.nlu.resolve.resolve_units`): 肩を落として stays a feeling;
+3. gait requests (:func:`~actorsh.nlu.gait.find_gait`) claim what is left of their words
+   (胸を張って is a posture, not ML-Ask's pride), then degree words
+   (:func:`~actorsh.nlu.degree.find_degree`);
+4. situation cues (``events.tsv``) and ML-Ask (the *weak* phase) read the rest.
+
+What nobody understood decides the reply: a word in a feeling's place (副詞, 形状詞, an
+unknown word, a verb or adjective before そう/ながら/感じ/歩く) is asked about in its
+dictionary form; an unknown request (〜して) is out of scope; a statement or question is small
+talk. Never a particle, a stem or a symbol.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+from actorsh.nlu.acts import Acts
+from actorsh.nlu.degree import Degree, find_degree
+from actorsh.nlu.gait import GaitRequest, find_actions, find_gait
+from actorsh.nlu.mentions import CUE, STRONG, WEAK, Feeling, Mention, decide
+from actorsh.nlu.mlask_index import MlaskIndex
+from actorsh.nlu.phrase_match import Sig
+from actorsh.nlu.resolve import Hit, LearnedIndex, WordIndex, event_votes, resolve_units
+from actorsh.nlu.tables import Tables
+from actorsh.nlu.tokenize import Token
+from actorsh.nlu.units import Unit, analyse, candidates
+
+_MANNER_AFTER = frozenset({"そう", "気", "げ", "様", "よう", "みたい", "ぽい", "っぽい", "ながら", "感じ", "様子", "風",
+                           "歩く", "為る", "つつ"})
+_LETTERS_RE = re.compile(r"[ぁ-ゖァ-ヺ一-鿿々]")
+_LATIN_RE = re.compile(r"^[A-Za-z]+$")
+_STATEMENT_ENDINGS = frozenset({"ね", "よ", "な", "なあ", "なぁ", "わ", "ぞ", "さ", "かな"})
+
+
+@dataclass
+class Reading:
+    """Everything :func:`read_feelings` found (see the module docstring)."""
+
+    feeling: Feeling
+    degree: Degree
+    gait: GaitRequest
+    mentions: list[Mention] = field(default_factory=list)
+    unresolved: list[Unit] = field(default_factory=list)
+    askable: str | None = None
+    request: bool = False
+    statement: bool = False
+
+    @property
+    def unknown(self) -> bool:
+        """Content words are left that nothing understood."""
+        return bool(self.unresolved)
+
+    def trace(self) -> dict[str, Any]:
+        """The ``feelings`` step of ``actorsh lookup``."""
+        return {"step": "feelings", "mentions": [
+            {"surface": m.surface, "basics": list(m.basics), "word": m.word, "match": m.match, "strength": m.strength,
+             "negated": m.negated, "double": m.double, "compared": m.compared, "preferred": m.preferred}
+            for m in self.mentions], "feeling": self.feeling.kind, "basic": self.feeling.basic,
+            "choices": list(self.feeling.choices), "excluded": list(self.feeling.excluded),
+            "degree": {"words": list(self.degree.words), "factor": self.degree.factor},
+            "gait": dict(self.gait.changes), "actions": [a.param for a in self.gait.actions],
+            "unresolved": [u.surface for u in self.unresolved], "askable": self.askable}
+
+
+def _offsets(tokens: Sequence[Token], text: str) -> list[tuple[int, int]]:
+    spans, cursor = [], 0
+    for token in tokens:
+        start = text.find(token.surface, cursor)
+        if start < 0:
+            spans.append((cursor, cursor))
+            continue
+        spans.append((start, start + len(token.surface)))
+        cursor = start + len(token.surface)
+    return spans
+
+
+def _kaomoji(tokens: Sequence[Token], text: str, tables: Tables) -> tuple[list[Mention], set[int]]:
+    found: list[Mention] = []
+    chars: set[int] = set()
+    for entry in tables.kaomoji:
+        start = text.find(entry.text)
+        if start >= 0 and not chars.intersection(range(start, start + len(entry.text))):
+            found.append(Mention(entry.basics, None, "kaomoji", entry.text, CUE, weight=entry.weight))
+            chars.update(range(start, start + len(entry.text)))
+    if not found:
+        return [], set()
+    positions = {i for i, (a, b) in enumerate(_offsets(tokens, text)) if b > a and chars.intersection(range(a, b))}
+    return found, positions
+
+
+def _negated_phrase(tokens: Sequence[Token], hit: Hit) -> str:
+    """The typed phrase up to its negation and the auxiliaries after it (嬉しくなさそう)."""
+    end = max((u.negation_end for u in hit.units if u.negation_end is not None), default=hit.units[-1].last)
+    while end + 1 < len(tokens) and (tokens[end + 1].pos in ("助動詞", "接尾辞") or tokens[end + 1].pos2 == "助動詞語幹"):
+        end += 1
+    return "".join(t.surface for t in tokens[hit.units[0].first : end + 1])
+
+
+def _mention(hit: Hit, strength: int, tokens: Sequence[Token]) -> Mention:
+    r = hit.resolution
+    basics = (r.basic,) if r.basic else tuple(r.choices)
+    units = hit.units
+    surface = _negated_phrase(tokens, hit) if hit.negated else hit.surface
+    return Mention(basics or ("joy", "sad", "angry", "fear"), r.word, r.match, surface, strength,
+                   negated=hit.negated, double=any(u.double_negated for u in units),
+                   compared=any(u.compared for u in units), preferred=any(u.preferred for u in units))
+
+
+def _covered(units: Sequence[Unit]) -> set[int]:
+    return {i for u in units for i in range(u.first, u.last + 1)}
+
+
+def dictionary_form(unit: Unit, tokens: Sequence[Token]) -> str:
+    """What to quote for a unit: 踏ま → 踏む, 当たっ → 当たる; nouns and adverbs as typed."""
+    head = tokens[unit.first]
+    if unit.first == unit.last and head.pos in ("動詞", "形容詞") and head.orth_base:
+        return head.orth_base
+    return unit.surface
+
+
+def _askable(unit: Unit, tokens: Sequence[Token]) -> bool:
+    head = tokens[unit.first]
+    surface = "".join(t.surface for t in tokens[unit.first : unit.last + 1])
+    if head.pos in ("補助記号", "記号", "感動詞") or not _LETTERS_RE.search(surface) or len(surface) < 2:
+        return False
+    if unit.pos in ("副詞", "形状詞") or (head.unknown and not _LATIN_RE.match(surface)):
+        return True
+    following = [(t.lemma or t.surface) for t in tokens[unit.last + 1 : unit.last + 4]]
+    surfaces = [t.surface for t in tokens[unit.last + 1 : unit.last + 4]]
+    if unit.pos in ("形容詞", "動詞"):
+        return bool(set(following[:3]) & _MANNER_AFTER or set(surfaces[:3]) & _MANNER_AFTER)
+    if unit.pos == "名詞":
+        return len(following) >= 2 and surfaces[0] in ("な", "で", "に") and following[1] in ("感じ", "歩く", "様子")
+    return False
+
+
+def _request(tokens: Sequence[Token], sigs: Sequence[Sig]) -> bool:
+    """The line ends in a request of an action (〜して, 〜てみて, 〜てください) other than walking."""
+    if not sigs:
+        return False
+    last = sigs[-1].token
+    if (last.lemma or "") in ("歩く", "為る"):
+        return False
+    tail = [t for t in tokens[sigs[-1].index + 1:]]
+    if tail and tail[0].lemma == "為る":  # 逆立ちして, スキップして
+        tail = tail[1:]
+    request = bool(tail) and tail[0].surface in ("て", "で")
+    return request and (last.pos == "動詞" or last.pos == "名詞") or (last.c_form or "").startswith("命令")
+
+
+def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
+                  index: WordIndex, learned: LearnedIndex, mlask: Callable[[], MlaskIndex], text: str,
+                  acts: Acts) -> Reading:
+    """Read one line (module docstring); ``acts`` are its control phrases (their words are taken)."""
+    actions = find_actions(tokens, sigs, tables)  # 踊って: a request, before 踊るように may read it
+    skip = (frozenset() if acts.weak else acts.positions) | {sigs[i].index for _, span in actions for i in span}
+    kaomoji, kaomoji_positions = _kaomoji(tokens, text, tables)
+    stop = tables.fillers
+    analysis = analyse(tokens, skip, quiet=frozenset(kaomoji_positions), degree_words=tables.degree_words,
+                       stop_words=stop)
+    units = candidates(analysis)
+    strong_hits, rest = resolve_units(tokens, units, index, learned, mlask, "strong")
+    strong_positions = _covered([u for h in strong_hits for u in h.units])
+    used = {k for k, s in enumerate(sigs) if s.index in skip or s.index in strong_positions
+            or s.index in kaomoji_positions}
+    gait = find_gait(tokens, sigs, clauses, tables, used, actions=False)
+    if actions:
+        gait = GaitRequest(gait.changes, tuple(rule for rule, _ in actions), gait.kept, gait.positions,
+                           gait.words, tuple(sigs[span[-1]].index for _, span in actions))
+    used |= {k for k, s in enumerate(sigs) if s.index in gait.positions}
+    degree = find_degree(sigs, tables, used)
+    claimed = gait.positions | degree.positions
+    remaining = [u for u in rest if not _covered([u]) & claimed]
+    votes, cues = event_votes(remaining, tables)
+    cue_units = {id(u) for u, _ in cues}
+    left = [u for u in remaining if id(u) not in cue_units]
+    weak_hits, unresolved = resolve_units(tokens, left, index, learned, mlask, "weak")
+    mentions = [_mention(h, STRONG, tokens) for h in strong_hits] + [_mention(h, WEAK, tokens) for h in weak_hits]
+    mentions += [Mention(entry.basics, None, "situation", unit.surface, CUE, negated=False, weight=entry.weight)
+                 for unit, entry in cues] + kaomoji
+    emphatic = any(m.double for m in mentions) and any(  # 「〜ないわけがない」, not 「わけじゃない」
+        (t.lemma or "") == "訳" and i + 2 < len(tokens) and tokens[i + 1].surface == "が"
+        and (tokens[i + 2].lemma or "") in ("無い", "ない") for i, t in enumerate(tokens))
+    feeling = decide(mentions, emphatic)
+    askable = next((dictionary_form(u, tokens) for u in unresolved if _askable(u, tokens)), None)
+    ending = tokens[-1].surface if tokens else ""
+    statement = ending in _STATEMENT_ENDINGS or text.rstrip().endswith(("?", "？", "…", "..."))
+    return Reading(feeling, degree, gait, mentions, unresolved, askable, _request(tokens, sigs), statement)
