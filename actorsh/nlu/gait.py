@@ -4,6 +4,7 @@ Per clause (:func:`~actorsh.nlu.phrase_match.clause_ids`):
 
 1. **phrases** name a parameter and a direction (ゆっくり = speed −, 胸を張る = trunk_lean −);
    degree words may sit inside (足をもっと高く上げて);
+   a size word inside a phrase sets its direction (腕を小さく振る = arm_swing −);
 2. a **part** (歩幅, 腕, 重心) takes the nearest **size** word after it (大きく, 低め): the
    direction is the product of their signs (重心を低く: − × − = knee_crouch +); a **keep**
    word (そのまま) after a part leaves it alone (速さはそのままで);
@@ -19,7 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Iterable, Sequence
 
 from actorsh.nlu.degree import degree_matches
 from actorsh.nlu.phrase_match import Sig, find_rules
@@ -62,7 +63,7 @@ def _flip(sig: Sig) -> int:
     return -1 if sig.negated else 1
 
 
-def _text(sigs: Sequence[Sig], span: Sequence[int]) -> str:
+def _text(sigs: Sequence[Sig], span: Iterable[int]) -> str:
     return "".join(sigs[i].token.surface for i in span)
 
 
@@ -99,15 +100,20 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
             continue
         view = [sigs[i] for i in members]
         local_degree = {k for k, i in enumerate(members) if i in degree_sigs}
-        transparent = lambda sig: sigs.index(sig) in degree_sigs  # noqa: E731
+        size_at = {span[0]: by_kind["size"][n].sign * _flip(view[span[-1]])
+                   for n, span in find_rules(view, (r.pattern for r in by_kind.get("size", [])), local_degree)
+                   if len(span) == 1}
+        inside = lambda sig: sigs.index(sig) in degree_sigs or view.index(sig) in size_at  # noqa: E731
         taken: set[int] = set()
         found: list[tuple[str, int]] = []
         for number, span in find_rules(view, (r.pattern for r in by_kind.get("phrase", [])), taken | local_degree,
-                                       transparent, negatable=True):
+                                       inside, negatable=True):
             rule = by_kind["phrase"][number]
-            found.append((str(rule.param), rule.sign * _flip(view[span[-1]])))
-            taken.update(span)
-            words.append(_text(view, span))
+            between = [size_at[k] for k in range(span[0] + 1, span[-1]) if k in size_at and k not in span]
+            sign = rule.sign * _flip(view[span[-1]]) * (between[0] if between else 1)  # 腕を小さく振る: less
+            found.append((str(rule.param), sign))
+            taken.update(range(span[0], span[-1] + 1))
+            words.append(_text(view, range(span[0], span[-1] + 1)))
         for number, span in find_rules(view, (r.pattern for r in by_kind.get("action", []) if actions),
                                        taken | local_degree):
             found_actions.append(by_kind["action"][number])

@@ -25,7 +25,6 @@ from pathlib import Path
 
 import jaconv
 
-from actorsh.corpus.lexicon import read_table, table_error
 from actorsh.nlu.basics import BASICS
 from actorsh.nlu.normalize import normalize
 from actorsh.paths import LEXICON_DIR
@@ -148,7 +147,17 @@ def parse_pattern(text: str) -> Pattern:
 
 
 def _bad(path: Path, line: int, ja: str, en: str) -> Exception:
+    from actorsh.corpus.lexicon import table_error
+
     return table_error(path, line, ja, en)
+
+
+def read_table(path: Path, columns: tuple[str, ...]) -> list[tuple[int, tuple[str, ...]]]:
+    """Rows of one table, read and checked by the lexicon's reader (imported when first needed:
+    it pulls in the generator's parameters, which parsing a line never needs)."""
+    from actorsh.corpus.lexicon import read_table as read
+
+    return read(path, columns)
 
 
 def _choice(path: Path, line: int, column: str, value: str, allowed: tuple[str, ...]) -> str:

@@ -19,7 +19,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping
 
-from actorsh.motion.params import PARAM_NAMES, SPEC_BY_NAME
 
 STEP_SHARE = 0.12
 """One step of an adjustment, as a share of the parameter's range (speed: 0.2 m/s)."""
@@ -39,9 +38,15 @@ class _Adjusted:
     number: int
 
 
+def _specs() -> Any:
+    from actorsh.motion.params import SPEC_BY_NAME  # imported on first use: numpy is not needed before
+
+    return SPEC_BY_NAME
+
+
 def clamp_param(name: str, value: float) -> float:
     """``value`` inside the range of parameter ``name``."""
-    spec = SPEC_BY_NAME[name]
+    spec = _specs()[name]
     return round(min(spec.high, max(spec.low, value)), 4)
 
 
@@ -88,14 +93,14 @@ class Adjuster:
         if got is None:
             return None
         params, seed = got
-        return {name: float(params[name]) for name in PARAM_NAMES}, int(seed)
+        return {name: float(params[name]) for name in _specs()}, int(seed)
 
     def add_steps(self, offsets: Mapping[str, float], steps: Mapping[str, float], walk: int) -> dict[str, float]:
         """``offsets`` plus ``steps`` (in steps), kept inside each parameter's range for ``walk``'s base."""
         base = self.params(self.base(walk))
         result = dict(offsets)
         for name, count in steps.items():
-            spec = SPEC_BY_NAME[name]
+            spec = _specs()[name]
             wanted = result.get(name, 0.0) + count * STEP_SHARE * (spec.high - spec.low)
             if base is not None:  # no offset beyond the range: the next step back is felt at once
                 origin = base[0][name]
@@ -129,7 +134,7 @@ class Adjuster:
         old, new = self.params(before), self.params(after)
         if old is None or new is None:
             return {}
-        return {name: round(new[0][name] - old[0][name], 4) for name in PARAM_NAMES
+        return {name: round(new[0][name] - old[0][name], 4) for name in _specs()
                 if abs(new[0][name] - old[0][name]) > 1e-9}
 
     def synthesised_walk(self, index: int) -> tuple[dict[str, float], int]:

@@ -63,6 +63,8 @@ def summarise_session(header: dict[str, Any], turns: Sequence[dict[str, Any]]) -
     by_search: dict[int, list[dict[str, Any]]] = {}
     for turn in turns:
         search = turn.get("search")
+        if turn.get("counted") is False:  # an empty line (a cancelled question) is no turn
+            continue
         if isinstance(search, int) and search > 0:
             by_search.setdefault(search, []).append(turn)
     found, abandoned = [], 0

@@ -18,11 +18,14 @@ import os
 import re
 from datetime import datetime
 from pathlib import Path
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 from actorsh.atomic import write_text_atomic
 from actorsh.errors import OutputError
-from actorsh.shell.session import Session, Turn, motion_info, turn_json
+from actorsh.shell.turns import Turn, motion_info, turn_json
+
+if TYPE_CHECKING:  # pragma: no cover - the stage never needs the NLU itself
+    from actorsh.shell.session import Session
 
 LATEST = "latest.bvh"
 _NUMBERED = re.compile(r"^(\d{4,})\.bvh$")
@@ -199,7 +202,7 @@ class Shell:
             "line": turn.line, "input": turn.text, "intent": turn.intent, "feedback": turn.feedback,
             "word": turn.word, "basic": turn.basic, "motion": motion["id"] if motion else None,
             "bvh": motion["bvh"] if motion else None, "presented": turn.presented, "search": turn.search,
-            "level": turn.level, "satisfaction": turn.satisfaction,
+            "level": turn.level, "satisfaction": turn.satisfaction, "counted": turn.counted,
         }
 
     @property

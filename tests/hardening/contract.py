@@ -7,12 +7,15 @@ from typing import Any
 
 REQUIRED = ("line", "input", "intent", "feedback", "word", "basic", "match", "motion", "message")
 """Keys every JSON object carries."""
-OPTIONAL = ("level", "exhausted", "satisfaction", "learned", "command")
+OPTIONAL = ("level", "exhausted", "satisfaction", "learned", "command", "intensity", "negated", "choices",
+            "adjust", "steps")
 """Keys added when they apply (docs/shell.md §3)."""
-INTENTS = frozenset({"emotion", "feedback", "accept", "undo", "replay", "command", "unknown", "empty"})
-FEEDBACKS = frozenset({"coarse", "medium", "fine"})
+INTENTS = frozenset({"emotion", "feedback", "accept", "undo", "replay", "adjust", "explain", "command", "unknown",
+                     "empty"})
+FEEDBACKS = frozenset({"coarse", "medium", "fine", "refine"})
 BASICS = frozenset({"joy", "sad", "angry", "fear"})
-MATCHES = frozenset({"exact", "lemma", "reading", "variant", "lexicon", "learned", "answer"})
+MATCHES = frozenset({"exact", "lemma", "reading", "variant", "lexicon", "learned", "answer", "idiom", "situation",
+                     "kaomoji"})
 LEVELS = frozenset({"start", "18", "72", "leaf", "degree"})
 EXHAUSTED = frozenset({"72", "leaf", "clusters", "walks"})
 COMMANDS = frozenset({"help", "quit"})
@@ -77,6 +80,20 @@ def check_record(record: dict[str, Any], *, line: int | None = None, text: str |
         assert record["match"] == "learned"
     if "command" in record:
         assert record["command"] in COMMANDS and record["intent"] == "command"
+    if "intensity" in record:
+        assert type(record["intensity"]) is float and 0.5 <= record["intensity"] <= 1.5
+    for key in ("negated", "choices"):
+        if key in record:
+            assert record[key] and set(record[key]) <= BASICS, record[key]
+            assert record[key] == [b for b in ("joy", "sad", "angry", "fear") if b in record[key]], "number order"
+    if "adjust" in record:
+        assert record["intent"] in ("adjust", "emotion") and record["adjust"], record
+        assert all(isinstance(k, str) and type(v) is float for k, v in record["adjust"].items())
+        assert record["motion"] is not None and record["motion"].get("synthesised") is True
+    if "steps" in record:
+        assert record["intent"] == "undo" and (record["steps"] == "first" or type(record["steps"]) is int)
+    if record["intent"] == "explain":
+        assert record["feedback"] is None
     # what goes on stdout must survive a JSON round trip unchanged
     assert json.loads(json.dumps(record, ensure_ascii=False)) == record
 

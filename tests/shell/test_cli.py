@@ -61,7 +61,7 @@ def test_stdin_that_is_not_a_terminal_is_a_script(tmp_path: Path) -> None:
 def test_script_without_json_speaks_to_people(tmp_path: Path) -> None:
     done = run(["--script", "-", "--seed", "1", "--out", "o"], tmp_path, stdin="とぼとぼ\nasdf\n")
     assert done.returncode == 0
-    assert "▶ 0001" in done.stdout and "asdf" in done.stdout
+    assert "▶ 0001" in done.stdout and "どんな気持ちで歩きましょうか" in done.stdout  # nonsense: the general prompt
 
 
 def test_english_messages(tmp_path: Path) -> None:

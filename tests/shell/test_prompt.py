@@ -51,7 +51,8 @@ def test_repl_word_feedback_and_ctrl_d(tmp_path: Path) -> None:
 
 
 def test_repl_question_satisfaction_ctrl_c_and_quit(tmp_path: Path) -> None:
-    shell = make_shell("--seed 2", tmp_path / "out")
+    # built like `actorsh` at a terminal: the REPL saves what it is taught (a script needs --learn)
+    shell = make_shell("--seed 2 --learn", tmp_path / "out")
     try:
         # an unknown word and its answer, Ctrl-C on a half-typed line, 決定 + satisfaction, 終わり
         shown = drive(shell, "てくてく\r2\rとぼ\x03決定\r4\r終わり\rうきうき\r", tmp_path / "history")
