@@ -39,3 +39,21 @@ def test_missing_library_is_a_data_error(tmp_path: Path) -> None:
     assert done.returncode == 3
     assert "Traceback" not in done.stderr and str(tmp_path / "none") in done.stderr
     assert done.stdout == ""
+
+
+def test_library_clips_cannot_be_adjusted_and_say_so(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    source, library = tmp_path / "foreign", tmp_path / "library"
+    write_foreign_library(source)
+    assert main(["corpus", "import", str(source), "--label-pattern", r"walk_(style\d)_",
+                 "--basic-map", "style0=joy,style1=sad", "--out", str(library)]) == 0
+    capsys.readouterr()
+    script = tmp_path / "script.txt"
+    script.write_text("うきうき\nもっとゆっくり\n大股で\n", encoding="utf-8")
+    code = main(["--corpus", str(library), "--script", str(script), "--json", "--seed", "3", "--out",
+                 str(tmp_path / "out")])
+    assert code == 0
+    first, slower, longer = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    for line in (slower, longer):
+        assert line["intent"] == "adjust" and "作り直せない" in line["message"]
+        assert line["motion"] == {**first["motion"], "bvh": line["motion"]["bvh"]}  # the clip stays
+        assert "adjust" not in line

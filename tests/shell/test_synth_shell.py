@@ -80,3 +80,20 @@ def test_motion_info_without_a_describing_policy_never_fails() -> None:
     info = motion_info(space, space.n_walks + 2)
     assert info["id"] == "s0003" and info["synthesised"] is True
     assert "synthesised" not in motion_info(space, 0)
+
+
+def test_adjusting_a_synthesised_walk(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """「もっとゆっくり」 on a proto walk: a walk of its own (s5001 …), the same labels, a slower speed."""
+    from actorsh.cli import main
+
+    old = sys.stdin
+    sys.stdin = io.StringIO("うきうき\nもっとゆっくり\n惜しい\n")
+    try:
+        code = main(["--script", "-", "--json", "--policy", "proto", "--out", str(tmp_path), "--seed", "2"])
+    finally:
+        sys.stdin = old
+    first, slower, nearby = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert code == 0 and slower["intent"] == "adjust" and slower["adjust"]["speed"] < 0
+    assert slower["motion"]["id"] == "s5001" and slower["motion"]["synthesised"] is True
+    assert slower["motion"]["basic"] == first["motion"]["basic"] and slower["motion"]["word"] == first["motion"]["word"]
+    assert nearby["motion"]["id"] not in (first["motion"]["id"], slower["motion"]["id"])

@@ -1,0 +1,73 @@
+"""The NLU tables of ``lexicon/`` (phrases, degrees, dialect, idioms, expressions, events, gait)."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from actorsh.errors import DataError
+from actorsh.nlu.tables import FILES, load_tables, parse_pattern
+from actorsh.paths import LEXICON_DIR
+
+
+def test_shipped_tables_load() -> None:
+    tables = load_tables()
+    assert len(tables.phrases) > 50 and len(tables.degrees) > 20 and len(tables.gait) > 50
+    assert len(tables.idioms) >= 100 and len(tables.events) >= 100
+    assert {rule.act for rule in tables.phrases} >= {"feedback", "accept", "undo", "replay", "help", "quit"}
+    assert tables.fixed["ok"] == ("accept", "-")
+
+
+def test_every_idiom_names_its_source() -> None:
+    for entry in load_tables().idioms:
+        assert entry.note and entry.basics, entry
+
+
+def test_kanji_keys_also_match_their_reading() -> None:
+    """けってい typed in kana is 決定 (readings come from UniDic when the table is read)."""
+    rule = next(r for r in load_tables().phrases if r.act == "accept" and "決定" in r.pattern[0].keys)
+    assert "けってい" in rule.pattern[0].keys
+
+
+def test_pattern_notation() -> None:
+    pattern = parse_pattern("全然|全く 伝わる|合う¬ 御?")
+    assert [sorted(e.keys) for e in pattern] == [["全く", "全然"], ["伝わる", "合う"], ["御"]]
+    assert [(e.negated, e.optional) for e in pattern] == [(False, False), (True, False), (False, True)]
+
+
+@pytest.fixture
+def copied(tmp_path: Path) -> Path:
+    folder = tmp_path / "lexicon"
+    folder.mkdir()
+    for name in FILES:
+        shutil.copy(LEXICON_DIR / name, folder / name)
+    return folder
+
+
+@pytest.mark.parametrize(("name", "row", "needle"), [
+    ("phrases.tsv", "feedbak\tcoarse\t違う\t-", "act"),
+    ("phrases.tsv", "feedback\tcoarse\t違う\twholly", "flags"),
+    ("degrees.tsv", "mod\tもっと\tlots\t1", "factor"),
+    ("gait.tsv", "phrase\t早足\tsped\t+", "param"),
+    ("gait.tsv", "phrase\t早足\tspeed\t*", "sign"),
+    ("idioms.tsv", "胸が躍る\thappy\tx\ty", "basic"),
+    ("events.tsv", "合格\tjoy\t9\tx", "weight"),
+    ("dialect.tsv", "word\tx\ty\tz", "kind"),
+])
+def test_a_bad_row_names_file_and_line(copied: Path, name: str, row: str, needle: str) -> None:
+    path = copied / name
+    lines = path.read_text("utf-8").splitlines()
+    lines.append(row)
+    path.write_text("\n".join(lines) + "\n", "utf-8")
+    with pytest.raises(DataError) as caught:
+        load_tables(copied)
+    assert name in caught.value.message and str(len(lines)) in caught.value.message and needle in caught.value.message
+
+
+def test_a_missing_table_is_a_data_error(copied: Path) -> None:
+    (copied / "gait.tsv").unlink()
+    with pytest.raises(DataError) as caught:
+        load_tables(copied)
+    assert "gait.tsv" in caught.value.message
