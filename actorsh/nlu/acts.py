@@ -96,7 +96,11 @@ def undo_steps(tokens: Sequence[Token]) -> int | str | None:
 
 
 def satisfaction_score(tokens: Sequence[Token]) -> int | None:
-    """A 1–5 score on an accepting line: 「4点」, 「評価は2で」, 「満足度5」; 100点 → 5 (of 100)."""
+    """A 1–5 score on an accepting line: 「4点」, 「評価は2で」, 「満足度5」.
+
+    Points above 5 are read on a ten-point scale up to 10 (8点 → 4) and a hundred-point
+    scale above (100点 → 5, 60点 → 3).
+    """
     words_seen = False
     for i, token in enumerate(tokens):
         if (token.lemma or token.surface) in _SCORE_WORDS:
@@ -108,8 +112,10 @@ def satisfaction_score(tokens: Sequence[Token]) -> int | None:
         if following is not None and following.surface == "点":
             if 1 <= value <= 5:
                 return value
-            if 5 < value <= 100:
-                return max(1, min(5, round(value / 20)))
+            if 5 < value <= 10:
+                return max(1, min(5, round(value / 2 + 1e-9)))
+            if 10 < value <= 100:
+                return max(1, min(5, round(value / 20 + 1e-9)))
         elif words_seen and 1 <= value <= 5:
             return value
     return None

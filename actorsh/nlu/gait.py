@@ -59,6 +59,11 @@ class GaitRequest:
     action_positions: tuple[int, ...] = ()
 
 
+def _passive(tokens: Sequence[Token], index: int) -> bool:
+    following = tokens[index + 1] if index + 1 < len(tokens) else None
+    return following is not None and following.pos == "助動詞" and following.lemma in ("れる", "られる")
+
+
 def _flip(sig: Sig) -> int:
     return -1 if sig.negated else 1
 
@@ -106,9 +111,11 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
         inside = lambda sig: sigs.index(sig) in degree_sigs or view.index(sig) in size_at  # noqa: E731
         taken: set[int] = set()
         found: list[tuple[str, int]] = []
-        for number, span in find_rules(view, (r.pattern for r in by_kind.get("phrase", [])), taken | local_degree,
-                                       inside, negatable=True):
+        for number, span in find_rules(view, (r.pattern for r in by_kind.get("phrase", [])), taken,
+                                       inside, negatable=True):  # しっかりした足取り: a degree word may start one
             rule = by_kind["phrase"][number]
+            if _passive(tokens, view[span[-1]].index):
+                continue  # 財布をすられた: something done to someone, not a way to walk
             between = [size_at[k] for k in range(span[0] + 1, span[-1]) if k in size_at and k not in span]
             sign = rule.sign * _flip(view[span[-1]]) * (between[0] if between else 1)  # 腕を小さく振る: less
             found.append((str(rule.param), sign))

@@ -125,13 +125,15 @@ def build_index(entries: dict[str, set[str]]) -> MlaskIndex:
     """Re-index ``entries`` with our tagger (about 0.2 s for the 4,400 ML-Ask entries; built on first need)."""
     by_key: dict[str, set[str]] = {}
     by_surface: dict[str, set[str]] = {}
-    degree_words = load_tables().degree_words
+    tables = load_tables()
+    degree_words = tables.degree_words
     for entry, classes in entries.items():
         text = normalize(entry).kana_text
         if not text:
             continue
         by_surface.setdefault(text, set()).update(classes)
-        units = candidates(analyse(tokenize_uncached(text), degree_words=degree_words))
+        units = candidates(analyse(tokenize_uncached(text), degree_words=degree_words, stop_words=tables.fillers,
+                                   aliases=tables.dialect))
         if units:
             by_key.setdefault(chain_key(units), set()).update(classes)
     return MlaskIndex(

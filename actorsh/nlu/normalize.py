@@ -37,6 +37,8 @@ _REDUP_RE = re.compile(r"([ぁ-んァ-ヶ])[っッー]([ぁ-んァ-ヶ])\1\2")
 _JAPANESE_RE = re.compile(r"[ぁ-ゖァ-ヺ一-鿿㐀-䶿々〆]")
 _ASCII_WORD_RE = re.compile(r"[A-Za-z]+")
 _KANA_ONLY_RE = re.compile(r"^[ぁ-ゖー ]+$")
+_CHOO_RE = re.compile(r"(?:ちょ|チョ)[ー〜~]+(?=[ぁ-ゖァ-ヺ一-鿿])")
+"""「ちょー嬉しい」: casual 超 (very), before the long-vowel fold makes it ちょ (a little)."""
 _LAUGH_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿ー])\s*(?:[wｗ]+|\(笑\)|（笑）|笑)$")
 _STRAY_LETTER_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿])[A-Za-z](?=[ぁ-ゖァ-ヺ一-鿿]|$)")
 _SOKUON_RUN_RE = re.compile(r"[っッ]{2,}")
@@ -132,7 +134,7 @@ def normalize(text: str) -> Normalized:
     if not isinstance(text, str):
         text = str(text)
     cleaned = strip_controls(unicodedata.normalize("NFKC", text))
-    folded = fold_elongation(cleaned)
+    folded = fold_elongation(_CHOO_RE.sub("超", cleaned))
     kana = romaji_to_kana(folded)
     if kana is not None:
         return Normalized(original=text, text=folded, kana_text=fold_elongation(kana), romaji=True)

@@ -99,6 +99,20 @@ def _topic_words(text: str, tokens: Sequence[Token]) -> tuple[str, ...]:
     return tuple(w for w in words if w)
 
 
+def _compared_words(tokens: Sequence[Token]) -> tuple[str, ...]:
+    """「AとBの違い」: A and B."""
+    end = next((i for i, t in enumerate(tokens) if t.lemma == "違い"), len(tokens))
+    words, current = [], ""
+    for token in tokens[:end]:
+        if token.surface in ("と", "の") and token.pos == "助詞":
+            words.append(current)
+            current = ""
+        elif token.pos != "補助記号":
+            current += token.surface
+    words.append(current)
+    return tuple(w for w in words if w)
+
+
 def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
     """The question ``text`` asks (module docstring), or ``None`` when it asks none."""
     if not tokens:
@@ -106,6 +120,10 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
     lemmas = _lemmas(tokens)
     question = is_question(text, tokens)
     marked = bool(_QUOTE_RE.search(text)) or any(t.surface in ("って", "とは") for t in tokens)
+    if question and "違い" in lemmas and not marked:  # 「イライラとむかむかの違いは？」
+        words = _compared_words(tokens)
+        if len(words) >= 2:
+            return Query("word", words=words)
     meaning = bool(lemmas & _MEANING) or "ってこと" in text or "とは" in text
     if marked and (question or "意味" in lemmas) and meaning:
         if lemmas & _WALK_REF and lemmas & _WALK_ASK and not _QUOTE_RE.search(text):

@@ -26,7 +26,7 @@ from actorsh.nlu.gait import GaitRequest, find_actions, find_gait
 from actorsh.nlu.mentions import CUE, STRONG, WEAK, Feeling, Mention, decide
 from actorsh.nlu.mlask_index import MlaskIndex
 from actorsh.nlu.phrase_match import Sig
-from actorsh.nlu.resolve import Hit, LearnedIndex, WordIndex, event_votes, resolve_units
+from actorsh.nlu.resolve import Hit, LearnedIndex, WordIndex, event_votes, full_hits, resolve_units
 from actorsh.nlu.tables import Tables
 from actorsh.nlu.tokenize import Token
 from actorsh.nlu.units import Unit, analyse, candidates
@@ -36,6 +36,7 @@ _MANNER_AFTER = frozenset({"そう", "気", "げ", "様", "よう", "みたい",
 _LETTERS_RE = re.compile(r"[ぁ-ゖァ-ヺ一-鿿々]")
 _LATIN_RE = re.compile(r"^[A-Za-z]+$")
 _STATEMENT_ENDINGS = frozenset({"ね", "よ", "な", "なあ", "なぁ", "わ", "ぞ", "さ", "かな"})
+_KANA_PIECE_RE = re.compile(r"^[ぁ-ゖァ-ヺー]+$")
 
 
 @dataclass
@@ -107,6 +108,8 @@ def _mention(hit: Hit, strength: int, tokens: Sequence[Token]) -> Mention:
     basics = (r.basic,) if r.basic else tuple(r.choices)
     units = hit.units
     surface = _negated_phrase(tokens, hit) if hit.negated else hit.surface
+    if not _LETTERS_RE.search(surface):  # a piece of a kaomoji: quote the whole line, never 『́』
+        surface = "".join(t.surface for t in tokens)
     return Mention(basics or ("joy", "sad", "angry", "fear"), r.word, r.match, surface, strength,
                    negated=hit.negated, double=any(u.double_negated for u in units),
                    compared=any(u.compared for u in units), preferred=any(u.preferred for u in units))
@@ -116,8 +119,21 @@ def _covered(units: Sequence[Unit]) -> set[int]:
     return {i for u in units for i in range(u.first, u.last + 1)}
 
 
+def _broken(token: Token) -> bool:
+    """A kana piece UniDic could not read as a word (きょ|どっ|てる: 記号 or unknown)."""
+    return bool(_KANA_PIECE_RE.match(token.surface)) and (token.unknown or token.pos in ("記号", "補助記号"))
+
+
 def dictionary_form(unit: Unit, tokens: Sequence[Token]) -> str:
-    """What to quote for a unit: 踏ま → 踏む, 当たっ → 当たる; nouns and adverbs as typed."""
+    """What to quote for a unit: 踏ま → 踏む, 当たっ → 当たる; nouns and adverbs as typed; a word
+    UniDic broke into pieces (きょどってる) as the whole piece typed, never a fragment (『とる』)."""
+    first, last = unit.first, unit.last
+    while first > 0 and _broken(tokens[first - 1]):
+        first -= 1
+    while last + 1 < len(tokens) and (_broken(tokens[last + 1]) or (first < unit.first and tokens[last + 1].pos == "助動詞")):
+        last += 1
+    if first < unit.first or last > unit.last:
+        return "".join(t.surface for t in tokens[first : last + 1])
     head = tokens[unit.first]
     if unit.first == unit.last and head.pos in ("動詞", "形容詞") and head.orth_base:
         return head.orth_base
@@ -148,10 +164,13 @@ def _request(tokens: Sequence[Token], sigs: Sequence[Sig]) -> bool:
     if (last.lemma or "") in ("歩く", "為る"):
         return False
     tail = [t for t in tokens[sigs[-1].index + 1:]]
-    if tail and tail[0].lemma == "為る":  # 逆立ちして, スキップして
+    light = bool(tail) and tail[0].lemma == "為る"  # 逆立ちして, スキップして
+    if light:
         tail = tail[1:]
-    request = bool(tail) and tail[0].surface in ("て", "で")
-    return request and (last.pos == "動詞" or last.pos == "名詞") or (last.c_form or "").startswith("命令")
+    request = bool(tail) and tail[0].surface in ("て", "で") and tail[0].pos == "助詞"
+    if last.pos == "名詞":  # 早歩きで is a manner; 逆立ちして a request
+        return request and light
+    return request and last.pos == "動詞" or (last.c_form or "").startswith("命令")
 
 
 def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
@@ -163,9 +182,12 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     kaomoji, kaomoji_positions = _kaomoji(tokens, text, tables)
     stop = tables.fillers
     analysis = analyse(tokens, skip, quiet=frozenset(kaomoji_positions), degree_words=tables.degree_words,
-                       stop_words=stop)
-    units = candidates(analysis)
+                       stop_words=stop, aliases=tables.dialect)
+    idioms = full_hits(tokens, analysis.units, tables, index)  # 頭に来た: with its light verb
+    in_idioms = _covered([u for h in idioms for u in h.units])
+    units = [u for u in candidates(analysis) if not _covered([u]) & in_idioms]
     strong_hits, rest = resolve_units(tokens, units, index, learned, mlask, "strong")
+    strong_hits = idioms + strong_hits
     strong_positions = _covered([u for h in strong_hits for u in h.units])
     used = {k for k, s in enumerate(sigs) if s.index in skip or s.index in strong_positions
             or s.index in kaomoji_positions}

@@ -29,7 +29,7 @@ instruction asks instead of guessing. :func:`event_votes` reads what is left as 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, Protocol, Sequence
 
 from actorsh.nlu.mlask_index import CLASS_JA, MlaskIndex, basic_of_classes
@@ -38,7 +38,7 @@ from actorsh.nlu.phrase_match import is_function, is_negation
 from actorsh.nlu.phrases import BASIC_NAMES
 from actorsh.nlu.tables import Tables, TextEntry, load_tables
 from actorsh.nlu.tokenize import Token, tokenize
-from actorsh.nlu.units import Unit, analyse, base_chain_key, candidates, chain_key
+from actorsh.nlu.units import Unit, analyse, base_chain_key, candidates, chain_key, full_key
 from actorsh.nlu.user_lexicon import UserLexicon
 
 MAX_WINDOW = 4
@@ -123,21 +123,64 @@ class WordIndex:
     alias_lemma: dict[str, tuple[WordLike, ...]]
     kana: dict[str, tuple[WordLike, ...]]
     reading: dict[str, tuple[WordLike, ...]]
+    full: dict[str, tuple[WordLike, ...]] = field(default_factory=dict)
+
+
+def entry_all_units(text: str) -> list[Unit]:
+    """Every unit of a dictionary entry, stop words included (for :class:`TextIndex` full keys)."""
+    tables = load_tables()
+    return analyse(tokenize(normalize(text).kana_text), degree_words=tables.degree_words,
+                   stop_words=tables.fillers, aliases=tables.dialect).units
 
 
 def entry_units(text: str) -> list[Unit]:
     """Candidate units of a dictionary entry (headword, alias, learned word, idiom, cue)."""
-    tables = load_tables()
-    return candidates(analyse(tokenize(normalize(text).kana_text), degree_words=tables.degree_words,
-                              stop_words=tables.fillers))
+    return [unit for unit in entry_all_units(text) if not unit.stop]
+
+
+def full_hits(tokens: tuple[Token, ...], units: Sequence[Unit], tables: Tables, words: WordIndex) -> list[Hit]:
+    """Lexicon words and idioms matched *with* their stop words (頭に来た, 目を三角にして, 生きた心地が
+    しない): runs of 2–5 units of a clause, by :func:`~actorsh.nlu.units.full_key`."""
+    index = text_index(tables, "idioms")
+    hits: list[Hit] = []
+    by_clause: dict[int, list[Unit]] = {}
+    for unit in units:
+        by_clause.setdefault(unit.clause, []).append(unit)
+    for clause_units in by_clause.values():
+        start = 0
+        while start < len(clause_units):
+            for length in range(min(5, len(clause_units) - start), 1, -1):
+                run = tuple(clause_units[start : start + length])
+                key = full_key(run)
+                negated = any(u.negated for u in run)
+                found = None
+                if key in words.full and not run[0].stop:
+                    found = _from_words(words.full[key], "lemma", "words")
+                elif key in index.by_full and not run[0].stop:
+                    found = _from_entries(index.by_full[key], "idiom")
+                if found is not None:
+                    found = Resolution(found.word, found.basic, found.match, found.source, found.choices, found.detail,
+                                       negation_included=negated)
+                    surface = "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1])
+                    hits.append(Hit(run, surface, found))
+                    start += length
+                    break
+            else:
+                start += 1
+    return hits
 
 
 @dataclass(frozen=True)
 class TextIndex:
-    """Entries of a text table by normalised text and by unit chain key."""
+    """Entries of a text table by normalised text, by unit chain key and by *full* key.
+
+    The full key keeps the stop words (頭|に来る → ``頭|来る``): an idiom whose feeling words
+    are light verbs would otherwise collapse to one common noun (頭) and match any 頭.
+    """
 
     by_text: dict[str, tuple[TextEntry, ...]]
     by_key: dict[str, tuple[TextEntry, ...]]
+    by_full: dict[str, tuple[TextEntry, ...]]
 
 
 _TEXT_INDEX: dict[tuple[int, str], tuple[object, TextIndex]] = {}
@@ -151,12 +194,16 @@ def text_index(tables: Tables, name: str) -> TextIndex:
     entries = (*tables.idioms, *tables.expressions) if name == "idioms" else tables.events
     by_text: dict[str, list[TextEntry]] = {}
     by_key: dict[str, list[TextEntry]] = {}
+    by_full: dict[str, list[TextEntry]] = {}
     for entry in entries:
         by_text.setdefault(normalize(entry.text).kana_text, []).append(entry)
-        units = entry_units(entry.text)
-        if units:
+        every = entry_all_units(entry.text)
+        units = [u for u in every if not u.stop]
+        if len(units) < len(every) and len(every) >= 2:
+            by_full.setdefault(full_key(every), []).append(entry)
+        if units and not (len(units) == 1 < len(every)):  # 頭に来る is not 頭
             by_key.setdefault(chain_key(units), []).append(entry)
-    index = TextIndex({k: tuple(v) for k, v in by_text.items()}, {k: tuple(v) for k, v in by_key.items()})
+    index = TextIndex(*({k: tuple(v) for k, v in table.items()} for table in (by_text, by_key, by_full)))
     _TEXT_INDEX[(id(tables), name)] = (tables, index)
     return index
 
@@ -184,13 +231,18 @@ def build_word_index(lexicon: LexiconLike) -> WordIndex:
     alias_lemma: dict[str, list[WordLike]] = {}
     kana: dict[str, list[WordLike]] = {}
     reading: dict[str, list[WordLike]] = {}
+    full: dict[str, list[WordLike]] = {}
     by_headword = {word.headword: word for word in lexicon.words}
     for word in lexicon.words:
         typed = normalize(word.headword).kana_text
         _add(exact, typed, word)
         _add(kana, to_hiragana(typed), word)
-        units = entry_units(word.headword)
-        _add(lemma, chain_key(units), word)
+        every = entry_all_units(word.headword)
+        units = [u for u in every if not u.stop]
+        if len(units) == 1 < len(every):  # 頭に来て is not every 頭: matched with its stop words
+            _add(full, full_key(every), word)
+        else:
+            _add(lemma, chain_key(units), word)
         given = to_hiragana(normalize(word.reading).kana_text) if word.reading else ""
         derived = "" if any(u.negated for u in units) else "".join(unit.reading for unit in units)
         for key in (given, derived):
@@ -203,13 +255,19 @@ def build_word_index(lexicon: LexiconLike) -> WordIndex:
         typed = normalize(variant).kana_text
         _add(alias_exact, typed, word)
         _add(kana, to_hiragana(typed), word)
-        _add(alias_lemma, chain_key(entry_units(variant)), word)
+        every = entry_all_units(variant)
+        units = [u for u in every if not u.stop]
+        if len(units) == 1 < len(every):
+            _add(full, full_key(every), word)
+        else:
+            _add(alias_lemma, chain_key(units), word)
 
     def freeze(table: dict[str, list[WordLike]]) -> dict[str, tuple[WordLike, ...]]:
         return {k: tuple(v) for k, v in table.items()}
 
     return WordIndex(
-        freeze(exact), freeze(alias_exact), freeze(lemma), freeze(alias_lemma), freeze(kana), freeze(reading)
+        freeze(exact), freeze(alias_exact), freeze(lemma), freeze(alias_lemma), freeze(kana), freeze(reading),
+        freeze(full),
     )
 
 

@@ -81,8 +81,11 @@ class Analysis:
     units: list[Unit] = field(default_factory=list)
 
 
-def _key(token: Token) -> str:
-    return token.lemma if token.lemma else to_hiragana(token.surface)
+def _key(token: Token, aliases: dict[str, str] | None = None) -> str:
+    key = token.lemma if token.lemma else to_hiragana(token.surface)
+    if aliases:  # a dialect word is its standard one (しんどい → 辛い, おっかない → 怖い)
+        key = aliases.get(key.lower()) or aliases.get(token.surface.lower()) or key
+    return key
 
 
 def _reading(token: Token) -> str:
@@ -147,7 +150,7 @@ def _compare_marker(tokens: tuple[Token, ...], i: int) -> int:
 
 def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             quiet: frozenset[int] = frozenset(), degree_words: frozenset[str] = frozenset(),
-            stop_words: frozenset[str] = frozenset()) -> Analysis:
+            stop_words: frozenset[str] = frozenset(), aliases: dict[str, str] | None = None) -> Analysis:
     """Content units of ``tokens``, ignoring positions in ``skip`` and ``quiet``.
 
     Parameters
@@ -162,6 +165,8 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
         Degree adverbs and adjectives (``degrees.tsv``): never units, in input and entries.
     stop_words
         More lemmas that are never feelings (the keigo formulas of ``dialect.tsv``: 恐れ入る).
+    aliases
+        Dialect lemma → standard lemma (``dialect.tsv``), for input and entries alike.
 
     A passive verb's key gets :data:`~actorsh.nlu.phrases.PASSIVE` (踏まれる is ``踏む[受身]``);
     negations are counted per unit (:attr:`Unit.negations`); 「AよりB」「AっていうかB」 mark A
@@ -189,6 +194,8 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             continue
         if _quiet_degree(token, degree_words):
             i += 1
+            if i < len(tokens) and tokens[i].surface == "め" and tokens[i].lemma in ("目", "め"):
+                i += 1  # あっさり|め, 強|め: the -め of a degree word
             continue
         if is_negation(token) or (result.units and _scope_negator(tokens, i)):
             _negate_last(result.units, clause, i)
@@ -230,12 +237,12 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             continue
         if token.pos == "接頭辞" and i + 1 < len(tokens) and i + 1 not in skip and not is_function(tokens[i + 1]):
             head = tokens[i + 1]
-            key = _key(token) + _key(head)
+            key = _key(token) + _key(head, aliases)
             unit = Unit(key, token.surface + head.surface, _reading(token) + _reading(head), head.pos, i, i + 1, clause)
             unit.stop = _key(head) in STOP_LEMMAS
             i += 2
         else:
-            unit = Unit(_key(token), token.surface, _reading(token), token.pos, i, i, clause)
+            unit = Unit(_key(token, aliases), token.surface, _reading(token), token.pos, i, i, clause)
             i += 1
             unit.stop = (unit.key in STOP_LEMMAS or unit.key in stop_words or token.pos2 == "数詞"
                          or token.pos in ("代名詞", "接続詞", "感動詞"))
@@ -270,6 +277,11 @@ def chain_key(units: list[Unit] | tuple[Unit, ...]) -> str:
     """The lookup key of a run of units (``肩|落とす``); ``¬`` marks a negated last unit."""
     key = "|".join(unit.key for unit in units)
     return key + "|¬" if units and units[-1].negated else key
+
+
+def full_key(units: list[Unit] | tuple[Unit, ...]) -> str:
+    """The key of a run *with* its stop words and a ``¬`` on every negated unit (頭|来る, 生きる|心地¬|為る)."""
+    return "|".join(unit.key + ("¬" if unit.negated else "") for unit in units)
 
 
 def base_chain_key(units: list[Unit] | tuple[Unit, ...]) -> str:

@@ -71,3 +71,35 @@ def test_a_missing_table_is_a_data_error(copied: Path) -> None:
     with pytest.raises(DataError) as caught:
         load_tables(copied)
     assert "gait.tsv" in caught.value.message
+
+
+def test_every_text_entry_gives_a_key() -> None:
+    """An idiom, expression or cue that tokenizes to stop words only could never match: a dead row."""
+    from actorsh.nlu.resolve import entry_units
+
+    tables = load_tables()
+    dead = [e.text for e in (*tables.idioms, *tables.expressions, *tables.events) if not entry_units(e.text)]
+    assert dead == []
+
+
+def test_no_text_entry_reads_as_a_broken_word() -> None:
+    """UniDic pieces (きょ|どる) would make a row match unrelated words (どる → 取る): rewrite those instead."""
+    from actorsh.nlu.normalize import normalize
+    from actorsh.nlu.tokenize import tokenize
+
+    tables = load_tables()
+    broken = [e.text for e in (*tables.idioms, *tables.expressions, *tables.events)
+              if any((t.pos == "記号" and t.surface.isalpha()) or t.pos2 == "数詞"
+                     for t in tokenize(normalize(e.text).kana_text))]
+    assert broken == []  # numbers are never keys either: 百点 would be any 点 (「5点」 is a score)
+
+
+def test_no_idiom_reduces_to_a_body_part() -> None:
+    """Degree words are not keys: 「足取りが軽い」 must not become the key 足 if 軽い were a degree word."""
+    from actorsh.nlu.resolve import text_index
+
+    tables = load_tables()
+    parts = {key for rule in tables.gait if rule.kind == "part" and len(rule.pattern) == 1 for key in rule.pattern[0].keys}
+    index = text_index(tables, "idioms")
+    assert sorted(parts & set(index.by_key)) == []  # 頭に来る is indexed with its light verb (by_full), not as 頭
+    assert "頭|来る" in index.by_full
