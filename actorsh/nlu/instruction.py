@@ -37,6 +37,7 @@ from actorsh.nlu.reading import Reading, read_feelings
 from actorsh.nlu.resolve import LexiconLike, learned_index, lookup_whole_text, word_index
 from actorsh.nlu.tables import Tables, load_tables
 from actorsh.nlu.tokenize import tokenize
+from actorsh.nlu.typo import read_typo
 from actorsh.nlu.user_lexicon import UserLexicon
 
 MAX_INPUT_CHARS = 1000
@@ -63,7 +64,7 @@ class Instruction:
     word, basic, match
         The lexicon headword (or ``None``), the basic emotion (or ``None``) and how they were
         found (``exact`` ``lemma`` ``reading`` ``variant`` ``lexicon`` ``learned`` ``idiom``
-        ``situation`` ``kaomoji``). An ``emotion`` without ``basic`` keeps the current feeling
+        ``situation`` ``kaomoji`` ``typo``). An ``emotion`` without ``basic`` keeps the current feeling
         (a degree alone) or steers away from :attr:`excluded` (a pure negation).
     intensity
         Degree factor, 1.0 neutral, clamped to 0.5–1.5.
@@ -84,6 +85,8 @@ class Instruction:
     reply
         For ``unknown``: ``chitchat`` ``scope`` ``prompt`` ``long`` ``degree`` ``word`` (a question
         about a word or the choices) — which kind of answer the shell gives.
+    typo
+        The mistyped run read as ``word`` (``match: typo``; :mod:`~actorsh.nlu.typo`), else ``None``.
     question
         The sentence to show (current language) when the input is unclear, else ``None``.
     unknown_word
@@ -110,6 +113,7 @@ class Instruction:
     score: int | None = None
     query: Query | None = None
     reply: str | None = None
+    typo: str | None = None
     question: str | None = None
     unknown_word: str | None = None
     choices: tuple[str, ...] = ()
@@ -124,7 +128,7 @@ class Instruction:
             "command": self.command, "undo_steps": self.undo_steps, "score": self.score,
             "query": None if self.query is None else {"topic": self.query.topic, "words": list(self.query.words),
                                                       "about": self.query.about},
-            "reply": self.reply, "question": self.question, "unknown_word": self.unknown_word,
+            "reply": self.reply, "typo": self.typo, "question": self.question, "unknown_word": self.unknown_word,
             "choices": list(self.choices),
         }
         if steps:
@@ -218,7 +222,7 @@ def parse_instruction(
     reading = read_feelings(tokens, sigs, clause_ids(tokens), tables, index, learned_index(user_lexicon),
                             mlask_source, norm.text, acts)
     record(reading.trace())
-    return _decide(done, acts, reading, tokens)
+    return _decide(done, acts, reading, tokens, lambda: read_typo(kana, tokens, lexicon))
 
 
 def _fixed_act(fixed: tuple[str, str]) -> tuple[str | None, str | None, str | None]:
@@ -262,7 +266,7 @@ def _feeling_fields(feeling: Feeling, reading: Reading) -> dict[str, Any]:
     return fields
 
 
-def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any) -> Instruction:
+def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> Instruction:
     feeling = reading.feeling
     fields = _feeling_fields(feeling, reading)
     named = feeling.kind == "one"
@@ -296,6 +300,10 @@ def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any) -> Instruction
         return done("feedback", feedback="fine")
     if reading.degree.factor != 1.0 and not reading.unknown:
         return done("emotion", intensity=reading.degree.factor)
+    if feeling.kind == "none" and acts.intent is None and not reading.gait.actions:
+        found = typo()  # たのいそうに: one kana off 楽しい
+        if found is not None:
+            return done("emotion", word=found[1], basic=found[2], match="typo", typo=found[0])
     return _unknown(done, reading, tokens)
 
 

@@ -201,7 +201,7 @@ def text_index(tables: Tables, name: str) -> TextIndex:
         units = [u for u in every if not u.stop]
         if len(units) < len(every) and len(every) >= 2:
             by_full.setdefault(full_key(every), []).append(entry)
-        if units and not (len(units) == 1 < len(every)):  # 頭に来る is not 頭
+        if units and (name == "events" or not len(units) == 1 < len(every)):  # the idiom 頭に来る is not 頭
             by_key.setdefault(chain_key(units), []).append(entry)
     index = TextIndex(*({k: tuple(v) for k, v in table.items()} for table in (by_text, by_key, by_full)))
     _TEXT_INDEX[(id(tables), name)] = (tables, index)

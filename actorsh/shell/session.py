@@ -203,7 +203,10 @@ class Session:
         ins = self._parse(text, self.lexicon, self.user_lexicon, trace=False)
         intent = ins.intent
         if intent == "emotion" and ins.basic is not None:
-            return self._start(text, ins.word, ins.basic, ins.match, ins.intensity, adjust=dict(ins.adjust))
+            notes = [tr(f"『{ins.typo}』は『{ins.word}』と読みました。", f"Read “{ins.typo}” as “{ins.word}”.")] \
+                if ins.typo else None
+            return self._start(text, ins.word, ins.basic, ins.match, ins.intensity, adjust=dict(ins.adjust),
+                               notes=notes)
         if intent == "emotion" and ins.negated:
             return self._negation(text, ins)
         if intent == "emotion":

@@ -15,7 +15,7 @@ INTENTS = frozenset({"emotion", "feedback", "accept", "undo", "replay", "adjust"
 FEEDBACKS = frozenset({"coarse", "medium", "fine", "refine"})
 BASICS = frozenset({"joy", "sad", "angry", "fear"})
 MATCHES = frozenset({"exact", "lemma", "reading", "variant", "lexicon", "learned", "answer", "idiom", "situation",
-                     "kaomoji"})
+                     "kaomoji", "typo"})
 LEVELS = frozenset({"start", "18", "72", "leaf", "degree"})
 EXHAUSTED = frozenset({"72", "leaf", "clusters", "walks"})
 COMMANDS = frozenset({"help", "quit"})

@@ -10,7 +10,7 @@ import pytest
 from actorsh.nlu.instruction import FEEDBACK_LEVELS, INTENTS, parse_instruction
 from tests.nlu.cases import CASES
 
-MATCHES = {"exact", "lemma", "reading", "variant", "lexicon", "learned", "idiom", "situation", "kaomoji", None}
+MATCHES = {"exact", "lemma", "reading", "variant", "lexicon", "learned", "idiom", "situation", "kaomoji", "typo", None}
 
 
 def test_tagger_is_unidic_lite() -> None:
