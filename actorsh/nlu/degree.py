@@ -18,7 +18,7 @@ import math
 from dataclasses import dataclass
 from typing import Sequence
 
-from actorsh.nlu.phrase_match import Sig, find_rules
+from actorsh.nlu.phrase_match import Sig, find_rules, ruleset
 from actorsh.nlu.phrases import INTENSITY_RANGE
 from actorsh.nlu.tables import DegreeRule, Tables
 
@@ -55,7 +55,7 @@ def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = 
                    ) -> list[tuple[DegreeRule, list[int]]]:
     """Degree rules found in ``sigs`` (positions into ``sigs``), skipping ``used`` positions."""
     rules = tables.degrees
-    return [(rules[number], span) for number, span in find_rules(sigs, (r.pattern for r in rules), used)]
+    return [(rules[number], span) for number, span in find_rules(sigs, ruleset(tables, "degrees"), used)]
 
 
 def combine(found: Sequence[DegreeRule]) -> tuple[float, bool]:

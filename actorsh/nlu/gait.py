@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
 from actorsh.nlu.degree import degree_matches
-from actorsh.nlu.phrase_match import Sig, find_rules
+from actorsh.nlu.phrase_match import Sig, find_rules, ruleset
 from actorsh.nlu.tables import GaitRule, Tables
 from actorsh.nlu.tokenize import Token
 
@@ -72,12 +72,26 @@ def _text(sigs: Sequence[Sig], span: Iterable[int]) -> str:
     return "".join(sigs[i].token.surface for i in span)
 
 
+_KINDS: dict[int, tuple[Tables, dict[str, list[GaitRule]]]] = {}
+
+
+def _by_kind(tables: Tables) -> dict[str, list[GaitRule]]:
+    """The gait rules of ``tables`` by kind, in table order (built once per tables)."""
+    cached = _KINDS.get(id(tables))
+    if cached is None or cached[0] is not tables:
+        kinds: dict[str, list[GaitRule]] = {}
+        for rule in tables.gait:
+            kinds.setdefault(rule.kind, []).append(rule)
+        cached = _KINDS[id(tables)] = (tables, kinds)
+    return cached[1]
+
+
 def find_actions(tokens: Sequence[Token], sigs: Sequence[Sig], tables: Tables) -> list[tuple[GaitRule, list[int]]]:
     """Other actions than walking that are the line's request (踊って, 後ろ向きに歩いて), with sig spans."""
     from actorsh.nlu.acts import is_final
 
-    rules = [rule for rule in tables.gait if rule.kind == "action"]
-    return [(rules[n], span) for n, span in find_rules(sigs, (r.pattern for r in rules))
+    rules = _by_kind(tables).get("action", [])
+    return [(rules[n], span) for n, span in find_rules(sigs, ruleset(tables, "gait:action"))
             if is_final(tokens, sigs[span[-1]].index, walking=True)]
 
 
@@ -89,9 +103,7 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
     """
     blocked = set(used or ())
     degree_sigs = {i for rule, span in degree_matches(sigs, tables, blocked) if rule.role == "mod" for i in span}
-    by_kind: dict[str, list[GaitRule]] = {}
-    for rule in tables.gait:
-        by_kind.setdefault(rule.kind, []).append(rule)
+    by_kind = _by_kind(tables)
     changes: dict[str, float] = {}
     kept: list[str] = []
     found_actions: list[GaitRule] = []
@@ -106,12 +118,12 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
         view = [sigs[i] for i in members]
         local_degree = {k for k, i in enumerate(members) if i in degree_sigs}
         size_at = {span[0]: by_kind["size"][n].sign * _flip(view[span[-1]])
-                   for n, span in find_rules(view, (r.pattern for r in by_kind.get("size", [])), local_degree)
+                   for n, span in find_rules(view, ruleset(tables, "gait:size"), local_degree)
                    if len(span) == 1}
         inside = lambda sig: sigs.index(sig) in degree_sigs or view.index(sig) in size_at  # noqa: E731
         taken: set[int] = set()
         found: list[tuple[str, int]] = []
-        for number, span in find_rules(view, (r.pattern for r in by_kind.get("phrase", [])), taken,
+        for number, span in find_rules(view, ruleset(tables, "gait:phrase"), taken,
                                        inside, negatable=True):  # しっかりした足取り: a degree word may start one
             rule = by_kind["phrase"][number]
             if _passive(tokens, view[span[-1]].index):
@@ -121,17 +133,15 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
             found.append((str(rule.param), sign))
             taken.update(range(span[0], span[-1] + 1))
             words.append(_text(view, range(span[0], span[-1] + 1)))
-        for number, span in find_rules(view, (r.pattern for r in by_kind.get("action", []) if actions),
-                                       taken | local_degree):
+        for number, span in find_rules(view, ruleset(tables, "gait:action") if actions else (), taken | local_degree):
             found_actions.append(by_kind["action"][number])
             action_at.append(view[span[-1]].index)
             taken.update(span)
-        parts = find_rules(view, (r.pattern for r in by_kind.get("part", [])), taken | local_degree)
+        parts = find_rules(view, ruleset(tables, "gait:part"), taken | local_degree)
         for number, span in parts:
             taken.update(span)
-        sizes = find_rules(view, (r.pattern for r in by_kind.get("size", [])), taken | local_degree,
-                           negatable=True)
-        keeps = find_rules(view, (r.pattern for r in by_kind.get("keep", [])), taken | local_degree, negatable=True)
+        sizes = find_rules(view, ruleset(tables, "gait:size"), taken | local_degree, negatable=True)
+        keeps = find_rules(view, ruleset(tables, "gait:keep"), taken | local_degree, negatable=True)
         markers = sorted([(span[0], "size", by_kind["size"][n].sign * _flip(view[span[-1]]), span) for n, span in sizes]
                          + [(span[0], "keep", 0, span) for _, span in keeps])
         for p, (number, span) in enumerate(parts):

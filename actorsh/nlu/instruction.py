@@ -26,9 +26,7 @@ from typing import Any
 
 from actorsh.nlu import questions
 from actorsh.nlu.acts import Acts, is_final, read_acts
-from actorsh.nlu.degree import find_degree
-from actorsh.nlu.gait import GaitRequest, find_gait
-from actorsh.nlu.mentions import Feeling, decide
+from actorsh.nlu.mentions import Feeling
 from actorsh.nlu.mlask_index import MlaskIndex, default_index
 from actorsh.nlu.normalize import clean_ime, normalize
 from actorsh.nlu.phrase_match import clause_ids, find_phrases, significant

@@ -153,7 +153,50 @@ def match_at(pattern: Pattern, sigs: Sequence[Sig], start: int,
     return found if found else None
 
 
-def find_rules(sigs: Sequence[Sig], rules: Iterable[Pattern], used: set[int] | None = None,
+class RuleSet:
+    """Patterns with an index by the keys their match can start with (a line is checked only
+    against the rules one of its words can begin)."""
+
+    def __init__(self, patterns: Sequence[Pattern]) -> None:
+        self.patterns = tuple(patterns)
+        index: dict[str, list[int]] = {}
+        for number, pattern in enumerate(self.patterns):
+            for element in pattern:
+                for key in element.keys:
+                    index.setdefault(key, []).append(number)
+                if not element.optional:
+                    break
+        self.index = {key: sorted(set(numbers)) for key, numbers in index.items()}
+
+    def starting(self, keys: frozenset[str]) -> list[int]:
+        """Numbers of the rules that may start at a token with ``keys``, in table order."""
+        found: set[int] = set()
+        for key in keys:
+            found.update(self.index.get(key, ()))
+        return sorted(found)
+
+
+_RULESETS: dict[tuple[int, str], tuple[object, RuleSet]] = {}
+
+
+def ruleset(tables: Tables, name: str) -> RuleSet:
+    """The indexed rules of ``tables``: ``phrases`` (all but whole-line ones), ``degrees``, ``gait:KIND``."""
+    cached = _RULESETS.get((id(tables), name))
+    if cached is not None and cached[0] is tables:
+        return cached[1]
+    if name == "phrases":
+        patterns = [r.pattern for r in tables.phrases if not r.whole]
+    elif name == "degrees":
+        patterns = [r.pattern for r in tables.degrees]
+    else:
+        kind = name.split(":", 1)[1]
+        patterns = [r.pattern for r in tables.gait if r.kind == kind]
+    rules = RuleSet(patterns)
+    _RULESETS[(id(tables), name)] = (tables, rules)
+    return rules
+
+
+def find_rules(sigs: Sequence[Sig], rules: RuleSet | Iterable[Pattern], used: set[int] | None = None,
                transparent: Callable[[Sig], bool] | None = None, negatable: bool = False
                ) -> list[tuple[int, list[int]]]:
     """Non-overlapping matches ``(rule number, sig positions)``, left to right, first rule first.
@@ -161,7 +204,7 @@ def find_rules(sigs: Sequence[Sig], rules: Iterable[Pattern], used: set[int] | N
     ``rules`` should be ordered longest first; ``used`` positions (into ``sigs``) are never
     matched.
     """
-    patterns = list(rules)
+    indexed = rules if isinstance(rules, RuleSet) else RuleSet(list(rules))
     taken: set[int] = set(used or ())
     found: list[tuple[int, list[int]]] = []
     position = 0
@@ -169,8 +212,8 @@ def find_rules(sigs: Sequence[Sig], rules: Iterable[Pattern], used: set[int] | N
         if position in taken:
             position += 1
             continue
-        for number, pattern in enumerate(patterns):
-            span = match_at(pattern, sigs, position, transparent, negatable)
+        for number in indexed.starting(sigs[position].keys):
+            span = match_at(indexed.patterns[number], sigs, position, transparent, negatable)
             if span is not None and not taken.intersection(span):
                 found.append((number, span))
                 taken.update(span)
@@ -219,15 +262,16 @@ def find_phrases(tokens: Sequence[Token], tables: Tables, sigs: Sequence[Sig] | 
     if not sigs:
         return []
     fillers = FILLER_LEMMAS | tables.fillers
+    present = frozenset().union(*(s.keys for s in sigs))
     for rule in tables.phrases:
-        if not rule.whole:
+        if not rule.whole or not all(e.optional or e.keys & present or e.keys & fillers for e in rule.pattern):
             continue
         span = _covers_whole(rule, sigs, fillers)
         if span is not None and not any(is_derived(tokens, sigs[i].index) for i in span):
             return [PhraseMatch(rule, tuple(sigs[i].index for i in span))]
     partial = [rule for rule in tables.phrases if not rule.whole]
     return [PhraseMatch(partial[number], tuple(sigs[i].index for i in span))
-            for number, span in find_rules(sigs, (r.pattern for r in partial))]
+            for number, span in find_rules(sigs, ruleset(tables, "phrases"))]
 
 
 _BOUNDARY_SURFACES = frozenset("、。,.!?！？;；:：…・")

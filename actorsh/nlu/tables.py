@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import functools
 import re
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -317,13 +318,25 @@ def _load(directory: Path, _stamp: tuple[tuple[int, int], ...]) -> Tables:
     )
 
 
+_RECHECK_SECONDS = 1.0
+_checked: dict[Path | None, tuple[float, Tables]] = {}
+
+
 def load_tables(directory: Path | None = None) -> Tables:
     """The tables in ``directory`` (default: the shipped ``lexicon/``), cached until a file changes.
+
+    The files' stamps are looked at again at most once a second (a parse asks many times).
 
     Raises
     ------
     DataError
         For a missing or unreadable file or a bad row (file and line named).
     """
+    now = time.monotonic()
+    recent = _checked.get(directory)
+    if recent is not None and now - recent[0] < _RECHECK_SECONDS:
+        return recent[1]
     folder = Path(directory if directory is not None else LEXICON_DIR).resolve()
-    return _load(folder, _stamp(folder))
+    tables = _load(folder, _stamp(folder))
+    _checked[directory] = (now, tables)
+    return tables

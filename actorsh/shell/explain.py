@@ -1,8 +1,10 @@
-"""Answers to the person's questions (intent ``explain``): about a word, the walk shown, the shell.
+"""What the shell tells people: answers to their questions (intent ``explain``) and the help text.
 
 A word is answered from the lexicon: its basic emotion, its gloss and what its walk looks like
 (the largest differences of its prototype from the default walk, in words); a word only ML-Ask
-or the idioms table knows gets its basic emotion. No walk is shown.
+or the idioms table knows gets its basic emotion. The walk shown and the shell's abilities
+(undo, adjust, quit …) have their own answers; :func:`help_text` is the full summary. No walk
+is shown.
 """
 
 from __future__ import annotations
@@ -114,3 +116,30 @@ def answer(query: Any, text: str, parse: Callable[[str], Any], lexicon: Any,
     message = " ".join(a[0] for a in answers)
     first = next((a for a in answers if a[2] is not None), (None, None, None))
     return message, first[1], first[2]
+
+
+def help_text() -> str:
+    """What the shell understands, for ``help`` / ``ヘルプ`` / ``?``."""
+    return tr(
+        "気持ちを日本語で伝えると、その気持ちで歩きます。\n"
+        "  気持ち   うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って\n"
+        "           怒りより悲しみ寄りで / 控えめに / 大げさに\n"
+        "  違うとき 全然違う（別の大きなグループ）/ ちょっと違う（近いグループ）\n"
+        "           惜しい（隣の歩き方）/ いい感じ、もう少し（その方向で細かく）\n"
+        "  歩き方   もっとゆっくり / 大股で / 背筋を伸ばして / 腕をもっと振って\n"
+        "  決める   決定 / いいね / OK（続けて満足度 1〜5、例『決定 4』）\n"
+        "  その他   戻して / 二つ前に戻して / もう一回 / ○○ってどんな感じ？\n"
+        "           終わり（Ctrl-D）\n"
+        "知らない言葉は 1 喜び / 2 悲しみ / 3 怒り / 4 恐怖 のどれか尋ねて覚えます。",
+        "Tell a feeling in Japanese and the character walks with it.\n"
+        "  feelings  うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って\n"
+        "            怒りより悲しみ寄りで / 控えめに / 大げさに\n"
+        "  not it    全然違う (another big group) / ちょっと違う (a nearby group)\n"
+        "            惜しい (the next walk) / いい感じ、もう少し (that way, finer)\n"
+        "  the walk  もっとゆっくり / 大股で / 背筋を伸ばして / 腕をもっと振って\n"
+        "  done      決定 / いいね / OK (then satisfaction 1-5, e.g. 『決定 4』)\n"
+        "  other     戻して / 二つ前に戻して / もう一回 / ○○ってどんな感じ？\n"
+        "            終わり (Ctrl-D)\n"
+        "Unknown words: you are asked which of 1 joy / 2 sadness / 3 anger / 4 fear\n"
+        "is closest, and the answer is learned.",
+    )

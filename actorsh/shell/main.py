@@ -126,7 +126,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
     warn = warn or sys.stderr
     lexicon = shipped_lexicon()
     weighted = not args.shell_unweighted
-    gaits = None  # an imported library's clips cannot be regenerated: no adjust
+    gaits: Any = None  # an imported library's clips cannot be regenerated: no adjust
     if getattr(args, "corpus", None):
         space, render, corpus_hash, model = _library_space(args, weighted)
     else:
@@ -140,12 +140,14 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None) -> Any:
         walks = corpus.walks
         cycles, fps = args.cycles, args.fps
 
-        def gaits(index: int) -> tuple[dict[str, float], int] | None:
+        def corpus_gaits(index: int) -> tuple[dict[str, float], int] | None:
             """Generator parameters and seed of a walk the policy presents (for ``adjust``)."""
             if index < len(walks):
                 return dict(walks[index].params), walks[index].seed
             made = getattr(policy, "synthesised_walk", None)
             return made(index) if callable(made) else None
+
+        gaits = corpus_gaits
 
         def render(index: int) -> str:
             if session.adjuster.owns(index):  # the walk shown, adjusted (「もっとゆっくり」)

@@ -23,6 +23,7 @@ from actorsh.nlu.basics import BASICS, label, parse_basic_answer
 from actorsh.nlu.instruction import Instruction, parse_instruction
 from actorsh.nlu.questions import numbered
 from actorsh.shell import explain
+from actorsh.shell.explain import help_text
 from actorsh.shell.adjust import Adjuster
 from actorsh.shell.search import Policy, SearchSpace, Step
 from actorsh.shell.turns import Turn, motion_info, turn_json
@@ -62,33 +63,6 @@ class _Moment:
     target: _Target | None
     search: int
     offsets: dict[str, float] = field(default_factory=dict)
-
-
-def help_text() -> str:
-    """What the shell understands, for ``help`` / ``ヘルプ`` / ``?``."""
-    return tr(
-        "気持ちを日本語で伝えると、その気持ちで歩きます。\n"
-        "  気持ち   うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って\n"
-        "           怒りより悲しみ寄りで / 控えめに / 大げさに\n"
-        "  違うとき 全然違う（別の大きなグループ）/ ちょっと違う（近いグループ）\n"
-        "           惜しい（隣の歩き方）/ いい感じ、もう少し（その方向で細かく）\n"
-        "  歩き方   もっとゆっくり / 大股で / 背筋を伸ばして / 腕をもっと振って\n"
-        "  決める   決定 / いいね / OK（続けて満足度 1〜5、例『決定 4』）\n"
-        "  その他   戻して / 二つ前に戻して / もう一回 / ○○ってどんな感じ？\n"
-        "           終わり（Ctrl-D）\n"
-        "知らない言葉は 1 喜び / 2 悲しみ / 3 怒り / 4 恐怖 のどれか尋ねて覚えます。",
-        "Tell a feeling in Japanese and the character walks with it.\n"
-        "  feelings  うきうき / とぼとぼ / 嬉しそうに歩いて / もっと怒って\n"
-        "            怒りより悲しみ寄りで / 控えめに / 大げさに\n"
-        "  not it    全然違う (another big group) / ちょっと違う (a nearby group)\n"
-        "            惜しい (the next walk) / いい感じ、もう少し (that way, finer)\n"
-        "  the walk  もっとゆっくり / 大股で / 背筋を伸ばして / 腕をもっと振って\n"
-        "  done      決定 / いいね / OK (then satisfaction 1-5, e.g. 『決定 4』)\n"
-        "  other     戻して / 二つ前に戻して / もう一回 / ○○ってどんな感じ？\n"
-        "            終わり (Ctrl-D)\n"
-        "Unknown words: you are asked which of 1 joy / 2 sadness / 3 anger / 4 fear\n"
-        "is closest, and the answer is learned.",
-    )
 
 
 class Session:
