@@ -1,8 +1,10 @@
-"""p50/p95/max time of ``parse_instruction`` on typical sentences (target: p95 < 1 ms).
+"""p50/p95/max time of ``parse_instruction`` on typical sentences (target: p95 ≤ 2 ms).
 
 Run: ``python benchmarks/bench_parse.py [--rounds N]``. Each sentence is parsed once to
-warm the caches (tagger, word index, ML-Ask index), then timed ``N`` times. The tokenizer's
-per-input cache is cleared before every timed call so that tokenizing is measured too.
+warm the caches (tagger, word index, ML-Ask index, the grammar's tables), then timed ``N``
+times. The tokenizer's per-input cache is cleared before every timed call so that tokenizing
+is measured too. Wall time and the thread's CPU time are both printed: on a machine shared with
+other work the wall-time tail measures the neighbours as much as the parser.
 """
 
 from __future__ import annotations
@@ -22,6 +24,11 @@ SENTENCES = [
     "もう一度見せて", "ヘルプ", "ｳｷｳｷ", "ukiuki", "てくてく歩いて", "びくびくしながら",
     "楽しくなさそう", "しょんぼり", "ノリノリで", "😊",
 ]
+DIRECTIONS = [  # issue 15: longer directions (not lines of the development table)
+    "怒りより悲しみ寄りで", "上司に理不尽に叱られたあと", "いい感じ、もう少し", "二つ前のがよかった",
+    "恐縮ですが、もう少し控えめにお願いできますか", "速さはそのままで歩幅だけ広く", "嬉しくなくもない感じで",
+    "しょんぼりってどんな感じ？", "ちゃうちゃう、そやない", "嬉しいけど少し怖い",
+]
 
 
 def percentile(values: list[float], q: float) -> float:
@@ -40,18 +47,24 @@ def main() -> None:
     for text in SENTENCES:
         parse_instruction(text, lexicon)
     warm = time.perf_counter() - start
-    for trace in (False, True):
-        samples: list[float] = []
-        for _ in range(args.rounds):
-            for text in SENTENCES:
-                tokenize.cache_clear()
-                t0 = time.perf_counter_ns()
-                parse_instruction(text, lexicon, trace=trace)
-                samples.append((time.perf_counter_ns() - t0) / 1000)
-        print(
-            f"trace={trace!s:5}  n={len(samples)}  p50={statistics.median(samples):7.1f} µs  "
-            f"p95={percentile(samples, 0.95):7.1f} µs  max={max(samples):8.1f} µs"
-        )
+    for text in DIRECTIONS:
+        parse_instruction(text, lexicon)
+    for name, texts in (("typical", SENTENCES), ("directions", DIRECTIONS)):
+        for trace in (False, True):
+            wall: list[float] = []
+            cpu: list[float] = []
+            for _ in range(args.rounds):
+                for text in texts:
+                    tokenize.cache_clear()
+                    t0, c0 = time.perf_counter_ns(), time.thread_time_ns()
+                    parse_instruction(text, lexicon, trace=trace)
+                    cpu.append((time.thread_time_ns() - c0) / 1000)
+                    wall.append((time.perf_counter_ns() - t0) / 1000)
+            print(
+                f"{name:10} trace={trace!s:5}  n={len(wall)}  wall p50={statistics.median(wall):7.1f} µs  "
+                f"p95={percentile(wall, 0.95):7.1f} µs  max={max(wall):8.1f} µs  |  cpu p50={statistics.median(cpu):7.1f} µs "
+                f"p95={percentile(cpu, 0.95):7.1f} µs"
+            )
     print(f"first parse of {len(SENTENCES)} sentences incl. index build: {warm * 1000:.1f} ms")
 
 

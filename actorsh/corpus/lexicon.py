@@ -20,7 +20,7 @@ import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
-from typing import Callable, Iterator, Mapping
+from typing import Callable, Iterable, Iterator, Mapping
 
 from actorsh.errors import DataError, UsageError
 from actorsh.motion.params import DEFAULTS, SPEC_BY_NAME
@@ -364,16 +364,20 @@ def _load_aliases(path: Path, data: bytes, headwords: set[str]) -> Mapping[str, 
     return MappingProxyType(aliases)
 
 
-def _file_stamp(directory: Path) -> tuple[tuple[int, int], ...]:
-    """(mtime, size) of each file, so the cache notices edits; (-1, -1) for a missing file."""
+def file_stamps(directory: Path, names: Iterable[str]) -> tuple[tuple[int, int], ...]:
+    """(mtime, size) of each file, so a cache notices edits; (-1, -1) for a missing file."""
     stamps = []
-    for name in FILES:
+    for name in names:
         try:
             stat = (directory / name).stat()
             stamps.append((stat.st_mtime_ns, stat.st_size))
         except OSError:
             stamps.append((-1, -1))
     return tuple(stamps)
+
+
+def _file_stamp(directory: Path) -> tuple[tuple[int, int], ...]:
+    return file_stamps(directory, FILES)
 
 
 @functools.lru_cache(maxsize=16)

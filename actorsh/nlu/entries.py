@@ -15,7 +15,7 @@ from typing import Sequence
 from actorsh.nlu.normalize import normalize
 from actorsh.nlu.tables import Tables, TextEntry, load_tables
 from actorsh.nlu.tokenize import tokenize
-from actorsh.nlu.units import Unit, analyse, chain_key, full_key
+from actorsh.nlu.units import Unit, analyse, chain_key, full_key, greedy_runs
 from actorsh.nlu.user_lexicon import UserLexicon
 
 
@@ -112,22 +112,9 @@ def event_votes(units: Sequence[Unit], tables: Tables) -> tuple[dict[str, float]
     index = text_index(tables, "events")
     votes: dict[str, float] = {}
     found: list[tuple[Unit, TextEntry]] = []
-    by_clause: dict[int, list[Unit]] = {}
-    for unit in units:
-        by_clause.setdefault(unit.clause, []).append(unit)
-    for clause_units in by_clause.values():
-        start = 0
-        while start < len(clause_units):
-            for length in range(min(3, len(clause_units) - start), 0, -1):
-                run = clause_units[start : start + length]
-                entries = index.by_key.get(chain_key(run))
-                if entries:
-                    entry = entries[0]
-                    for basic in entry.basics:
-                        votes[basic] = votes.get(basic, 0.0) + entry.weight / len(entry.basics)
-                    found.append((run[0], entry))
-                    start += length
-                    break
-            else:
-                start += 1
+    for run, entries in greedy_runs(units, 3, 1, lambda run: index.by_key.get(chain_key(run)))[0]:
+        entry = entries[0]
+        for basic in entry.basics:
+            votes[basic] = votes.get(basic, 0.0) + entry.weight / len(entry.basics)
+        found.append((run[0], entry))
     return votes, found

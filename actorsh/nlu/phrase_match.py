@@ -250,6 +250,36 @@ def _covers_whole(rule: PhraseRule, sigs: Sequence[Sig], fillers: frozenset[str]
     return None
 
 
+_WHOLE: dict[int, tuple[Tables, dict[str, list[int]], list[int]]] = {}
+
+
+def _whole_rules(tables: Tables, present: frozenset[str], fillers: frozenset[str]) -> list[PhraseRule]:
+    """The whole-line rules whose every required word is in the line (``present``), in table order.
+
+    Indexed once per tables by one required, non-filler key of each rule (rules made of fillers
+    only are always tried).
+    """
+    cached = _WHOLE.get(id(tables))
+    if cached is None or cached[0] is not tables:
+        index: dict[str, list[int]] = {}
+        always: list[int] = []
+        for number, rule in enumerate(tables.phrases):
+            if not rule.whole:
+                continue
+            anchor = next((e for e in rule.pattern if not e.optional and not e.keys & fillers), None)
+            if anchor is None:
+                always.append(number)
+            for key in (anchor.keys if anchor is not None else ()):
+                index.setdefault(key, []).append(number)
+        cached = _WHOLE[id(tables)] = (tables, index, always)
+    _, index, always = cached
+    numbers = set(always)
+    for key in present:
+        numbers.update(index.get(key, ()))
+    rules = [tables.phrases[n] for n in sorted(numbers)]
+    return [r for r in rules if all(e.optional or e.keys & present or e.keys & fillers for e in r.pattern)]
+
+
 def find_phrases(tokens: Sequence[Token], tables: Tables, sigs: Sequence[Sig] | None = None) -> list[PhraseMatch]:
     """The phrases of ``phrases.tsv`` in ``tokens``, in input order.
 
@@ -263,9 +293,7 @@ def find_phrases(tokens: Sequence[Token], tables: Tables, sigs: Sequence[Sig] | 
         return []
     fillers = FILLER_LEMMAS | tables.fillers
     present = frozenset().union(*(s.keys for s in sigs))
-    for rule in tables.phrases:
-        if not rule.whole or not all(e.optional or e.keys & present or e.keys & fillers for e in rule.pattern):
-            continue
+    for rule in _whole_rules(tables, present, fillers):
         span = _covers_whole(rule, sigs, fillers)
         if span is not None and not any(is_derived(tokens, sigs[i].index) for i in span):
             return [PhraseMatch(rule, tuple(sigs[i].index for i in span))]

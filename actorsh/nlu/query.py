@@ -86,11 +86,14 @@ def _topic_words(text: str, tokens: Sequence[Token]) -> tuple[str, ...]:
     if quoted:
         return quoted
     end = _topic_end(tokens)
-    if end is None:
-        return ()
+    return () if end is None else _words_before(tokens, end, ("と",))
+
+
+def _words_before(tokens: Sequence[Token], end: int, separators: tuple[str, ...]) -> tuple[str, ...]:
+    """The words typed before ``end``, split at the particles ``separators`` (と, の)."""
     words, current = [], ""
     for token in tokens[:end]:
-        if token.surface == "と" and token.pos == "助詞":
+        if token.surface in separators and token.pos == "助詞":
             words.append(current)
             current = ""
         elif token.pos != "補助記号":
@@ -102,15 +105,7 @@ def _topic_words(text: str, tokens: Sequence[Token]) -> tuple[str, ...]:
 def _compared_words(tokens: Sequence[Token]) -> tuple[str, ...]:
     """「AとBの違い」: A and B."""
     end = next((i for i, t in enumerate(tokens) if t.lemma == "違い"), len(tokens))
-    words, current = [], ""
-    for token in tokens[:end]:
-        if token.surface in ("と", "の") and token.pos == "助詞":
-            words.append(current)
-            current = ""
-        elif token.pos != "補助記号":
-            current += token.surface
-    words.append(current)
-    return tuple(w for w in words if w)
+    return _words_before(tokens, end, ("と", "の"))
 
 
 def find_query(text: str, tokens: Sequence[Token]) -> Query | None:

@@ -29,7 +29,7 @@ instruction asks instead of guessing. :func:`event_votes` reads what is left as 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Iterable, Protocol, Sequence
 
 from actorsh.nlu.mlask_index import CLASS_JA, MlaskIndex, basic_of_classes
@@ -47,7 +47,7 @@ from actorsh.nlu.entries import (  # re-exported (__all__): the resolver's publi
 )
 from actorsh.nlu.tables import Tables, TextEntry, load_tables
 from actorsh.nlu.tokenize import Token
-from actorsh.nlu.units import Unit, base_chain_key, chain_key, full_key
+from actorsh.nlu.units import Unit, base_chain_key, chain_key, full_key, greedy_runs
 
 MAX_WINDOW = 4
 """Longest run of units looked up as one phrase (肩を落として is 2)."""
@@ -138,31 +138,21 @@ def full_hits(tokens: tuple[Token, ...], units: Sequence[Unit], tables: Tables, 
     """Lexicon words and idioms matched *with* their stop words (頭に来た, 目を三角にして, 生きた心地が
     しない): runs of 2–5 units of a clause, by :func:`~actorsh.nlu.units.full_key`."""
     index = text_index(tables, "idioms")
-    hits: list[Hit] = []
-    by_clause: dict[int, list[Unit]] = {}
-    for unit in units:
-        by_clause.setdefault(unit.clause, []).append(unit)
-    for clause_units in by_clause.values():
-        start = 0
-        while start < len(clause_units):
-            for length in range(min(5, len(clause_units) - start), 1, -1):
-                run = tuple(clause_units[start : start + length])
-                key = full_key(run)
-                negated = any(u.negated for u in run)
-                found = None
-                if key in words.full and not run[0].stop:
-                    found = _from_words(words.full[key], "lemma", "words")
-                elif key in index.by_full and not run[0].stop:
-                    found = _from_entries(index.by_full[key], "idiom")
-                if found is not None:
-                    found = Resolution(found.word, found.basic, found.match, found.source, found.choices, found.detail,
-                                       negation_included=negated)
-                    surface = "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1])
-                    hits.append(Hit(run, surface, found))
-                    start += length
-                    break
-            else:
-                start += 1
+
+    def match(run: tuple[Unit, ...]) -> Resolution | None:
+        key = full_key(run)
+        if run[0].stop:
+            return None
+        if key in words.full:
+            found = _from_words(words.full[key], "lemma", "words")
+        elif key in index.by_full:
+            found = _from_entries(index.by_full[key], "idiom")
+        else:
+            return None
+        return replace(found, negation_included=any(u.negated for u in run))
+
+    hits = [Hit(run, "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1]), found)
+            for run, found in greedy_runs(units, 5, 2, match)[0]]
     return hits
 
 
@@ -321,9 +311,8 @@ def lookup(
     idioms = text_index(load_tables(), "idioms")
     if negated and chain_key(units) in idioms.by_key:
         return _from_entries(idioms.by_key[chain_key(units)], "idiom", negation_included=True)
-    for text in texts[:1]:
-        if normalize(text).kana_text in idioms.by_text:
-            return _from_entries(idioms.by_text[normalize(text).kana_text], "idiom")
+    if texts[0] in idioms.by_text:  # the typed span is normalised text already
+        return _from_entries(idioms.by_text[texts[0]], "idiom")
     if base in idioms.by_key:
         return _from_entries(idioms.by_key[base], "idiom")
     if phase == "strong":
@@ -357,25 +346,10 @@ def resolve_units(
     phase: str = "all",
 ) -> tuple[list[Hit], list[Unit]]:
     """Greedy longest-first lookup over each clause: (hits, units left unresolved)."""
-    hits: list[Hit] = []
-    unresolved: list[Unit] = []
-    by_clause: dict[int, list[Unit]] = {}
-    for unit in units:
-        by_clause.setdefault(unit.clause, []).append(unit)
-    for clause_units in by_clause.values():
-        start = 0
-        while start < len(clause_units):
-            for length in range(min(MAX_WINDOW, len(clause_units) - start), 0, -1):
-                run = tuple(clause_units[start : start + length])
-                resolution = lookup(tokens, run, index, learned, mlask, phase)
-                if resolution is not None:
-                    surface = "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1])
-                    hits.append(Hit(run, surface, resolution))
-                    start += length
-                    break
-            else:
-                unresolved.append(clause_units[start])
-                start += 1
+    found, unresolved = greedy_runs(list(units), MAX_WINDOW, 1,
+                                    lambda run: lookup(tokens, run, index, learned, mlask, phase))
+    hits = [Hit(run, "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1]), resolution)
+            for run, resolution in found]
     return hits, unresolved
 
 

@@ -292,14 +292,9 @@ def _load_gait(path: Path) -> tuple[GaitRule, ...]:
 
 
 def _stamp(directory: Path) -> tuple[tuple[int, int], ...]:
-    stamps = []
-    for name in FILES:
-        try:
-            stat = (directory / name).stat()
-            stamps.append((stat.st_mtime_ns, stat.st_size))
-        except OSError:
-            stamps.append((-1, -1))
-    return tuple(stamps)
+    from actorsh.corpus.lexicon import file_stamps
+
+    return file_stamps(directory, FILES)
 
 
 @functools.lru_cache(maxsize=4)

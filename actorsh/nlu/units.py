@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from typing import Callable, Sequence, TypeVar
 
 from actorsh.nlu.normalize import to_hiragana
 from actorsh.nlu.phrase_match import is_boundary, is_function, is_negation
@@ -18,6 +19,7 @@ from actorsh.nlu.tokenize import Token
 
 _NOISE_RE = re.compile(r"^[\x00-\x2f\x3a-\x40\x5b-\x60\x7b-\x7f\d]+$")
 _QUIET_POS = frozenset({"副詞", "形状詞", "形容詞", "名詞", "接頭辞"})
+T = TypeVar("T")
 
 
 @dataclass
@@ -277,6 +279,34 @@ def chain_key(units: list[Unit] | tuple[Unit, ...]) -> str:
     """The lookup key of a run of units (``肩|落とす``); ``¬`` marks a negated last unit."""
     key = "|".join(unit.key for unit in units)
     return key + "|¬" if units and units[-1].negated else key
+
+
+def greedy_runs(units: Sequence[Unit], longest: int, shortest: int,
+                match: Callable[[tuple[Unit, ...]], T | None]) -> tuple[list[tuple[tuple[Unit, ...], T]], list[Unit]]:
+    """Greedy longest-first matching of runs of one clause's units: (matched runs, units left).
+
+    At each unit, runs of ``longest`` down to ``shortest`` units are offered to ``match``; the
+    first answer other than ``None`` takes the run, else the unit is left and the next is tried.
+    """
+    found: list[tuple[tuple[Unit, ...], T]] = []
+    left: list[Unit] = []
+    by_clause: dict[int, list[Unit]] = {}
+    for unit in units:
+        by_clause.setdefault(unit.clause, []).append(unit)
+    for clause_units in by_clause.values():
+        start = 0
+        while start < len(clause_units):
+            for length in range(min(longest, len(clause_units) - start), shortest - 1, -1):
+                run = tuple(clause_units[start : start + length])
+                answer = match(run)
+                if answer is not None:
+                    found.append((run, answer))
+                    start += length
+                    break
+            else:
+                left.append(clause_units[start])
+                start += 1
+    return found, left
 
 
 def full_key(units: list[Unit] | tuple[Unit, ...]) -> str:

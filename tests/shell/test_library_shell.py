@@ -12,12 +12,18 @@ from actorsh.cli import main
 from tests.library.synthetic import write_foreign_library
 
 
-def test_shell_presents_imported_clips(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+def _imported(tmp_path: Path, capsys) -> Path:  # type: ignore[no-untyped-def]
+    """A two-style library imported from synthetic foreign BVH files."""
     source, library = tmp_path / "foreign", tmp_path / "library"
     write_foreign_library(source)
     assert main(["corpus", "import", str(source), "--label-pattern", r"walk_(style\d)_",
                  "--basic-map", "style0=joy,style1=sad", "--out", str(library)]) == 0
     capsys.readouterr()
+    return library
+
+
+def test_shell_presents_imported_clips(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    library = _imported(tmp_path, capsys)
     script = tmp_path / "script.txt"
     script.write_text("うきうき\n全然違う\nとぼとぼ\n惜しい\n決定\n", encoding="utf-8")
     out = tmp_path / "out"
@@ -42,11 +48,7 @@ def test_missing_library_is_a_data_error(tmp_path: Path) -> None:
 
 
 def test_library_clips_cannot_be_adjusted_and_say_so(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    source, library = tmp_path / "foreign", tmp_path / "library"
-    write_foreign_library(source)
-    assert main(["corpus", "import", str(source), "--label-pattern", r"walk_(style\d)_",
-                 "--basic-map", "style0=joy,style1=sad", "--out", str(library)]) == 0
-    capsys.readouterr()
+    library = _imported(tmp_path, capsys)
     script = tmp_path / "script.txt"
     script.write_text("うきうき\nもっとゆっくり\n大股で\n", encoding="utf-8")
     code = main(["--corpus", str(library), "--script", str(script), "--json", "--seed", "3", "--out",
