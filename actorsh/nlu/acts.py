@@ -34,7 +34,8 @@ _KANJI_NUMBERS = {"一": 1, "二": 2, "三": 3, "四": 4, "五": 5, "六": 6, "�
 _COUNTERS = frozenset({"つ", "個", "回", "手", "歩", "段", "段階", "ステップ", "分", "コ", "度", "番"})
 _SCORE_WORDS = frozenset({"評価", "満足度", "満足", "星", "スコア", "点数", "採点"})
 _REQUEST_TAIL = frozenset({"下さる", "頂く", "くれる", "貰う", "欲しい", "見る", "為る", "頼む", "願う", "御", "置く",
-                           "良い", "宜しい", "出来る", "頂ける"})
+                           "良い", "宜しい", "出来る", "頂ける", "思う", "気"})
+"""What may follow the line's own request: requests, hedges (いいと思う), endings."""
 _MORE = frozenset({"もっと", "更に", "さらに", "もう", "少し", "一寸", "ちょい", "一声"})
 _PREDICATES = frozenset({"undo", "accept", "positive", "chitchat"})
 """Acts that count only as the line's own predicate (is_final)."""
@@ -82,6 +83,9 @@ def _number(token: Token) -> int | None:
 
 def undo_steps(tokens: Sequence[Token]) -> int | str | None:
     """二つ前 / 3個前 / ５回分 → the count; 最初 → ``"first"``; ``None`` when none is given."""
+    befores = [i for i, t in enumerate(tokens) if (t.lemma or t.surface) == "前"]
+    if len(befores) >= 2 and all(tokens[a + 1].surface == "の" and b == a + 2 for a, b in zip(befores, befores[1:])):
+        return len(befores)  # 前の前 = two back
     for i, token in enumerate(tokens):
         if (token.lemma or token.surface) in ("最初", "初め", "一番最初", "始め"):
             return "first"
@@ -184,6 +188,9 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         return Acts("accept", positions=positions, score=satisfaction_score(tokens))
     if "chitchat" in found:
         return Acts("chitchat", positions=positions)
+    score = satisfaction_score(tokens)
+    if score is not None and all(s.token.surface.isdigit() or s.token.surface in ("点", "満点") for s in sigs):
+        return Acts("accept", positions=frozenset(s.index for s in sigs), score=score)  # 「100点！」 alone
     if weak:
         return Acts(None, "fine", weak=True, positions=positions)
     return Acts(positions=positions)

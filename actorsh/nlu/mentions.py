@@ -43,6 +43,7 @@ class Mention:
     compared: bool = False
     preferred: bool = False
     weight: float = 1.0
+    factor: float = 1.0
 
     @property
     def asserted(self) -> bool:
@@ -131,6 +132,8 @@ def decide(mentions: Sequence[Mention], emphatic: bool = False) -> Feeling:
     ruled_out = {b for m in mentions if not m.asserted for b in m.basics if len(m.basics) == 1}
     asserted = [m for m in mentions if m.asserted]
     if not asserted:
+        if not ruled_out:  # 嫌いじゃない: nothing clear is ruled out
+            return Feeling()
         first = next(m for m in mentions if not m.asserted)
         excluded = ordered(ruled_out)
         others = tuple(b for b in ordered(("joy", "sad", "angry", "fear")) if b not in excluded)
@@ -149,6 +152,7 @@ def decide(mentions: Sequence[Mention], emphatic: bool = False) -> Feeling:
     factor = 1.0
     if all(m.double for m in chosen):
         factor = EMPHATIC_FACTOR if emphatic else DOUBLE_NEGATION_FACTOR
+    factor *= min(m.factor for m in chosen) if all(m.factor < 1 for m in chosen) else max(m.factor for m in chosen)
     if not strong and cues:
         return _vote(chosen, ruled_out, factor)
     return _one_or_mixed(chosen, ruled_out, factor)

@@ -298,8 +298,9 @@ def find_phrases(tokens: Sequence[Token], tables: Tables, sigs: Sequence[Sig] | 
         if span is not None and not any(is_derived(tokens, sigs[i].index) for i in span):
             return [PhraseMatch(rule, tuple(sigs[i].index for i in span))]
     partial = [rule for rule in tables.phrases if not rule.whole]
+    filler = lambda sig: bool(sig.keys & fillers)  # noqa: E731 — 全然イメージと違う is 全然違う
     return [PhraseMatch(partial[number], tuple(sigs[i].index for i in span))
-            for number, span in find_rules(sigs, ruleset(tables, "phrases"))]
+            for number, span in find_rules(sigs, ruleset(tables, "phrases"), transparent=filler)]
 
 
 _BOUNDARY_SURFACES = frozenset("、。,.!?！？;；:：…・")

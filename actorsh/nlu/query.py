@@ -23,7 +23,7 @@ _QUOTE_RE = re.compile(r"[「『\"“'‘]([^」』\"”'’]{1,30})[」』\"”
 _MEANING = frozenset({"意味", "どんな", "どういう", "どう", "何", "なに", "違い", "違う", "入る", "近い",
                       "含む", "属する", "感じ", "気持ち", "感情", "指す", "例えば"})
 _ABILITY = frozenset({"出来る", "できる", "可能", "方法", "やり方"})
-_HOW = ("どうやって", "どうしたら", "どうやったら")
+_HOW = ("どうやって", "どうしたら", "どうやったら", "どうやる", "どうすれば", "どうする")
 _WALK_REF = frozenset({"今", "此れ", "これ", "此の", "この"})
 _WALK_ASK = frozenset({"感情", "気持ち", "言葉", "気分", "何", "どんな"})
 _REQUEST = frozenset({"願う", "頂く", "頂ける", "貰う", "もらえる", "下さる", "くれる"})
@@ -33,6 +33,7 @@ _TOPICS: tuple[tuple[str, frozenset[str]], ...] = (
     ("adjust", frozenset({"腕", "振り", "速さ", "早い", "速い", "歩幅", "姿勢", "変える", "背筋", "速度", "スピード",
                           "足", "調整", "パラメータ"})),
     ("replay", frozenset({"もう一度", "再生", "見直す"})),
+    ("save", frozenset({"保存", "セーブ", "書き出す", "ファイル", "BVH", "bvh", "エクスポート"})),
     ("scope", frozenset({"以外", "他", "ほか", "走る", "踊る", "喋る"})),
 )
 
@@ -48,7 +49,7 @@ class Query:
     words
         For ``word``: the words asked about, as typed (quotes removed), in order.
     about
-        For ``shell``: ``undo`` ``quit`` ``adjust`` ``replay`` ``scope`` or ``help``.
+        For ``shell``: ``undo`` ``quit`` ``adjust`` ``replay`` ``save`` ``scope`` or ``help``.
     """
 
     topic: str
@@ -115,6 +116,11 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
     lemmas = _lemmas(tokens)
     question = is_question(text, tokens)
     marked = bool(_QUOTE_RE.search(text)) or any(t.surface in ("って", "とは") for t in tokens)
+    how = question and (bool(lemmas & _ABILITY) or any(h in text for h in _HOW)) and not lemmas & _REQUEST
+    if how:  # 「戻るのってどうやるの？」: how to use the shell, before any word question
+        for about, cue in _TOPICS:
+            if lemmas & cue:
+                return Query("shell", about=about)
     if question and "違い" in lemmas and not marked:  # 「イライラとむかむかの違いは？」
         words = _compared_words(tokens)
         if len(words) >= 2:
@@ -128,8 +134,7 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
             return Query("word", words=words)
     if question and lemmas & _WALK_REF and lemmas & _WALK_ASK and ("感情" in lemmas or "気持ち" in lemmas):
         return Query("walk")
-    ability = lemmas & _ABILITY or any(t.lemma in ("られる", "れる") and t.pos == "助動詞" for t in tokens) \
-        or any(how in text for how in _HOW)
+    ability = lemmas & _ABILITY or any(t.lemma in ("られる", "れる") and t.pos == "助動詞" for t in tokens)
     if question and ability and not lemmas & _REQUEST:
         for about, cue in _TOPICS:
             if lemmas & cue:

@@ -31,6 +31,8 @@ from actorsh.nlu.tables import Tables
 from actorsh.nlu.tokenize import Token
 from actorsh.nlu.units import Unit, analyse, candidates
 
+EXCESS_FACTOR = 1.3
+"""悲しすぎる: the feeling ×1.3; 落ち込みすぎないで: ÷1.3 (not too much)."""
 _MANNER_AFTER = frozenset({"そう", "気", "げ", "様", "よう", "みたい", "ぽい", "っぽい", "ながら", "感じ", "様子", "風",
                            "歩く", "為る", "つつ"})
 _LETTERS_RE = re.compile(r"[ぁ-ゖァ-ヺ一-鿿々]")
@@ -112,7 +114,8 @@ def _mention(hit: Hit, strength: int, tokens: Sequence[Token]) -> Mention:
         surface = "".join(t.surface for t in tokens)
     return Mention(basics or ("joy", "sad", "angry", "fear"), r.word, r.match, surface, strength,
                    negated=hit.negated, double=any(u.double_negated for u in units),
-                   compared=any(u.compared for u in units), preferred=any(u.preferred for u in units))
+                   compared=any(u.compared for u in units), preferred=any(u.preferred for u in units),
+                   factor={1: EXCESS_FACTOR, -1: 1 / EXCESS_FACTOR}.get(units[-1].excess, 1.0))
 
 
 def _covered(units: Sequence[Unit]) -> set[int]:
@@ -180,6 +183,10 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     actions = find_actions(tokens, sigs, tables)  # 踊って: a request, before 踊るように may read it
     skip = (frozenset() if acts.weak else acts.positions) | {sigs[i].index for _, span in actions for i in span}
     kaomoji, kaomoji_positions = _kaomoji(tokens, text, tables)
+    shout = tables.exclamations.get(text.rstrip("!?！？。、~ー…."))  # わーい, ぐすん: a whole line only
+    if shout is not None:
+        kaomoji.append(Mention(shout.basics, None, "idiom", shout.text, STRONG))
+        kaomoji_positions |= set(range(len(tokens)))
     stop = tables.fillers
     analysis = analyse(tokens, skip, quiet=frozenset(kaomoji_positions), degree_words=tables.degree_words,
                        stop_words=stop, aliases=tables.dialect)

@@ -36,7 +36,7 @@ ACTS: tuple[str, ...] = ("feedback", "positive", "accept", "continue", "undo", "
 FEEDBACK_VALUES: tuple[str, ...] = ("coarse", "medium", "fine", "refine")
 GAIT_KINDS: tuple[str, ...] = ("phrase", "part", "size", "keep", "action")
 DIALECT_KINDS: tuple[str, ...] = ("lemma", "text", "filler")
-EXPRESSION_KINDS: tuple[str, ...] = ("word", "slang", "kaomoji")
+EXPRESSION_KINDS: tuple[str, ...] = ("word", "slang", "kaomoji", "exclamation")
 
 FILES: dict[str, tuple[str, ...]] = {
     "phrases.tsv": ("act", "value", "pattern", "flags"),
@@ -117,6 +117,7 @@ class Tables:
     idioms: tuple[TextEntry, ...]
     expressions: tuple[TextEntry, ...]
     kaomoji: tuple[TextEntry, ...]
+    exclamations: dict[str, TextEntry]
     events: tuple[TextEntry, ...]
     gait: tuple[GaitRule, ...]
 
@@ -306,8 +307,9 @@ def _load(directory: Path, _stamp: tuple[tuple[int, int], ...]) -> Tables:
         phrases=phrases, fixed=fixed, degrees=_load_degrees(directory / "degrees.tsv"),
         dialect=dialect, rewrites=rewrites, fillers=fillers,
         idioms=_load_text(directory / "idioms.tsv", "idioms.tsv"),
-        expressions=tuple(e for e in expressions if e.kind != "kaomoji"),
+        expressions=tuple(e for e in expressions if e.kind not in ("kaomoji", "exclamation")),
         kaomoji=tuple(e for e in expressions if e.kind == "kaomoji"),
+        exclamations={normalize(e.text).kana_text: e for e in expressions if e.kind == "exclamation"},
         events=_load_text(directory / "events.tsv", "events.tsv"),
         gait=_load_gait(directory / "gait.tsv"),
     )

@@ -20,6 +20,7 @@ from actorsh.nlu.tokenize import Token
 _NOISE_RE = re.compile(r"^[\x00-\x2f\x3a-\x40\x5b-\x60\x7b-\x7f\d]+$")
 _QUIET_POS = frozenset({"副詞", "形状詞", "形容詞", "名詞", "接頭辞"})
 T = TypeVar("T")
+_EXCESS = frozenset({"過ぎる", "過ぎ"})
 
 
 @dataclass
@@ -50,6 +51,9 @@ class Unit:
         The feeling the walk should be less like (「AよりB」「AっていうよりB」).
     preferred
         Marked as the one meant (「悲しみ寄り」「むしろ…」).
+    excess
+        ``1`` after 過ぎる (悲しすぎる: very), ``-1`` when that is negated (落ち込みすぎないで: not
+        too much — the feeling, weaker, not its negation); ``excess_at`` is the 過ぎ token.
     """
 
     key: str
@@ -64,6 +68,8 @@ class Unit:
     negation_end: int | None = None
     compared: bool = False
     preferred: bool = False
+    excess: int = 0
+    excess_at: int = -1
 
     @property
     def negated(self) -> bool:
@@ -208,6 +214,11 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             _mark_last(result.units, clause, "compared")
             i += used
             continue
+        if (token.lemma or "") in _EXCESS and result.units and result.units[-1].clause == clause \
+                and result.units[-1].last >= i - 1 and not result.units[-1].stop:
+            result.units[-1].excess, result.units[-1].excess_at = 1, i  # 悲しすぎる, 落ち込みすぎ
+            i += 1
+            continue
         if (token.lemma or token.surface) in ("寧ろ", "むしろ"):
             prefer_next = True
             i += 1
@@ -270,6 +281,9 @@ def _negate_last(units: list[Unit], clause: int, position: int) -> None:
         if unit.clause != clause:
             return
         if not unit.stop:
+            if unit.excess == 1 and 0 < position - unit.excess_at <= 2:
+                unit.excess = -1  # 「〜すぎないで」: not too much
+                return
             unit.negations += 1
             unit.negation_end = position
             return

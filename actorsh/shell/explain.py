@@ -47,6 +47,8 @@ _SHELL: dict[str, tuple[str, str]] = {
                "『肘を曲げて』『キョロキョロしながら』。",
                "Yes, the walk shown can be changed: 『もっとゆっくり』『大股で』『背筋を伸ばして』『腕をもっと振って』…"),
     "replay": ("『もう一回』で今の歩行をもう一度見せます。", "『もう一回』 shows the walk again."),
+    "save": ("見せた歩行はすべて BVH ファイルとして自動で書き出しています（最新は latest.bvh）。",
+             "Every walk shown is written as a BVH file automatically (the newest is latest.bvh)."),
     "scope": ("できるのは気持ちを込めた歩き方と、その調整（速さ・歩幅・姿勢・腕の振り…）だけです。踊る・座る・話すなどはできません。",
               "I only walk: with a feeling, and with adjustments (speed, stride, posture, arm swing …). "
               "No dancing, sitting or talking."),

@@ -103,3 +103,14 @@ def test_no_idiom_reduces_to_a_body_part() -> None:
     index = text_index(tables, "idioms")
     assert sorted(parts & set(index.by_key)) == []  # 頭に来る is indexed with its light verb (by_full), not as 頭
     assert "頭|来る" in index.by_full
+
+
+GENERIC_VERBS = {"遣る", "取る", "出る", "来る", "行く", "付く", "付ける", "入る", "上げる", "上がる", "有る", "居る", "掛ける"}
+
+
+def test_no_entry_is_keyed_by_a_generic_verb() -> None:
+    """An entry whose key is a common verb alone (やったー → 遣る) would match any やる."""
+    from actorsh.nlu.resolve import text_index
+
+    index = text_index(load_tables(), "idioms")
+    assert sorted(set(index.by_key) & GENERIC_VERBS) == []
