@@ -77,13 +77,14 @@ class LearnedIndex:
     by_key: dict[str, str]
 
 
+_NO_WORDS = LearnedIndex({}, {})
 _LEARNED_CACHE: dict[tuple[tuple[str, str], ...], LearnedIndex] = {}
 
 
 def learned_index(user_lexicon: UserLexicon | None) -> LearnedIndex:
     """Index the learned words (cached by content)."""
     if user_lexicon is None or not user_lexicon.words:
-        return LearnedIndex({}, {})
+        return _NO_WORDS
     signature = tuple(sorted(user_lexicon.words.items()))
     cached = _LEARNED_CACHE.get(signature)
     if cached is not None:

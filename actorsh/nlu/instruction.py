@@ -21,6 +21,7 @@ Order of reading (intent before emotion; ``docs/nlu.md`` has the tables):
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -134,16 +135,25 @@ class Instruction:
         return body
 
 
+_REWRITE_RE: dict[int, tuple[Tables, re.Pattern[str] | None, dict[str, str]]] = {}
+
+
 def rewrite(text: str, tables: Tables) -> str:
     """``text`` with the spellings of ``dialect.tsv`` (kind ``text``) replaced (あかん → だめ)."""
+    cached = _REWRITE_RE.get(id(tables))
+    if cached is None or cached[0] is not tables:
+        anywhere = {variant: standard for variant, standard, at_end in tables.rewrites if not at_end}
+        pattern = re.compile("|".join(map(re.escape, sorted(anywhere, key=len, reverse=True)))) if anywhere else None
+        cached = _REWRITE_RE[id(tables)] = (tables, pattern, anywhere)
+    _, pattern, anywhere = cached
     for variant, standard, at_end in tables.rewrites:
         if at_end:  # a word at the end, after a particle or a break (でよろ, not よろよろ)
             stripped = text.rstrip(_TRAILING)
             before = stripped[-len(variant) - 1 : -len(variant)] if len(stripped) > len(variant) else ""
             if stripped.endswith(variant) and (not before or before in _AFTER_WORD):
                 text = stripped[: len(stripped) - len(variant)] + standard + text[len(stripped):]
-        elif variant in text:
-            text = text.replace(variant, standard)
+    if pattern is not None:
+        text = pattern.sub(lambda found: anywhere[found.group(0)], text)
     return clean_ime(text)
 
 

@@ -157,6 +157,9 @@ def clean_ime(text: str) -> str:
     return _STRAY_SOKUON_RE.sub("", text)
 
 
+_KATA_TO_HIRA = {code: code - 0x60 for code in range(0x30A1, 0x30F7)}
+
+
 def to_hiragana(text: str) -> str:
-    """Katakana → hiragana (other characters unchanged)."""
-    return jaconv.kata2hira(text)
+    """Katakana → hiragana (other characters unchanged; ヷ-ヺ and ー stay)."""
+    return text.translate(_KATA_TO_HIRA)

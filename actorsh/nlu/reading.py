@@ -83,7 +83,12 @@ def _offsets(tokens: Sequence[Token], text: str) -> list[tuple[int, int]]:
     return spans
 
 
+_WORDS_ONLY_RE = re.compile(r"^[ぁ-ゖァ-ヺー一-鿿々、。！？!?\s]*$")
+
+
 def _kaomoji(tokens: Sequence[Token], text: str, tables: Tables) -> tuple[list[Mention], set[int]]:
+    if _WORDS_ONLY_RE.match(text):  # no symbol or letter: no kaomoji to look for
+        return [], set()
     found: list[Mention] = []
     chars: set[int] = set()
     for entry in tables.kaomoji:

@@ -345,12 +345,43 @@ def resolve_units(
     mlask: Callable[[], MlaskIndex],
     phase: str = "all",
 ) -> tuple[list[Hit], list[Unit]]:
-    """Greedy longest-first lookup over each clause: (hits, units left unresolved)."""
+    """Greedy longest-first lookup over each clause: (hits, units left unresolved).
+
+    A run is tried only as long as the longest key that begins with its first unit's key
+    (most words begin none: their runs are one unit).
+    """
+    sources = [ml.by_key for ml in (mlask(),)] if phase == "weak" else \
+        [index.lemma, index.alias_lemma, learned.by_key, text_index(load_tables(), "idioms").by_key]
+    if phase == "all":
+        sources.append(mlask().by_key)
+    longest = _longest_keys(sources)
     found, unresolved = greedy_runs(list(units), MAX_WINDOW, 1,
-                                    lambda run: lookup(tokens, run, index, learned, mlask, phase))
+                                    lambda run: lookup(tokens, run, index, learned, mlask, phase),
+                                    lambda unit: longest.get(unit.key, 1))
     hits = [Hit(run, "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1]), resolution)
             for run, resolution in found]
     return hits, unresolved
+
+
+_LONGEST: dict[tuple[int, ...], tuple[tuple[object, ...], dict[str, int]]] = {}
+
+
+def _longest_keys(sources: Sequence[Any]) -> dict[str, int]:
+    """First unit key → the most units of a key beginning with it, over the ``sources`` tables."""
+    marker = tuple(id(s) for s in sources)
+    cached = _LONGEST.get(marker)
+    if cached is not None and all(a is b for a, b in zip(cached[0], sources)):
+        return cached[1]
+    longest: dict[str, int] = {}
+    for table in sources:
+        for key in table:
+            parts = [p for p in key.split("|") if p != "¬"]
+            if len(parts) > 1 and len(parts) > longest.get(parts[0], 1):
+                longest[parts[0]] = len(parts)
+    if len(_LONGEST) >= 16:
+        _LONGEST.clear()
+    _LONGEST[marker] = (tuple(sources), longest)
+    return longest
 
 
 def lookup_whole_text(text: str, index: WordIndex) -> Resolution | None:

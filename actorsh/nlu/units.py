@@ -296,11 +296,13 @@ def chain_key(units: list[Unit] | tuple[Unit, ...]) -> str:
 
 
 def greedy_runs(units: Sequence[Unit], longest: int, shortest: int,
-                match: Callable[[tuple[Unit, ...]], T | None]) -> tuple[list[tuple[tuple[Unit, ...], T]], list[Unit]]:
+                match: Callable[[tuple[Unit, ...]], T | None],
+                limit: Callable[[Unit], int] | None = None) -> tuple[list[tuple[tuple[Unit, ...], T]], list[Unit]]:
     """Greedy longest-first matching of runs of one clause's units: (matched runs, units left).
 
-    At each unit, runs of ``longest`` down to ``shortest`` units are offered to ``match``; the
-    first answer other than ``None`` takes the run, else the unit is left and the next is tried.
+    At each unit, runs of ``longest`` (or ``limit(unit)``, the longest key that begins with it)
+    down to ``shortest`` units are offered to ``match``; the first answer other than ``None``
+    takes the run, else the unit is left and the next is tried.
     """
     found: list[tuple[tuple[Unit, ...], T]] = []
     left: list[Unit] = []
@@ -310,7 +312,8 @@ def greedy_runs(units: Sequence[Unit], longest: int, shortest: int,
     for clause_units in by_clause.values():
         start = 0
         while start < len(clause_units):
-            for length in range(min(longest, len(clause_units) - start), shortest - 1, -1):
+            top = longest if limit is None else min(longest, limit(clause_units[start]))
+            for length in range(min(top, len(clause_units) - start), shortest - 1, -1):
                 run = tuple(clause_units[start : start + length])
                 answer = match(run)
                 if answer is not None:
