@@ -110,9 +110,11 @@ def event_votes(units: Sequence[Unit], tables: Tables) -> tuple[dict[str, float]
     踏まれる); a negated unit only matches a cue written with its negation (謝られない), so
     負けなかった is no cue of 負ける. A cue of two emotions gives each half its weight.
     """
-    index = text_index(tables, "events")
     votes: dict[str, float] = {}
     found: list[tuple[Unit, TextEntry]] = []
+    if not units:
+        return votes, found
+    index = text_index(tables, "events")
     for run, entries in greedy_runs(units, 3, 1, lambda run: index.by_key.get(chain_key(run)))[0]:
         entry = entries[0]
         for basic in entry.basics:

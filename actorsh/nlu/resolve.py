@@ -350,6 +350,9 @@ def resolve_units(
     A run is tried only as long as the longest key that begins with its first unit's key
     (most words begin none: their runs are one unit).
     """
+    units = list(units)
+    if not units:  # nothing to read: no index is built for it (ML-Ask takes ≈ 0.2–0.6 s)
+        return [], []
     sources = [ml.by_key for ml in (mlask(),)] if phase == "weak" else \
         [index.lemma, index.alias_lemma, learned.by_key, text_index(load_tables(), "idioms").by_key]
     if phase == "all":
