@@ -251,7 +251,8 @@ class Session:
         kinds = getattr(self.policy, "feedback_kinds", ("coarse", "medium", "fine"))
         move = kind if kind in kinds else "fine"  # refine: a policy without it takes its finest step
         step = self.policy.feedback(move, ins.intensity if ins.intensity != 1.0 else None)
-        return self._moved(text, "feedback", step, feedback=kind, intensity=ins.intensity)
+        turn = self._moved(text, "feedback", step, feedback=kind, intensity=ins.intensity)
+        return replace(turn, negated=tuple(ins.excluded)) if ins.negated else turn
 
     def _moved(self, text: str, intent: str, step: Step, *, feedback: str | None = None, extra: str = "",
                intensity: float = 1.0) -> Turn:
