@@ -228,7 +228,7 @@ def parse_instruction(
             "weak": acts.weak, "steps": acts.steps, "score": acts.score})
     mlask_source = (lambda: mlask) if mlask is not None else default_index
     reading = read_feelings(tokens, sigs, clause_ids(tokens), tables, index, learned_index(user_lexicon),
-                            mlask_source, norm.text, acts)
+                            mlask_source, norm.text, acts, raw.strip())
     record(reading.trace())
     return _decide(done, acts, reading, tokens, lambda: read_typo(kana, tokens, lexicon))
 

@@ -35,7 +35,7 @@ STOP_LEMMAS: frozenset[str] = frozenset(
     "良い 無い 元 事 物 所 時 気 の ちゃん 君 さん 一 二 お願い 願う 下さる 頂く 欲しい 今度 次 "
     "もう 又 まだ 一緒 ゆっくり 速い 早い 遅い 普通 ちょっと 少し 気持ち 心情 感情 訳 言う 思う "
     "見る 見える 演技 演じる 表現 出す 具合 調子 程 位 くらい ぐらい 奴 やつ 今 此の 其の 彼の さっき 先程 前回 "
-    "今回 最初 最後 バージョン パターン 要る".split()
+    "今回 最初 最後 バージョン パターン 要る 駄目 だめ ダメ ずっと いつも 時々 段々 だんだん どんどん 少しずつ".split()
 )
 """Content lemmas that are never feeling candidates (walking, "feeling", light verbs …).
 

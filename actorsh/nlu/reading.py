@@ -110,13 +110,15 @@ def _negated_phrase(tokens: Sequence[Token], hit: Hit) -> str:
     return "".join(t.surface for t in tokens[hit.units[0].first : end + 1])
 
 
-def _mention(hit: Hit, strength: int, tokens: Sequence[Token]) -> Mention:
+def _mention(hit: Hit, strength: int, tokens: Sequence[Token], typed: str = "") -> Mention:
     r = hit.resolution
     basics = (r.basic,) if r.basic else tuple(r.choices)
     units = hit.units
     surface = _negated_phrase(tokens, hit) if hit.negated else hit.surface
+    if not hit.negated and len(units) == 1:
+        surface = dictionary_form(units[0], tokens)  # 『引く』, never 『引い』
     if not _LETTERS_RE.search(surface):  # a piece of a kaomoji: quote the whole line, never 『́』
-        surface = "".join(t.surface for t in tokens)
+        surface = typed or "".join(t.surface for t in tokens)
     return Mention(basics or ("joy", "sad", "angry", "fear"), r.word, r.match, surface, strength,
                    negated=hit.negated, double=any(u.double_negated for u in units),
                    compared=any(u.compared for u in units), preferred=any(u.preferred for u in units),
@@ -183,8 +185,9 @@ def _request(tokens: Sequence[Token], sigs: Sequence[Sig]) -> bool:
 
 def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
                   index: WordIndex, learned: LearnedIndex, mlask: Callable[[], MlaskIndex], text: str,
-                  acts: Acts) -> Reading:
-    """Read one line (module docstring); ``acts`` are its control phrases (their words are taken)."""
+                  acts: Acts, typed: str = "") -> Reading:
+    """Read one line (module docstring); ``acts`` are its control phrases (their words are taken);
+    ``typed`` is the line as typed (quoted whole when a kaomoji is asked about)."""
     actions = find_actions(tokens, sigs, tables)  # 踊って: a request, before 踊るように may read it
     skip = (frozenset() if acts.weak else acts.positions) | {sigs[i].index for _, span in actions for i in span}
     kaomoji, kaomoji_positions = _kaomoji(tokens, text, tables)
@@ -215,7 +218,8 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     cue_units = {id(u) for u, _ in cues}
     left = [u for u in remaining if id(u) not in cue_units]
     weak_hits, unresolved = resolve_units(tokens, left, index, learned, mlask, "weak")
-    mentions = [_mention(h, STRONG, tokens) for h in strong_hits] + [_mention(h, WEAK, tokens) for h in weak_hits]
+    mentions = [_mention(h, STRONG, tokens, typed) for h in strong_hits] + \
+        [_mention(h, WEAK, tokens, typed) for h in weak_hits]
     mentions += [Mention(entry.basics, None, "situation", unit.surface, CUE, negated=False, weight=entry.weight)
                  for unit, entry in cues] + kaomoji
     emphatic = any(m.double for m in mentions) and any(  # 「〜ないわけがない」, not 「わけじゃない」

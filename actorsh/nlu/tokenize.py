@@ -132,7 +132,8 @@ def _rejoin_katakana(tokens: list[Token]) -> list[Token]:
             retry = _raw_tokens(jaconv.kata2hira("".join(t.surface for t in run)))
             odd = any(t.pos in ("接頭辞", "記号", "補助記号") or t.unknown for t in run)
             grammar = any(t.pos in _GRAMMAR for t in retry) and not any(t.pos in _GRAMMAR for t in run)
-            if retry and not any(t.unknown for t in retry) and ((odd and len(retry) < len(run)) or grammar):
+            single = len(retry) == 1 and retry[0].pos in ("形容詞", "動詞", "形状詞", "副詞")  # カナ|シイ → 悲しい
+            if retry and not any(t.unknown for t in retry) and ((odd and len(retry) < len(run)) or grammar or single):
                 result.extend(retry)
                 i = j
                 continue

@@ -252,7 +252,7 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             head = tokens[i + 1]
             key = _key(token) + _key(head, aliases)
             unit = Unit(key, token.surface + head.surface, _reading(token) + _reading(head), head.pos, i, i + 1, clause)
-            unit.stop = _key(head) in STOP_LEMMAS
+            unit.stop = _key(head) in STOP_LEMMAS or _key(head) in stop_words  # お手数 is a formula too
             i += 2
         else:
             unit = Unit(_key(token, aliases), token.surface, _reading(token), token.pos, i, i, clause)
