@@ -68,7 +68,7 @@ def parallel_trial(shells: int, words: list[list[str]], home: Path) -> tuple[int
     children = []
     for index, mine in enumerate(words):
         script = "".join(f"{word}\n{(index + k) % 4 + 1}\n" for k, word in enumerate(mine))
-        child = subprocess.Popen([sys.executable, "-m", "actorsh", "--script", "-", "--json", "--seed", str(index),
+        child = subprocess.Popen([sys.executable, "-m", "actorsh", "--script", "-", "--json", "--learn", "--seed", str(index),
                                   "--out", str(home / f"out{index}")], stdin=subprocess.PIPE,
                                  stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=_env(home))
         children.append((child, script, index))
@@ -115,7 +115,7 @@ class Shell:
     """One ``actorsh --script - --json`` process driven line by line."""
 
     def __init__(self, home: Path, name: str) -> None:
-        self.child = subprocess.Popen([sys.executable, "-m", "actorsh", "--script", "-", "--json", "--seed", "1",
+        self.child = subprocess.Popen([sys.executable, "-m", "actorsh", "--script", "-", "--json", "--learn", "--seed", "1",
                                        "--out", str(home / f"out-{name}")], stdin=subprocess.PIPE,
                                       stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=_env(home))
 

@@ -130,18 +130,102 @@ def _step_lines(step: dict[str, Any]) -> list[str]:
                    f"the whole input {how} the lexicon's “{step['word']}” → {_feeling(step['word'], step['basic'])}")]
     if kind == "symbols":
         return [tr(f"記号・顔文字から気持ちを読みました（{step['detail']}）", f"read a feeling from symbols ({step['detail']})")]
+    if kind == "acts":
+        return _acts_sentence(step)
+    if kind == "feelings":
+        return _feelings_lines(step)
+    if kind == "query":
+        about = tr("・", ", ").join(_q(w) for w in step.get("words") or [])
+        return [tr(f"質問です（{about or 'シェルの使い方'}について）", f"a question (about {about or 'the shell'})")]
     if kind == "result":
         return []
     rest = "  ".join(f"{k}={v}" for k, v in step.items() if k != "step")
     return [f"{kind}: {rest}"]
 
 
+_ACT = {"positive": ("「いい」という評価", "a “that's right”"),
+        "continue": ("「続けて」（その方向でもう少し）", "“go on” (more that way)"),
+        "chitchat": ("あいさつ・雑談", "small talk"),
+        "help": _INTENT["help"], "quit": _INTENT["quit"], "replay": _INTENT["replay"],
+        "accept": _INTENT["accept"], "undo": ("戻す", "undo")}
+
+
 def _phrase_meaning(match: dict[str, Any]) -> str:
-    if match["intent"] == "feedback":
-        return tr(f"評価「{tr(*_FEEDBACK[match['value']])}」", f"the feedback “{tr(*_FEEDBACK[match['value']])}”") \
-            if match["value"] in _FEEDBACK else str(match["value"])
-    key = match["value"] if match["intent"] == "command" else match["intent"]
-    return tr(*_INTENT[key]) if key in _INTENT else f"{match['intent']} {match['value']}"
+    act, value = match["act"], match["value"]
+    if act == "feedback" and value in _FEEDBACK:
+        return tr(f"評価「{tr(*_FEEDBACK[value])}」", f"the feedback “{tr(*_FEEDBACK[value])}”")
+    meaning = tr(*_ACT[act]) if act in _ACT else str(act)
+    weak = tr("（感情語がないときだけ）", " (only when no feeling is named)") if match.get("weak") else ""
+    return meaning + weak
+
+
+def _param_name(name: str) -> str:
+    from actorsh.motion.params import SPEC_BY_NAME
+
+    spec = SPEC_BY_NAME.get(name)
+    return tr(spec.ja.split("（")[0], spec.en.split(" (")[0]) if spec is not None else name
+
+
+def _acts_sentence(step: dict[str, Any]) -> list[str]:
+    intent = step.get("intent")
+    if intent is None:
+        return []
+    if intent == "feedback":
+        what = tr(*_FEEDBACK.get(step["feedback"], (step["feedback"], step["feedback"])))
+        line = tr(f"歩行への評価: 「{what}」", f"about the walk: “{what}”")
+    elif intent == "undo":
+        count = step.get("steps")
+        where = (tr("最初の歩行へ", "to the first walk") if count == "first" else
+                 tr(f"{count} つ前の歩行へ", f"{count} walks back") if count not in (None, 1) else
+                 tr("一つ前の歩行へ", "to the previous walk"))
+        line = tr(f"指示: 戻す（{where}）", f"instruction: undo ({where})")
+    elif intent == "accept" and step.get("score") is not None:
+        line = tr(f"指示: {tr(*_INTENT['accept'])}、満足度 {step['score']}", f"instruction: accept, satisfaction {step['score']}")
+    else:
+        line = tr(f"指示: {tr(*_INTENT.get(intent, (intent, intent)))}", f"instruction: {tr(*_INTENT.get(intent, (intent, intent)))}")
+    if step.get("weak"):
+        line += tr("（感情語があればそちらを優先）", " (a feeling named in the line wins)")
+    return [line]
+
+
+def _mention_sentence(mention: dict[str, Any]) -> str:
+    """「怒りじゃなく」は語彙の『怒って』と別の書き方で一致 → 怒り（打ち消されています）."""
+    how = tr(*_MATCH.get(mention["match"], (mention["match"], mention["match"])))
+    target = tr(f"語彙の『{mention['word']}』", f"the lexicon's “{mention['word']}”") if mention["word"] else ""
+    basics = mention["basics"]
+    feeling = label(basics[0]) if len(basics) == 1 else tr(f"{labels(tuple(basics))}のどれか", f"one of {labels(tuple(basics))}")
+    if mention["match"] == "situation":
+        head = tr(f"{_q(mention['surface'])}は気持ちを伴う場面・言い回し", f"{_q(mention['surface'])} is a situation or idiom")
+    elif target:
+        head = tr(f"{_q(mention['surface'])}は{target}{how}", f"{_q(mention['surface'])} {how} {target}")
+    else:
+        head = tr(f"{_q(mention['surface'])}は{how.removeprefix('と').removeprefix('が')}", f"{_q(mention['surface'])} {how}")
+    marks = [text for flag, text in (("double", ("二重に打ち消されて弱く肯定", "doubly negated: weakly meant")),
+                                     ("negated", ("打ち消されています", "negated")),
+                                     ("compared", ("比べる側（〜より）", "the one compared against")),
+                                     ("preferred", ("こちらが本命", "the one meant"))) if mention.get(flag)]
+    if mention.get("double"):
+        marks = marks[:1]
+    note = tr(f"（{'、'.join(tr(*m) for m in marks)}）", f" ({', '.join(tr(*m) for m in marks)})") if marks else ""
+    return tr("照合: ", "lookup: ") + f"{head} → {feeling}{note}"
+
+
+def _feelings_lines(step: dict[str, Any]) -> list[str]:
+    lines = [_mention_sentence(m) for m in step["mentions"]]
+    if step["degree"]["words"]:
+        words = tr("・", ", ").join(_q(w) for w in step["degree"]["words"])
+        lines.append(tr(f"程度を表す言葉: {words} → 強さ ×{step['degree']['factor']}",
+                        f"degree words: {words} → strength ×{step['degree']['factor']}"))
+    if step["gait"]:
+        changes = tr("、", ", ").join(f"{_param_name(name)} {'+' if value > 0 else '−'}" for name, value in step["gait"].items())
+        lines.append(tr(f"歩き方の調整: {changes}", f"gait changes: {changes}"))
+    if step["actions"]:
+        lines.append(tr(f"歩く以外の頼み: {'・'.join(map(str, step['actions']))}",
+                        f"requests other than walking: {', '.join(map(str, step['actions']))}"))
+    if step["unresolved"]:
+        words = tr("・", ", ").join(_q(w) for w in step["unresolved"])
+        lines.append(tr(f"気持ちの分からない言葉: {words}", f"words with no known feeling: {words}"))
+    return lines
 
 
 def _hit_sentence(hit: dict[str, Any]) -> str:
@@ -167,12 +251,26 @@ def _result_sentence(body: dict[str, Any]) -> str:
     intent = body["intent"]
     strength = tr(f"（強さ {body['intensity']}）", f" (strength {body['intensity']})") if body["intensity"] != 1.0 else ""
     feeling = _feeling(body["word"], body["basic"]) if body["basic"] else ""
+    excluded = body.get("excluded") or []
+    without = tr(f"（{labels(tuple(excluded))}は入れない）", f" (without {labels(tuple(excluded))})") if excluded else ""
     if intent == "emotion":
-        return tr(f"{feeling}の気持ちで歩く指示です{strength}。", f"walk with the feeling {feeling}{strength}.")
+        if not feeling and body.get("question"):
+            return tr(f"気持ちが一つに決まらないので尋ねます{without}。", f"no single feeling: the shell asks{without}.")
+        if not feeling:
+            return tr(f"いまの気持ちのまま強さを変える指示です{strength}{without}。",
+                      f"keep the feeling, change its strength{strength}{without}.")
+        return tr(f"{feeling}の気持ちで歩く指示です{strength}{without}。", f"walk with the feeling {feeling}{strength}{without}.")
+    if intent == "adjust":
+        changes = tr("、", ", ").join(f"{_param_name(name)} {'+' if value > 0 else '−'}" for name, value in body["adjust"].items())
+        return tr(f"いまの歩行の歩き方を変える指示です（{changes}）。", f"change the walk shown ({changes}).")
+    if intent == "explain":
+        return tr("質問への答えです（歩行は変わりません）。", "an answer to a question (the walk does not change).")
     if intent == "feedback":
         kind = tr(*_FEEDBACK.get(body["feedback"], (body["feedback"], body["feedback"])))
         also = tr(f"。気持ちを{feeling}に変えます{strength}", f"; change the feeling to {feeling}{strength}") if feeling else ""
         return tr(f"評価「{kind}」です{also}。", f"the feedback “{kind}”{also}.")
+    if intent == "undo":
+        return _acts_sentence({"intent": "undo", "steps": body.get("undo_steps")})[0].split(": ", 1)[1] + tr("。", ".")
     if intent in ("accept", "undo", "replay"):
         return tr(f"{tr(*_INTENT[intent])}の指示です。", f"{tr(*_INTENT[intent])}.")
     if intent == "command":

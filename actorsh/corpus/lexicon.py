@@ -20,7 +20,7 @@ import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
-from typing import Callable, Iterator, Mapping
+from typing import Callable, Iterable, Iterator, Mapping
 
 from actorsh.errors import DataError, UsageError, os_reason
 from actorsh.motion.params import DEFAULTS, SPEC_BY_NAME
@@ -200,6 +200,20 @@ def _rows(path: Path, data: bytes, columns: tuple[str, ...]) -> Iterator[_Row]:
         raise _error(path, None, "見出し行がありません", "has no header row")
 
 
+def read_table(path: Path, columns: tuple[str, ...]) -> list[tuple[int, tuple[str, ...]]]:
+    """``(line, cells)`` of every data row of a lexicon TSV file, checked like the files above.
+
+    For the NLU's own tables in ``lexicon/`` (``actorsh.nlu.tables``): same header, comment and
+    empty-cell rules, same :class:`DataError` messages.
+    """
+    return [(row.line, row.cells) for row in _rows(path, _read_bytes(path), columns)]
+
+
+def table_error(path: Path, line: int | None, ja: str, en: str) -> DataError:
+    """A :class:`DataError` naming ``path`` and ``line`` (for rows :func:`read_table` returned)."""
+    return _error(path, line, ja, en)
+
+
 # ---------------------------------------------------------------------------------------
 # Parsing cells
 
@@ -350,16 +364,20 @@ def _load_aliases(path: Path, data: bytes, headwords: set[str]) -> Mapping[str, 
     return MappingProxyType(aliases)
 
 
-def _file_stamp(directory: Path) -> tuple[tuple[int, int], ...]:
-    """(mtime, size) of each file, so the cache notices edits; (-1, -1) for a missing file."""
+def file_stamps(directory: Path, names: Iterable[str]) -> tuple[tuple[int, int], ...]:
+    """(mtime, size) of each file, so a cache notices edits; (-1, -1) for a missing file."""
     stamps = []
-    for name in FILES:
+    for name in names:
         try:
             stat = (directory / name).stat()
             stamps.append((stat.st_mtime_ns, stat.st_size))
         except OSError:
             stamps.append((-1, -1))
     return tuple(stamps)
+
+
+def _file_stamp(directory: Path) -> tuple[tuple[int, int], ...]:
+    return file_stamps(directory, FILES)
 
 
 @functools.lru_cache(maxsize=16)

@@ -37,6 +37,12 @@ _REDUP_RE = re.compile(r"([ぁ-んァ-ヶ])[っッー]([ぁ-んァ-ヶ])\1\2")
 _JAPANESE_RE = re.compile(r"[ぁ-ゖァ-ヺ一-鿿㐀-䶿々〆]")
 _ASCII_WORD_RE = re.compile(r"[A-Za-z]+")
 _KANA_ONLY_RE = re.compile(r"^[ぁ-ゖー ]+$")
+_CHOO_RE = re.compile(r"(?:ちょ|チョ)[ー〜~]+(?=[ぁ-ゖァ-ヺ一-鿿])")
+"""「ちょー嬉しい」: casual 超 (very), before the long-vowel fold makes it ちょ (a little)."""
+_LAUGH_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿ー])\s*(?:[wｗ]+|\(笑\)|（笑）|笑)$")
+_STRAY_LETTER_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿])[A-Za-z](?=[ぁ-ゖァ-ヺ一-鿿]|$)")
+_SOKUON_RUN_RE = re.compile(r"[っッ]{2,}")
+_STRAY_SOKUON_RE = re.compile(r"(?<=し)っ(?=そう)")
 
 
 @dataclass(frozen=True)
@@ -128,13 +134,32 @@ def normalize(text: str) -> Normalized:
     if not isinstance(text, str):
         text = str(text)
     cleaned = strip_controls(unicodedata.normalize("NFKC", text))
-    folded = fold_elongation(cleaned)
+    folded = fold_elongation(_CHOO_RE.sub("超", cleaned))
     kana = romaji_to_kana(folded)
     if kana is not None:
         return Normalized(original=text, text=folded, kana_text=fold_elongation(kana), romaji=True)
     return Normalized(original=text, text=folded, kana_text=folded, romaji=False)
 
 
+def clean_ime(text: str) -> str:
+    """Undo common typing slips: a laugh mark at the end (ｗｗ, (笑)), one stray ASCII letter
+    between or after kana (もどしてt, びくびくいsながら), a doubled or stray っ (こわがっってる,
+    かなしっそう). Text without kana or kanji is left alone (ASCII commands, romaji).
+
+    >>> clean_ime("もどしてt"), clean_ime("ビビってる感じでw"), clean_ime("OK")
+    ('もどして', 'ビビってる感じで', 'OK')
+    """
+    if not has_japanese(text):
+        return text
+    text = _LAUGH_RE.sub("", text)
+    text = _STRAY_LETTER_RE.sub("", text)
+    text = _SOKUON_RUN_RE.sub("っ", text)
+    return _STRAY_SOKUON_RE.sub("", text)
+
+
+_KATA_TO_HIRA = {code: code - 0x60 for code in range(0x30A1, 0x30F7)}
+
+
 def to_hiragana(text: str) -> str:
-    """Katakana → hiragana (other characters unchanged)."""
-    return jaconv.kata2hira(text)
+    """Katakana → hiragana (other characters unchanged; ヷ-ヺ and ー stay)."""
+    return text.translate(_KATA_TO_HIRA)

@@ -11,28 +11,43 @@ alias         the typed characters equal an alias (トボトボ, ﾄﾎﾞﾄﾎ
 lemma         lemma chain equals a headword's (嬉しそうに → 嬉しい)      lemma
 alias lemma   lemma chain equals an alias's                               variant
 kana          hiragana of the typed characters equals a headword's        variant
-reading       hiragana lemma reading equals a word's (≥ 3 kana; おこってる)    reading
+reading       hiragana reading of a verb/adjective or unknown word equals a  reading
+              word's (≥ 3 kana; おこってる → 怒って, never さっき → 殺気)
 learned       the person's own lexicon                                    learned
 basic name    喜び, 悲しみ, 怒り, 恐怖, joy … (``word`` stays ``None``)    exact
+idiom         ``idioms.tsv`` and ``expressions.tsv`` (肩を落とす, 逆ギレ)    idiom
 ML-Ask        the ML-Ask dictionary, mapped onto the 4 basic emotions     lexicon
 ============  =========================================================  ==========
 
-A key that points at words of different basic emotions is ambiguous: the resolution
-carries ``choices`` and the instruction asks instead of guessing.
+The layers down to *idiom* are the **strong** phase, ML-Ask the **weak** one
+(:func:`resolve_units` runs one phase at a time: the instruction lets a gait request such as
+胸を張って claim its words before ML-Ask may read them as a feeling). A key that points at
+words of different basic emotions is ambiguous: the resolution carries ``choices`` and the
+instruction asks instead of guessing. :func:`event_votes` reads what is left as a situation
+(``events.tsv``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Iterable, Protocol, Sequence
 
 from actorsh.nlu.mlask_index import CLASS_JA, MlaskIndex, basic_of_classes
 from actorsh.nlu.normalize import normalize, to_hiragana
 from actorsh.nlu.phrase_match import is_function, is_negation
 from actorsh.nlu.phrases import BASIC_NAMES
-from actorsh.nlu.tokenize import Token, tokenize
-from actorsh.nlu.units import Unit, analyse, base_chain_key, candidates, chain_key
-from actorsh.nlu.user_lexicon import UserLexicon
+from actorsh.nlu.entries import (  # re-exported (__all__): the resolver's public names
+    LearnedIndex,
+    TextIndex,
+    entry_all_units,
+    entry_units,
+    event_votes,
+    learned_index,
+    text_index,
+)
+from actorsh.nlu.tables import Tables, TextEntry, load_tables
+from actorsh.nlu.tokenize import Token
+from actorsh.nlu.units import Unit, base_chain_key, chain_key, full_key, greedy_runs
 
 MAX_WINDOW = 4
 """Longest run of units looked up as one phrase (肩を落として is 2)."""
@@ -116,11 +131,37 @@ class WordIndex:
     alias_lemma: dict[str, tuple[WordLike, ...]]
     kana: dict[str, tuple[WordLike, ...]]
     reading: dict[str, tuple[WordLike, ...]]
+    full: dict[str, tuple[WordLike, ...]] = field(default_factory=dict)
 
 
-def entry_units(text: str) -> list[Unit]:
-    """Candidate units of a dictionary entry (headword, alias, learned word)."""
-    return candidates(analyse(tokenize(normalize(text).kana_text)))
+def full_hits(tokens: tuple[Token, ...], units: Sequence[Unit], tables: Tables, words: WordIndex) -> list[Hit]:
+    """Lexicon words and idioms matched *with* their stop words (頭に来た, 目を三角にして, 生きた心地が
+    しない): runs of 2–5 units of a clause, by :func:`~actorsh.nlu.units.full_key`."""
+    index = text_index(tables, "idioms")
+
+    def match(run: tuple[Unit, ...]) -> Resolution | None:
+        key = full_key(run)
+        if run[0].stop:
+            return None
+        if key in words.full:
+            found = _from_words(words.full[key], "lemma", "words")
+        elif key in index.by_full:
+            found = _from_entries(index.by_full[key], "idiom")
+        else:
+            return None
+        return replace(found, negation_included=any(u.negated for u in run))
+
+    hits = [Hit(run, "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1]), found)
+            for run, found in greedy_runs(units, 5, 2, match)[0]]
+    return hits
+
+
+def _from_entries(entries: tuple[TextEntry, ...], match: str, negation_included: bool = False) -> Resolution:
+    basics = tuple(b for b in ("joy", "sad", "angry", "fear") if any(b in e.basics for e in entries))
+    detail = entries[0].kind + ": " + entries[0].text
+    if len(basics) == 1:
+        return Resolution(None, basics[0], match, entries[0].kind, detail=detail, negation_included=negation_included)
+    return Resolution(None, None, match, entries[0].kind, basics, detail=detail, negation_included=negation_included)
 
 
 def _add(table: dict[str, list[WordLike]], key: str, word: WordLike) -> None:
@@ -138,13 +179,18 @@ def build_word_index(lexicon: LexiconLike) -> WordIndex:
     alias_lemma: dict[str, list[WordLike]] = {}
     kana: dict[str, list[WordLike]] = {}
     reading: dict[str, list[WordLike]] = {}
+    full: dict[str, list[WordLike]] = {}
     by_headword = {word.headword: word for word in lexicon.words}
     for word in lexicon.words:
         typed = normalize(word.headword).kana_text
         _add(exact, typed, word)
         _add(kana, to_hiragana(typed), word)
-        units = entry_units(word.headword)
-        _add(lemma, chain_key(units), word)
+        every = entry_all_units(word.headword)
+        units = [u for u in every if not u.stop]
+        if len(units) == 1 < len(every):  # 頭に来て is not every 頭: matched with its stop words
+            _add(full, full_key(every), word)
+        else:
+            _add(lemma, chain_key(units), word)
         given = to_hiragana(normalize(word.reading).kana_text) if word.reading else ""
         derived = "" if any(u.negated for u in units) else "".join(unit.reading for unit in units)
         for key in (given, derived):
@@ -157,13 +203,19 @@ def build_word_index(lexicon: LexiconLike) -> WordIndex:
         typed = normalize(variant).kana_text
         _add(alias_exact, typed, word)
         _add(kana, to_hiragana(typed), word)
-        _add(alias_lemma, chain_key(entry_units(variant)), word)
+        every = entry_all_units(variant)
+        units = [u for u in every if not u.stop]
+        if len(units) == 1 < len(every):
+            _add(full, full_key(every), word)
+        else:
+            _add(alias_lemma, chain_key(units), word)
 
     def freeze(table: dict[str, list[WordLike]]) -> dict[str, tuple[WordLike, ...]]:
         return {k: tuple(v) for k, v in table.items()}
 
     return WordIndex(
-        freeze(exact), freeze(alias_exact), freeze(lemma), freeze(alias_lemma), freeze(kana), freeze(reading)
+        freeze(exact), freeze(alias_exact), freeze(lemma), freeze(alias_lemma), freeze(kana), freeze(reading),
+        freeze(full),
     )
 
 
@@ -179,39 +231,6 @@ def word_index(lexicon: LexiconLike) -> WordIndex:
     if len(_INDEX_CACHE) >= 8:
         _INDEX_CACHE.clear()
     _INDEX_CACHE[id(lexicon)] = (lexicon, index)
-    return index
-
-
-@dataclass(frozen=True)
-class LearnedIndex:
-    """The person's lexicon by typed form and by unit chain."""
-
-    by_text: dict[str, str]
-    by_key: dict[str, str]
-
-
-_LEARNED_CACHE: dict[tuple[tuple[str, str], ...], LearnedIndex] = {}
-
-
-def learned_index(user_lexicon: UserLexicon | None) -> LearnedIndex:
-    """Index the learned words (cached by content)."""
-    if user_lexicon is None or not user_lexicon.words:
-        return LearnedIndex({}, {})
-    signature = tuple(sorted(user_lexicon.words.items()))
-    cached = _LEARNED_CACHE.get(signature)
-    if cached is not None:
-        return cached
-    by_text: dict[str, str] = {}
-    by_key: dict[str, str] = {}
-    for text, basic in signature:
-        by_text[normalize(text).kana_text] = basic
-        units = entry_units(text)
-        if units:
-            by_key.setdefault(chain_key(units), basic)
-    index = LearnedIndex(by_text, by_key)
-    if len(_LEARNED_CACHE) >= 8:
-        _LEARNED_CACHE.clear()
-    _LEARNED_CACHE[signature] = index
     return index
 
 
@@ -241,14 +260,18 @@ def lookup(
     index: WordIndex,
     learned: LearnedIndex,
     mlask: Callable[[], MlaskIndex],
+    phase: str = "all",
 ) -> Resolution | None:
     """Resolve one run of units through the layers (module docstring), or ``None``.
 
-    ``mlask`` is called only when every other layer failed (the index is built lazily).
+    ``phase``: ``strong`` (down to the idioms), ``weak`` (ML-Ask only) or ``all``. ``mlask`` is
+    called only when every other layer failed (the index is built lazily).
     """
     texts = _span_texts(tokens, units)
     base = base_chain_key(units)
     negated = units[-1].negated
+    if phase == "weak":
+        return _lookup_mlask(units, texts, base, negated, mlask)
     if negated:
         neg_key = chain_key(units)
         if neg_key in learned.by_key:
@@ -273,7 +296,8 @@ def lookup(
         if hira in index.kana:
             return _from_words(index.kana[hira], "variant", "words", detail=hira)
     reading = "".join(unit.reading for unit in units)
-    if len(reading) >= MIN_READING_CHARS and reading in index.reading:
+    conjugating = all(unit.pos in ("動詞", "形容詞") or tokens[unit.first].unknown for unit in units)
+    if conjugating and len(reading) >= MIN_READING_CHARS and reading in index.reading:
         return _from_words(index.reading[reading], "reading", "words", detail=reading)
     if base in learned.by_key:
         return Resolution(None, learned.by_key[base], "learned", "user")
@@ -284,6 +308,20 @@ def lookup(
         basic = BASIC_NAMES.get(text.lower())
         if basic is not None:
             return Resolution(None, basic, "exact", "basic")
+    idioms = text_index(load_tables(), "idioms")
+    if negated and chain_key(units) in idioms.by_key:
+        return _from_entries(idioms.by_key[chain_key(units)], "idiom", negation_included=True)
+    if texts[0] in idioms.by_text:  # the typed span is normalised text already
+        return _from_entries(idioms.by_text[texts[0]], "idiom")
+    if base in idioms.by_key:
+        return _from_entries(idioms.by_key[base], "idiom")
+    if phase == "strong":
+        return None
+    return _lookup_mlask(units, texts, base, negated, mlask)
+
+
+def _lookup_mlask(units: tuple[Unit, ...], texts: list[str], base: str, negated: bool,
+                  mlask: Callable[[], MlaskIndex]) -> Resolution | None:
     ml = mlask()
     if negated and chain_key(units) in ml.by_key:
         return _mlask(ml.by_key[chain_key(units)], negation_included=True)
@@ -305,28 +343,48 @@ def resolve_units(
     index: WordIndex,
     learned: LearnedIndex,
     mlask: Callable[[], MlaskIndex],
+    phase: str = "all",
 ) -> tuple[list[Hit], list[Unit]]:
-    """Greedy longest-first lookup over each clause: (hits, units left unresolved)."""
-    hits: list[Hit] = []
-    unresolved: list[Unit] = []
-    by_clause: dict[int, list[Unit]] = {}
-    for unit in units:
-        by_clause.setdefault(unit.clause, []).append(unit)
-    for clause_units in by_clause.values():
-        start = 0
-        while start < len(clause_units):
-            for length in range(min(MAX_WINDOW, len(clause_units) - start), 0, -1):
-                run = tuple(clause_units[start : start + length])
-                resolution = lookup(tokens, run, index, learned, mlask)
-                if resolution is not None:
-                    surface = "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1])
-                    hits.append(Hit(run, surface, resolution))
-                    start += length
-                    break
-            else:
-                unresolved.append(clause_units[start])
-                start += 1
+    """Greedy longest-first lookup over each clause: (hits, units left unresolved).
+
+    A run is tried only as long as the longest key that begins with its first unit's key
+    (most words begin none: their runs are one unit).
+    """
+    units = list(units)
+    if not units:  # nothing to read: no index is built for it (ML-Ask takes ≈ 0.2–0.6 s)
+        return [], []
+    sources = [ml.by_key for ml in (mlask(),)] if phase == "weak" else \
+        [index.lemma, index.alias_lemma, learned.by_key, text_index(load_tables(), "idioms").by_key]
+    if phase == "all":
+        sources.append(mlask().by_key)
+    longest = _longest_keys(sources)
+    found, unresolved = greedy_runs(list(units), MAX_WINDOW, 1,
+                                    lambda run: lookup(tokens, run, index, learned, mlask, phase),
+                                    lambda unit: longest.get(unit.key, 1))
+    hits = [Hit(run, "".join(t.surface for t in tokens[run[0].first : run[-1].last + 1]), resolution)
+            for run, resolution in found]
     return hits, unresolved
+
+
+_LONGEST: dict[tuple[int, ...], tuple[tuple[object, ...], dict[str, int]]] = {}
+
+
+def _longest_keys(sources: Sequence[Any]) -> dict[str, int]:
+    """First unit key → the most units of a key beginning with it, over the ``sources`` tables."""
+    marker = tuple(id(s) for s in sources)
+    cached = _LONGEST.get(marker)
+    if cached is not None and all(a is b for a, b in zip(cached[0], sources)):
+        return cached[1]
+    longest: dict[str, int] = {}
+    for table in sources:
+        for key in table:
+            parts = [p for p in key.split("|") if p != "¬"]
+            if len(parts) > 1 and len(parts) > longest.get(parts[0], 1):
+                longest[parts[0]] = len(parts)
+    if len(_LONGEST) >= 16:
+        _LONGEST.clear()
+    _LONGEST[marker] = (tuple(sources), longest)
+    return longest
 
 
 def lookup_whole_text(text: str, index: WordIndex) -> Resolution | None:
@@ -348,3 +406,10 @@ def lookup_symbols(text: str, mlask: Callable[[], MlaskIndex]) -> Resolution | N
     """An input that ML-Ask lists verbatim (kaomoji such as ``(>_<)``), or ``None``."""
     classes = mlask().by_surface.get(text)
     return _mlask(classes) if classes else None
+
+
+__all__ = [
+    "Hit", "LearnedIndex", "LexiconLike", "Resolution", "TextIndex", "WordIndex", "WordLike", "build_word_index",
+    "entry_all_units", "entry_units", "event_votes", "full_hits", "learned_index", "lookup", "lookup_symbols",
+    "lookup_whole_text", "resolve_units", "text_index", "word_index",
+]

@@ -6,6 +6,9 @@ here — corpus, model, policy, person's lexicon, output folder, sinks, session 
 handed to :class:`actorsh.shell.stage.Shell`; the REPL lives in :mod:`actorsh.shell.repl`, the
 script runner in :mod:`actorsh.shell.script`.
 
+Learned words are saved to the person's lexicon in the interactive shell; a script run keeps
+them for that run only unless ``--learn`` is given.
+
 Exit codes of a script run (``docs/shell.md`` §4): 0 every line processed (unknown input
 included); 2 bad usage (``--json`` with ``--pipe``, a shell option with a sub-command, …);
 3 an input file missing, unreadable or damaged (the script itself — also one that is not
@@ -73,6 +76,9 @@ def add_shell_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument("--realtime", action="store_true", help=tr(
         "--script で、見せた歩行ごとにその長さだけ待つ(--vmc・--web で各歩行を 1 回ずつ実時間で流す)",
         "with --script, wait out each presented walk's length (so --vmc / --web play every walk once in real time)"))
+    group.add_argument("--learn", action="store_true", help=tr(
+        "スクリプト実行でも覚えた言葉を自分の辞書に保存する(対話シェルでは常に保存)",
+        "save the words a script teaches into your own lexicon (the interactive shell always does)"))
     SHELL_OPTIONS.update({action.dest: (action.option_strings[0], action.default) for action in group._group_actions})
 
 
@@ -152,6 +158,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None, sinks: 
     lexicon = shipped_lexicon()
     weighted = not args.shell_unweighted
     parse = None
+    gaits: Any = None  # an imported library's clips cannot be regenerated: no adjust
     if getattr(args, "corpus", None):
         space, render, corpus_hash, model, parse = _library_space(args, weighted)
     else:
@@ -165,7 +172,19 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None, sinks: 
         walks = corpus.walks
         cycles, fps = args.shell_cycles, args.shell_fps
 
+        def corpus_gaits(index: int) -> tuple[dict[str, float], int] | None:
+            """Generator parameters and seed of a walk the policy presents (for ``adjust``)."""
+            if index < len(walks):
+                return dict(walks[index].params), walks[index].seed
+            made = getattr(policy, "synthesised_walk", None)
+            return made(index) if callable(made) else None
+
+        gaits = corpus_gaits
+
         def render(index: int) -> str:
+            if session.adjuster.owns(index):  # the walk shown, adjusted (「もっとゆっくり」)
+                params, walk_seed = session.adjuster.synthesised_walk(index)
+                return format_bvh(motion_to_document(gait.generate(params, cycles=cycles, fps=fps, seed=walk_seed)))
             if index >= len(walks):  # synthesised by the policy (e.g. --policy steer / synth)
                 params, walk_seed = policy.synthesised_walk(index)
                 return format_bvh(motion_to_document(gait.generate(params, cycles=cycles, fps=fps, seed=walk_seed)))
@@ -180,6 +199,9 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None, sinks: 
     user = UserLexicon.load(strict=False)
     if user.problem:
         print(tr(f"警告: {user.problem}", f"warning: {user.problem}"), file=warn)
+    if args.script is not None and not getattr(args, "learn", False):
+        # A script run reads the person's words but keeps what it is taught for this run only.
+        user = UserLexicon(path=None, words=user.words, learned_at=user.learned_at, problem=user.problem)
     folder = Path(args.shell_out) if args.shell_out else session_folder(user_data_dir() / "sessions")
     for place in (folder, user_data_dir(), *recent_session_folders(user_data_dir() / "sessions")):
         remove_stale_temporaries(place)  # leftovers of a killed earlier run
@@ -194,7 +216,7 @@ def build_shell(args: argparse.Namespace, *, warn: TextIO | None = None, sinks: 
     except Exception:
         stage.close()
         raise
-    session = Session(space, policy, lexicon, user, parse=parse)
+    session = Session(space, policy, lexicon, user, parse=parse, gaits=gaits)
     return Shell(session, stage, log)
 
 

@@ -18,12 +18,15 @@ import os
 import re
 from datetime import datetime
 from pathlib import Path
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 from actorsh.atomic import write_text_atomic
 from actorsh.errors import OutputError
 from actorsh.i18n import tr
-from actorsh.shell.session import Session, Turn, motion_info, turn_json
+from actorsh.shell.turns import Turn, motion_info, turn_json
+
+if TYPE_CHECKING:  # pragma: no cover - the stage never needs the NLU itself
+    from actorsh.shell.session import Session
 
 LATEST = "latest.bvh"
 _NUMBERED = re.compile(r"^(\d{4,})\.bvh$")
@@ -178,7 +181,7 @@ class Shell:
         message = turn.message
         self.last_text = None
         if turn.presented and turn.walk is not None:
-            info = {**motion_info(self.session.space, turn.walk, self.session.policy), "turn": turn.line}
+            info = {**motion_info(self.session.space, turn.walk, self.session), "turn": turn.line}
             try:
                 path = self.stage.present(turn.walk, info)
                 self._paths[turn.walk] = path
@@ -191,7 +194,7 @@ class Shell:
             self._accepted = (turn.walk, turn.search)  # name the chosen walk once (not again for the score)
             chosen = self._chosen_text(turn.walk, path)
             message = "\n".join(m for m in (chosen, message) if m)
-        record = turn_json(turn, self.session.space, str(path) if path is not None else None, self.session.policy)
+        record = turn_json(turn, self.session.space, str(path) if path is not None else None, self.session)
         record["message"] = message
         self.last, self.last_path = turn, path
         if self.log is not None:
@@ -206,7 +209,7 @@ class Shell:
         """「選んだ歩行: m0182 足取り軽く（喜び） — out/0003.bvh」 for a 決定."""
         from actorsh.shell.render import walk_name
 
-        info = motion_info(self.session.space, walk, self.session.policy)
+        info = motion_info(self.session.space, walk, self.session)
         what = f"{info['id']} {walk_name(info['word'], info['basic'])}"
         if path is None:
             return tr(f"選んだ歩行: {what}（ファイルには書き出せませんでした）",
@@ -220,7 +223,7 @@ class Shell:
             "line": turn.line, "input": turn.text, "intent": turn.intent, "feedback": turn.feedback,
             "word": turn.word, "basic": turn.basic, "motion": motion["id"] if motion else None,
             "bvh": motion["bvh"] if motion else None, "presented": turn.presented, "search": turn.search,
-            "level": turn.level, "satisfaction": turn.satisfaction,
+            "level": turn.level, "satisfaction": turn.satisfaction, "counted": turn.counted,
             # what the person taught on this line (saved in learned_words.json), for audit and replay
             "learned": {"word": turn.learned, "basic": turn.basic} if turn.learned else None,
         }

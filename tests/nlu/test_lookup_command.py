@@ -21,18 +21,21 @@ def test_lookup_json(capsys: pytest.CaptureFixture[str]) -> None:
 def test_lookup_text(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["lookup", "うれしそうに歩いて"]) == 0
     out = capsys.readouterr().out
-    for needle in ("正規化", "形態素", "候補", "照合: 「うれしそう」は語彙の『嬉しい』と別の書き方で一致 → 喜び", "結果: 「嬉しい」（喜び）の気持ちで歩く指示です。"):
+    for needle in ("正規化", "形態素", "照合: 「うれしそう」は語彙の『嬉しい』と別の書き方で一致 → 喜び", "結果: 「嬉しい」（喜び）の気持ちで歩く指示です。"):
         assert needle in out, out
     assert "{" not in out and "intent" not in out and " via " not in out  # sentences, not a dict or English terms
 
 
 @pytest.mark.parametrize(("text", "needles"), [
-    ("全然違う、もっと怒って", ("決まった言い回し: 「全然違う」は評価「全然違う", "程度を表す言葉: 「もっと」 → 強さ 1.3",
+    ("全然違う、もっと怒って", ("決まった言い回し: 「全然違う」は評価「全然違う", "程度を表す言葉: 「もっと」 → 強さ ×1.3",
                             "結果: 評価「全然違う（別の大きなグループへ）」です。気持ちを「怒って」（怒り）に変えます（強さ 1.3）。")),
     ("こわごわ", ("入力全体が語彙の『こわごわ』と完全に一致 → 「こわごわ」（恐怖）",)),
-    ("嬉しくない", ("（基本形 嬉しい、打ち消し）", "→ 喜び（打ち消されています）", "質問: ")),
+    ("嬉しくない", ("と基本形で一致 → 喜び（打ち消されています）", "尋ねます", "質問: ")),
     ("ukiuki", ("正規化: ローマ字をかなにしました: 「ukiuki」 → 「うきうき」",)),
-    ("戻して", ("結果: 戻す（一つ前の歩行へ）の指示です。",)),
+    ("戻して", ("結果: 戻す（一つ前の歩行へ）。",)),
+    ("二つ前に戻して", ("指示: 戻す（2 つ前の歩行へ）", "結果: 戻す（2 つ前の歩行へ）。")),
+    ("もっとゆっくり、大股で", ("歩き方の調整: 歩く速さ −、歩幅÷歩調 +", "いまの歩行の歩き方を変える指示です")),
+    ("怒りじゃなくて悲しい感じ", ("→ 怒り（打ち消されています）", "（悲しみ）の気持ちで歩く指示です（怒りは入れない）。"),),
 ])
 def test_lookup_reads_as_a_sentence_per_step(text: str, needles: tuple[str, ...],
                                             capsys: pytest.CaptureFixture[str]) -> None:

@@ -78,7 +78,7 @@ def test_an_older_answer_in_memory_never_overwrites_a_newer_one() -> None:
 
 def test_two_shells_asked_about_one_word_keep_the_later_answer(tmp_path: Path) -> None:
     """The A/B case through the shell itself; each session log records what its line taught."""
-    a, b = make_shell("--json --seed 1", tmp_path / "a"), make_shell("--json --seed 2", tmp_path / "b")
+    a, b = make_shell("--json --seed 1 --learn", tmp_path / "a"), make_shell("--json --seed 2 --learn", tmp_path / "b")
     try:
         for shell, line in ((a, "ぬくぬく"), (b, "ぬくぬく"), (a, "1"), (b, "2"), (a, "ぽかぽか"), (a, "3")):
             record = shell.run_line(line)

@@ -64,10 +64,11 @@ def test_script_without_json_speaks_to_people(tmp_path: Path) -> None:
     lines = done.stdout.splitlines()
     walks = [line for line in lines if line.startswith("▶ ")]
     assert [line.split()[1] for line in walks] == ["o/0001.bvh", "o/0002.bvh"]  # the path, relative to the cwd
-    assert (tmp_path / "o" / "0002.bvh").is_file() and "asdf" in done.stdout
+    assert (tmp_path / "o" / "0002.bvh").is_file()
     # the first walk line is explained once: the folder, then how to read 18:… › 72:… and [最初]
     assert lines[1] == "BVH の書き出し先: o（いちばん新しい歩行は latest.bvh）"
     assert lines[2].startswith("読み方: 18:") and done.stdout.count("読み方") == 1 and "[最初]" in done.stdout
+    assert "どんな気持ちで歩きましょうか" in done.stdout  # nonsense (asdf): the general prompt
 
 
 def test_english_messages(tmp_path: Path) -> None:
