@@ -140,15 +140,24 @@ def replace():
     with open(newer) as src, open(followed + ".part", "w") as dst:
         dst.write(src.read())
     os.replace(followed + ".part", followed)
+import time
+first_end, started = None, time.monotonic()
 def probe():
+    # Poll (a loaded machine is slow to notice the swap) until the range changes, for 60 s at most.
+    global first_end
+    end = bpy.context.scene.frame_end
+    first_end = end if first_end is None else first_end
+    if end == first_end and time.monotonic() - started < 60.0:
+        return 0.5
     screen = bpy.context.window_manager.windows[0].screen
     json.dump({"playing": screen.is_animation_playing,
                "armatures": [o.name for o in bpy.data.objects if o.type == "ARMATURE"],
                "actions": len(bpy.data.actions),
                "range": [bpy.context.scene.frame_start, bpy.context.scene.frame_end]}, open(out, "w"))
     bpy.ops.wm.quit_blender()
+    return None
 bpy.app.timers.register(replace, first_interval=3.0)
-bpy.app.timers.register(probe, first_interval=6.0)
+bpy.app.timers.register(probe, first_interval=2.0)
 """
 
 
