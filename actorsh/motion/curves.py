@@ -102,6 +102,7 @@ def soft_clip(values: np.ndarray, low: float, high: float, knee: float = 4.0) ->
     return np.where(below > 0, inner_low - margin * np.tanh(below / margin), result)
 
 
+_AXIS_COLUMN: dict[str, int] = {axis: skeleton.CHANNEL_AXES.index(axis) for axis in skeleton.CHANNEL_AXES}
 _DOFS_OF_JOINT: dict[str, list[skeleton.Dof]] = {
     joint.name: [dof for dof in skeleton.DOFS if dof.joint == joint.name] for joint in skeleton.JOINTS
 }
@@ -132,6 +133,10 @@ def channels_from_anatomical(joint: str, angles: Mapping[str, np.ndarray | float
     result = np.zeros((frames, 3))
     for dof in _DOFS_OF_JOINT[joint]:
         if dof.axis in angles:
-            angle = soft_clip(np.broadcast_to(angles[dof.axis], (frames,)), dof.low, dof.high)
-            result[:, skeleton.CHANNEL_AXES.index(dof.axis)] = dof.sign * angle
+            value = angles[dof.axis]
+            if np.ndim(value) == 0:  # a constant: clip once, fill the column
+                angle: np.ndarray | float = float(soft_clip(np.array([float(value)]), dof.low, dof.high)[0])
+            else:
+                angle = soft_clip(np.asarray(value, dtype=float), dof.low, dof.high)
+            result[:, _AXIS_COLUMN[dof.axis]] = dof.sign * angle
     return result

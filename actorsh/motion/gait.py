@@ -206,13 +206,20 @@ def generate(
         **head.head_channels(values, phase, trunk_motion, rng),
     }
 
-    # Legs and root. Order matters: ankle targets → root (height from the stance knees) →
-    # leg IK (which also sets the swing foot's pitch and lifts it clear of the floor).
+    # Legs and root. Order matters: stance targets → root (height from the stance knees) →
+    # heel rise, swing plan and leg IK. The legs see one extra sample before and after the
+    # loop (the loop continues there), so every swing lies between two stance poses.
     pelvis_rot = euler_to_matrix(hips_channels, "ZXY")  # (F, 3, 3)
-    targets = leg_targets.leg_targets(values, timing, timeline, noise)
-    hip_offsets = legs.hip_offsets(pelvis_rot)
-    root = pelvis.root_position(values, timing, timeline, targets, hip_offsets)
-    leg_channels = legs.leg_channels(targets, root, pelvis_rot, hip_offsets, fps)
+    extended = np.concatenate([[phase[-1] - cycles], phase, [float(cycles)]])
+    all_targets = leg_targets.leg_targets(values, timing, timeline, noise, extended)
+    targets = all_targets.inner(1, n_frames + 1)
+    root = pelvis.root_position(values, timing, timeline, targets, legs.hip_offsets(pelvis_rot))
+    loop = np.array([0.0, 0.0, timeline.stride_cm * cycles])
+    root_ext = np.concatenate([root[-1:] - loop, root, root[:1] + loop])
+    rot_ext = np.concatenate([pelvis_rot[-1:], pelvis_rot, pelvis_rot[:1]])
+    knee_peak, retraction = leg_targets.swing_shape(values, timing)
+    leg_ext = legs.leg_channels(all_targets, root_ext, rot_ext, legs.hip_offsets(rot_ext), fps, knee_peak, retraction)
+    leg_channels = {name: channels[1 : n_frames + 1] for name, channels in leg_ext.items()}
     root[:, 2] -= root[0, 2]  # start at the origin; angles are unaffected
 
     euler = np.zeros((n_frames, len(skeleton.JOINTS), 3))

@@ -63,7 +63,7 @@ def foot_rotation(yaw_deg: np.ndarray, pitch_deg: np.ndarray) -> np.ndarray:
     """
     # Ry(yaw) · Rx(−pitch), written out: this runs several times per walk.
     pitch = np.deg2rad(np.asarray(pitch_deg, dtype=float))
-    yaw = np.broadcast_to(np.deg2rad(yaw_deg), pitch.shape)
+    yaw = np.deg2rad(yaw_deg)
     cos_yaw, sin_yaw = np.cos(yaw), np.sin(yaw)
     cos_p, sin_p = np.cos(pitch), -np.sin(pitch)
     result = np.empty(pitch.shape + (3, 3))

@@ -1,97 +1,175 @@
-"""Leg targets of the legs sub-motion: where the feet go and how bent the stance knees are.
+"""Leg targets of the legs sub-motion: footprints, stance roll-over, stance knee curve.
 
 Both legs are computed at once: every per-frame array has ``2F`` rows, the left leg's F
-frames and then the right leg's (whose cycle starts half a cycle later).
+samples and then the right leg's (whose cycle starts half a cycle later). ``F`` is whatever
+phase array the caller passes (the composer adds one sample before and after the loop so
+that every swing has a stance frame on both sides).
 
 * **Footprints** along the stride integral D(φ) at ±``step_width``/2 with 7° toe-out; the
   flat ankle lies under the hip at ≈45 % of stance.
 * **Stance roll-over** over three fixed pivots — the heel sole point (heel rocker, toe up at
-  strike), the whole sole (foot flat), the ToeBase joint with the toes flat (forefoot rocker,
-  the heel rising slowly, then fast) — so the supporting point never moves.
-* **Swing path** of the ankle from the toe-off pose to the next heel-strike pose:
-  minimum-jerk, slightly front-loaded, lifted early.
-* **Stance knee curve** that the pelvis height is chosen from
-  (:func:`actorsh.motion.pelvis.root_position`).
+  strike, flat by ≈9 % of the cycle), the whole sole (foot flat), the ToeBase joint with the
+  toes flat (forefoot rocker: the heel rises from ≈39 % of the cycle, slowly, then faster,
+  still rotating at toe-off), and in pre-swing the foot rolls about the toe tips — so the
+  supporting point never moves (gait-facts.md §5.1).
+  The heel-rise pitch here is the *design*; :mod:`actorsh.motion.leg_stance` raises it
+  where the trailing knee or the ankle's range needs more.
+* **Stance knee curve** (§1.2, §1.5, §5.9): ≈4° at contact, the loading-response flexion at
+  ≈12 % of the cycle (speed-dependent as in Schwartz 2008), ≈3° more by mid-stance, and the
+  pre-swing flexion toward toe-off. The root height is chosen from it
+  (:func:`actorsh.motion.pelvis.root_position`) by the legs that carry the body
+  (:attr:`LegTargets.proposes`: from contact to mid-stance); in late stance the knee keeps
+  following it while the heel rises where that puts the ankle.
 
-Steered by ``speed`` (through the walk's speed factor and stance fraction), ``walk_ratio``
-(stride length, through the timeline), ``step_width``, ``foot_lift`` (swing lift, strike
-pitch), ``heaviness`` (flatter strike, deeper loading knee), ``knee_crouch`` (extra stance
-knee flexion) and the per-cycle stride-length and step-width fluctuations (``regularity``).
-:mod:`actorsh.motion.legs` then solves the legs to reach these targets.
+Steered by ``speed`` (speed factor and stance fraction), ``walk_ratio`` (stride length,
+through the timeline), ``step_width``, ``foot_lift`` (strike pitch), ``heaviness`` (flatter,
+quicker heel rocker, deeper loading knee), ``knee_crouch`` (extra stance knee flexion) and
+the per-cycle step-width fluctuation (``regularity``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
 
 from actorsh.motion import skeleton
-from actorsh.motion.curves import smootherstep, smoothstep
+from actorsh.motion.curves import smoothstep
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL, foot_rotation
 from actorsh.motion.variation import PeriodicNoise
 
 if TYPE_CHECKING:
     from actorsh.motion.gait import GaitTiming, Timeline
 
-SWING_FRONT_LOAD = 0.85
-SWING_LIFT_BASE, SWING_LIFT_SPEED = 2.0, 5.0  # cm of extra ankle lift, and per unit speed factor
-SWING_LIFT_RISE, SWING_LIFT_FALL = 0.7, 2.2  # shape of the lift: peaks at ≈24 % of swing
+FOOT_UNDER_HIP = 0.43
+"""Fraction of stance at which the flat ankle is under the hip (CGM2.3: ≈25 % of the cycle)."""
+CARRY_UNTIL = 0.35
+"""Leg phase until which a stance leg's knee curve sets the root height (≈ mid-stance, the bob's
+high point); from there to the other foot's landing the root descends on a smooth curve and
+the stance leg follows it through its heel (:mod:`actorsh.motion.leg_stance`)."""
+HEEL_RISE_Q = 0.55
+TOE_ROCKER_S = 0.1
+"""For the last TOE_ROCKER_S seconds of stance the foot and the toes, locked at their
+extension, roll about the toe tips (the toe rocker, :mod:`actorsh.motion.leg_stance`), so the
+ball leaves the floor slowly before the foot swings: it never slides near the floor (the
+skating measure counts a joint below 5 cm moving faster than 0.5 m/s)."""
+"""Fraction of stance at which the heel starts to rise (≈39 % of a free-speed cycle)."""
+CONTACT_KNEE = 4.0
+"""Knee flexion (°) the root height is chosen for at heel strike (3–7° in people)."""
+SPEED_FACTORS = (0.3, 0.55, 0.8, 1.0, 1.25, 1.5)
+"""Speed factors (speed / 1.35 m/s) of the tables below, from very slow to very fast."""
+LOADING_FLEXION = (2.0, 4.0, 9.0, 13.0, 16.0, 16.0)
+"""Loading-response knee flexion above the contact angle (°), Schwartz 2008 five speeds
+(8 → 23° peaks, contact 5–9°) and CGM2.3 (22° at 7.5°), gait-facts.md §1.2, §1.5."""
+TOE_OFF_KNEE = (24.0, 29.0, 36.0, 40.0, 43.0, 46.0)
+"""Knee flexion (°) at toe-off (CGM2.3 41°, Schwartz free 34°; less when slow)."""
 
 
 @dataclass(frozen=True)
 class LegTargets:
-    """Both feet's targets over the frames; rows are ``2F`` (left leg, then right leg).
+    """Both feet's targets over the samples; rows are ``2F`` (left leg, then right leg).
 
     Attributes
     ----------
     ankle : np.ndarray
-        ``(2F, 3)`` world ankle (Foot joint) targets, cm.
+        ``(2F, 3)`` world ankle (Foot joint) targets of the stance roll-over, cm (swing rows:
+        the footprint's toe-off pose, replaced by :mod:`actorsh.motion.leg_swing`).
     stance_pitch : np.ndarray
-        ``(2F,)`` world foot pitch (toe up +, degrees) of the stance roll-over; swing rows
-        are meaningless until :func:`actorsh.motion.legs.foot_pitch`.
-    after_heel_rocker : np.ndarray
-        ``(2F,)`` bool: the stance foot is flat or rolling over the ball.
+        ``(2F,)`` world foot pitch (toe up +, degrees) of the roll-over; 0 in swing.
+    heel_free : np.ndarray
+        ``(2F,)`` bool: stance past the foot-flat phase, where the heel may rise about the ball.
     ball_point : np.ndarray
-        ``(2F, 3)`` world ToeBase joint of the current footprint (the forefoot pivot).
-    boundary_pitch : tuple[float, float]
-        Foot pitch at toe-off (negative, heel up) and at heel strike (toe up), degrees.
+        ``(2F, 3)`` world ToeBase joint of the current footprint, toes flat (the forefoot pivot).
+    toe_tip : np.ndarray
+        ``(2F, 3)`` world toe tip of the current footprint (the pre-swing pivot).
+    rocker : np.ndarray
+        ``(2F,)`` progress 0…1 through pre-swing, the foot rolling about the toe tips
+        (:data:`TOE_ROCKER_S`); 0 elsewhere.
+    strike_pitch : float
+        Foot pitch at heel strike (toe up), degrees.
     toe_extension : np.ndarray
-        ``(2F,)`` toe extension (toes up +), degrees.
+        ``(2F,)`` toe extension (toes up +), degrees; the heel-up pitch while the toes lie flat.
     stance : np.ndarray
         ``(2F,)`` bool: the foot is in stance.
+    leg_phase : np.ndarray
+        ``(2F,)`` the leg's phase within its cycle, 0…1 (0 at its heel strike).
     swing : np.ndarray
         ``(2F,)`` progress through swing, 0…1 (0 in stance).
     knee_target : np.ndarray
-        ``(2F,)`` knee flexion (degrees) the root height is chosen for: the natural stance
-        curve, and 1.5° (reach only) in swing.
+        ``(2F,)`` stance knee flexion (degrees) of the natural curve; NaN in swing.
+    proposes : np.ndarray
+        ``(2F,)`` bool: stance rows whose knee target sets the root height (leg phase below
+        :data:`CARRY_UNTIL`); later in stance the leg follows the root through its heel.
     forward : np.ndarray
         ``(2F, 3)`` unit heading of the foot; the knee points along it.
     yaw : np.ndarray
         ``(2F,)`` heading in degrees: 7° toe-out, +7 for the left foot, −7 for the right.
+    toe_off_pitch : float
+        Largest heel-up pitch of the design (reached at toe-off), degrees (positive).
+    swing_plantarflexion : float
+        Ankle angle (°, plantar flexion −) early in swing: :data:`SWING_PLANTARFLEXION`.
     """
 
     ankle: np.ndarray
     stance_pitch: np.ndarray
-    after_heel_rocker: np.ndarray
+    heel_free: np.ndarray
     ball_point: np.ndarray
-    boundary_pitch: tuple[float, float]
+    strike_pitch: float
     toe_extension: np.ndarray
+    toe_tip: np.ndarray
+    rocker: np.ndarray
     stance: np.ndarray
+    leg_phase: np.ndarray
     swing: np.ndarray
     knee_target: np.ndarray
+    proposes: np.ndarray
     forward: np.ndarray
     yaw: np.ndarray
+    toe_off_pitch: float
+    swing_plantarflexion: float
+
+    def inner(self, start: int, stop: int) -> "LegTargets":
+        """The targets of samples ``start:stop`` of each leg (rows stay left, then right)."""
+        n = self.stance.shape[0] // 2
+
+        def cut(array: np.ndarray) -> np.ndarray:
+            return np.concatenate([array[start:stop], array[n + start : n + stop]])
+
+        return replace(self, **{name: cut(getattr(self, name)) for name in _ROW_FIELDS})
 
 
-def leg_targets(values: Mapping[str, float], timing: GaitTiming, timeline: Timeline, noise: PeriodicNoise) -> LegTargets:
+_ROW_FIELDS = ("ankle", "stance_pitch", "heel_free", "ball_point", "toe_extension", "toe_tip", "rocker", "stance", "leg_phase", "swing",
+               "knee_target", "proposes", "forward", "yaw")
+
+SWING_PLANTARFLEXION = (-2.0, -5.0, -10.0, -13.0, -15.0, -16.0)
+"""Ankle angle (°) just after toe-off: push-off grows with speed (Schwartz 2008: −5.7° very
+slow … −22° fast; CGM2.3 −13° at free speed), at :data:`SPEED_FACTORS`."""
+SWING_KNEE_PEAK = (0.70, 0.76, 0.93, 1.0, 1.03, 1.05)
+"""Swing peak knee flexion relative to free speed (Schwartz 2008: 44.7 → 61.9°), at
+:data:`SPEED_FACTORS`."""
+
+
+def swing_shape(values: Mapping[str, float], timing: GaitTiming) -> tuple[float, float]:
+    """The swing's peak knee flexion and thigh retraction (degrees).
+
+    Peak 64° at free speed (CGM2.3 65°, Schwartz 59°), lower when slow (:data:`SWING_KNEE_PEAK`);
+    ``foot_lift`` scales it (0.4 → 73 %, a shuffle; 2 → 145 %, a high-stepping march). The
+    thigh flexes 1.5° past its contact angle (CGM2.3 peaks 2.5° above its contact value).
+    """
+    peak = 64.0 * speed_table(timing, SWING_KNEE_PEAK) * (0.55 + 0.45 * values["foot_lift"])
+    return peak, 0.0
+
+
+def speed_table(timing: GaitTiming, table: tuple[float, ...]) -> float:
+    """A :data:`SPEED_FACTORS` table interpolated at the walk's speed factor."""
+    return float(np.interp(timing.speed_factor, SPEED_FACTORS, table))
+
+
+def leg_targets(
+    values: Mapping[str, float], timing: GaitTiming, timeline: Timeline, noise: PeriodicNoise, phase: np.ndarray
+) -> LegTargets:
     """World ankle targets, stance foot pitch, toe angle and knee targets of both feet.
-
-    Stance (``u < stance``): heel rocker about the heel sole point, foot flat, then forefoot
-    rocker about the ToeBase joint with the toes flat — the pivot never moves. Swing: from
-    the toe-off pose to the next heel-strike pose along a smooth lifted path; its foot pitch
-    is set later from the shank (:func:`actorsh.motion.legs.foot_pitch`).
 
     Parameters
     ----------
@@ -101,102 +179,97 @@ def leg_targets(values: Mapping[str, float], timing: GaitTiming, timeline: Timel
     timing : GaitTiming
         The walk's timing (speed factor, stance fraction).
     timeline : Timeline
-        Phase per frame, shape ``(F,)``, and the stride integral D(φ).
+        The stride integral D(φ).
     noise : PeriodicNoise
         The walk's per-cycle fluctuations (channel 3: step width).
+    phase : np.ndarray
+        Gait phase of the samples, shape ``(F,)`` (may extend past the loop).
 
     Returns
     -------
     LegTargets
         Rows ``(2F, …)``: left leg, then right leg.
     """
-    frames = timeline.phase.shape[0]
+    frames = phase.shape[0]
     side_sign = np.repeat([1.0, -1.0], frames)  # +1 left, −1 right
     offset = np.repeat([0.0, 0.5], frames)  # the right leg's cycle starts half a cycle later
-    phase = np.tile(timeline.phase, 2)
+    both = np.tile(phase, 2)
     sf = timing.speed_factor
     stance = timing.stance
-    leg_phase = phase - offset
+    leg_phase = both - offset
     cycle = np.floor(leg_phase)
     u = leg_phase - cycle
     in_stance = u < stance
-    foot_lift = values["foot_lift"]
+    heaviness = values["heaviness"]
 
-    # Foot pitch at heel strike (toe up) and at toe-off (heel up), degrees (gait-facts §5.1).
-    strike_pitch = float(np.clip(6.0 + 14.0 * sf, 6.0, 24.0) * (1.0 - 0.4 * values["heaviness"]) * (0.7 + 0.3 * foot_lift))
-    toeoff_pitch = float(np.clip(30.0 + 34.0 * sf, 30.0, 68.0))
+    # Foot pitch at heel strike (toe up) and the design's heel-up pitch at toe-off (§5.1).
+    strike_pitch = float(np.clip(6.0 + 14.0 * sf, 6.0, 24.0) * (1.0 - 0.4 * heaviness) * (0.7 + 0.3 * values["foot_lift"]))
+    toe_off_pitch = float(np.clip(40.0 + 24.0 * sf, 40.0, 72.0))
     yaw = side_sign * 7.0  # toe-out (foot progression angle, §1.2)
 
     def flat_ankle(k: np.ndarray) -> np.ndarray:
-        # Footprint: the flat ankle lies under the hip at ≈45 % of stance.
-        z = timeline.distance(k + offset + 0.45 * stance)
+        # Footprint: the flat ankle lies under the hip at FOOT_UNDER_HIP of stance.
+        z = timeline.distance(k + offset + FOOT_UNDER_HIP * stance)
         width = values["step_width"] * (1.0 + 0.5 * noise(k + offset, 3))
         return np.stack([side_sign * width / 2.0, np.full_like(z, skeleton.ANKLE_HEIGHT), z], axis=-1)
 
     rest_rot = foot_rotation(yaw, np.zeros_like(yaw))
-    heel_rel = rest_rot @ ANKLE_TO_HEEL
-    ball_rel = rest_rot @ ANKLE_TO_BALL
     current = flat_ankle(cycle)
-    following = flat_ankle(cycle + 1.0)
+    heel_point = current + rest_rot @ ANKLE_TO_HEEL
+    ball_point = current + rest_rot @ ANKLE_TO_BALL
 
-    # Stance roll-over.
-    q = np.clip(u / stance, 0.0, 1.0)
-    q_flat, q_off = 0.15, 0.68
-    push = smoothstep((q - q_off) / (1.0 - q_off)) ** 2  # the heel rises slowly, then fast
-    pitch_stance = np.where(
-        q < q_flat, strike_pitch * (1.0 - smoothstep(q / q_flat)), np.where(q < q_off, 0.0, -toeoff_pitch * push)
-    )
-    rot_stance = foot_rotation(yaw, pitch_stance)
-    heel_point = current + heel_rel
-    ball_point = current + ball_rel
-    ankle_heel_rocker = heel_point + np.einsum("fij,j->fi", rot_stance, -ANKLE_TO_HEEL)
-    ankle_toe_rocker = ball_point + np.einsum("fij,j->fi", rot_stance, -ANKLE_TO_BALL)
-    ankle_stance = np.where(
-        (q < q_flat)[:, None], ankle_heel_rocker, np.where((q < q_off)[:, None], current, ankle_toe_rocker)
-    )
-    toe_stance = np.where(q >= q_off, toeoff_pitch * push, 0.0)
-
-    # Swing path of the ankle: zero velocity at both ends, lifted early (heel rise ≈20 cm).
-    s = np.clip((u - stance) / (1.0 - stance), 0.0, 1.0)
-    start_rot = foot_rotation(yaw, np.full_like(yaw, -toeoff_pitch))
-    end_rot = foot_rotation(yaw, np.full_like(yaw, strike_pitch))
-    swing_start = ball_point + start_rot @ -ANKLE_TO_BALL
-    swing_end = following + heel_rel + end_rot @ -ANKLE_TO_HEEL
-    # Minimum-jerk transport, slightly front-loaded: the foot is near its landing spot well
-    # before heel strike, as in real terminal swing.
-    progress = smootherstep(s**SWING_FRONT_LOAD)
-    lift = (SWING_LIFT_BASE + SWING_LIFT_SPEED * sf) * foot_lift
-    peak = SWING_LIFT_RISE / (SWING_LIFT_RISE + SWING_LIFT_FALL)
-    bump = s**SWING_LIFT_RISE * (1.0 - s) ** SWING_LIFT_FALL / (peak**SWING_LIFT_RISE * (1.0 - peak) ** SWING_LIFT_FALL)
-    ankle_swing = swing_start + (swing_end - swing_start) * progress[:, None]
-    ankle_swing[:, 1] += lift * bump
-    toe_swing = toeoff_pitch * (1.0 - smoothstep(s / 0.35))
+    # Roll-over: heel rocker (shorter when heavy: the foot slaps down), flat, forefoot.
+    q = np.where(in_stance, u / stance, 1.0)
+    q_flat = 0.15 * (1.0 - 0.4 * heaviness)
+    rise = np.clip((q - HEEL_RISE_Q) / (1.0 - HEEL_RISE_Q), 0.0, 1.0)
+    heel_up = toe_off_pitch * rise**2  # slowly, then faster; still rotating at toe-off
+    # Pre-swing (the last TOE_ROCKER_S): the foot and the locked toes roll about the toe tips.
+    rocker_span = min(0.4, TOE_ROCKER_S / (stance * timing.stride_time))  # fraction of stance
+    rocker = np.where(in_stance, np.clip((q - 1.0 + rocker_span) / rocker_span, 0.0, 1.0), 0.0)
+    pitch = np.where(q < q_flat, strike_pitch * (1.0 - smoothstep(q / q_flat)), -heel_up)
+    rotation = foot_rotation(yaw, pitch)
+    ankle_heel_rocker = heel_point + np.einsum("fij,j->fi", rotation, -ANKLE_TO_HEEL)
+    ankle_toe_rocker = ball_point + np.einsum("fij,j->fi", rotation, -ANKLE_TO_BALL)
+    ankle = np.where((q < q_flat)[:, None], ankle_heel_rocker, np.where((heel_up > 0.0)[:, None], ankle_toe_rocker, current))
 
     forward = np.stack([np.sin(np.deg2rad(yaw)), np.zeros_like(yaw), np.cos(np.deg2rad(yaw))], axis=1)
     return LegTargets(
-        ankle=np.where(in_stance[:, None], ankle_stance, ankle_swing),
-        stance_pitch=pitch_stance,
-        after_heel_rocker=q >= q_flat,
+        ankle=ankle,
+        stance_pitch=np.where(in_stance, pitch, 0.0),
+        heel_free=in_stance & (q >= q_flat),
         ball_point=ball_point,
-        boundary_pitch=(-toeoff_pitch, strike_pitch),
-        toe_extension=np.where(in_stance, toe_stance, toe_swing),
+        strike_pitch=strike_pitch,
+        toe_extension=np.where(in_stance, heel_up, 0.0),
+        toe_tip=ball_point + rest_rot @ skeleton.TOE_OFFSET,
+        rocker=rocker,
         stance=in_stance,
-        swing=np.where(in_stance, 0.0, s),
-        knee_target=_knee_target(values, sf, q, in_stance),
+        leg_phase=u,
+        swing=np.where(in_stance, 0.0, (u - stance) / (1.0 - stance)),
+        knee_target=np.where(in_stance, stance_knee(values, timing, q), np.nan),
+        proposes=in_stance & (u < CARRY_UNTIL),
         forward=forward,
         yaw=yaw,
+        toe_off_pitch=toe_off_pitch,
+        swing_plantarflexion=speed_table(timing, SWING_PLANTARFLEXION),
     )
 
 
-def _knee_target(values: Mapping[str, float], sf: float, q: np.ndarray, in_stance: np.ndarray) -> np.ndarray:
-    """Knee flexion (degrees) the root height is chosen for, shape ``(2F,)``.
+def stance_knee(values: Mapping[str, float], timing: GaitTiming, q: np.ndarray) -> np.ndarray:
+    """The natural stance knee flexion (degrees) at stance progress ``q`` (0…1), same shape.
 
-    In stance the natural curve (§1.2, §5.9): ≈3° at strike, a loading peak of
-    4 + 12·sf + 10·heaviness degrees at ≈12 % of the cycle, +12° toward toe-off, plus
-    ``knee_crouch``; ``q`` is the progress through stance (0…1). A swing leg only has to
-    reach its target (the IK keeps ≥ 1° flexion).
+    :data:`CONTACT_KNEE` + ``knee_crouch`` at strike; the loading response
+    (:data:`LOADING_FLEXION`, +12° per unit ``heaviness`` above 0.3) peaking at 20 % of stance
+    and gone by 60 %; +3° by mid-stance; then the
+    pre-swing flexion rising as the square of progress from 62 % of stance to the toe-off
+    angle (:data:`TOE_OFF_KNEE`), so the knee still flexes at toe-off as the swing continues.
     """
-    loading = 4.0 + 12.0 * sf + 10.0 * values["heaviness"]
-    crouch = values["knee_crouch"]
-    knee_stance = 3.0 + crouch + loading * np.sin(np.pi * np.clip(q / 0.45, 0.0, 1.0)) ** 2 + 12.0 * smoothstep((q - 0.6) / 0.4)
-    return np.where(in_stance, knee_stance, 1.5)
+    contact = CONTACT_KNEE + values["knee_crouch"]
+    loading = max(0.0, speed_table(timing, LOADING_FLEXION) + 12.0 * (values["heaviness"] - 0.3))
+    peak, end = 0.2, 0.6
+    rising = np.sin(0.5 * np.pi * np.clip(q / peak, 0.0, 1.0))  # flexing already at contact
+    falling = np.cos(0.5 * np.pi * np.clip((q - peak) / (end - peak), 0.0, 1.0)) ** 2
+    bump = np.where(q < peak, rising, falling)
+    mid = 3.0 * smoothstep(q / 0.5)
+    late = np.clip((q - 0.62) / 0.38, 0.0, 1.0) ** 2
+    to_toe_off = max(0.0, speed_table(timing, TOE_OFF_KNEE) - CONTACT_KNEE - 3.0)
+    return contact + loading * bump + mid + to_toe_off * late

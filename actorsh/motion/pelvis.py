@@ -19,21 +19,23 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
-from scipy.ndimage import gaussian_filter1d, minimum_filter1d
 
 from actorsh.motion import fourier
-from actorsh.motion.curves import channels_from_anatomical, heel_impacts, smoothstep
+from actorsh.motion.curves import channels_from_anatomical, heel_impacts
 from actorsh.motion.leg_ik import leg_length
+from actorsh.motion.leg_stance import ankle_about_ball, heel_for_dorsiflexion
 
 if TYPE_CHECKING:
     from actorsh.motion.gait import GaitTiming, Timeline
     from actorsh.motion.leg_targets import LegTargets
 
+TIPTOE_HEEL_UP = 55.0
+"""Heel-up pitch (°) with which a late-stance leg is assumed to reach when bounding the root
+height: well short of the foot's range, so the toe rocker always has room."""
+HARD_KNEE = 2.5
+"""The root never sits higher than every stance leg reaches with this knee flexion (°)."""
 MAX_BOB_CM = 10.0
-"""Largest vertical bob that ``vertical_bounce`` > 1 may produce."""
-SWING_REACH_SLACK = 2.0
-"""How far (cm) the root may sit above the height at which a swing leg reaches its target
-at heel strike; earlier in swing the leg may fall further short (it is in the air)."""
+"""Largest vertical bob (cm) a walk may have: a bouncing, not a squatting walk."""
 
 
 @dataclass(frozen=True)
@@ -126,9 +128,39 @@ def root_position(
     # Lateral sway toward the stance leg, larger when slow (Orendurff 2004).
     sway_cm = (1.6 + 1.6 * (1.5 - sf) / 1.2) * values["lateral_sway"]
     root_x = sway_cm * np.cos(2.0 * np.pi * (phase - 0.3))
-    frames_per_cycle = phase.shape[0] / timeline.cycles
-    root_y = _root_height(values, targets, hip_offsets, root_x, root_z, frames_per_cycle)
+    root_y = _root_height(values, targets, hip_offsets, root_x, root_z)
     return np.stack([root_x, root_y, root_z], axis=1)
+
+
+def _bridge_landings(height: np.ndarray) -> np.ndarray:
+    """``height`` (shape ``(F,)``, periodic over the loop; ∞ where no leg carries the body)
+    with each heel strike bridged by a cubic.
+
+    The frames where no leg sets the height (late stance, until the other foot lands) are
+    replaced by the Hermite cubic that joins the last frame before with the first one after
+    (the landing foot's first stance frame), with their values and one-sided slopes.
+    """
+    frames = height.shape[0]
+    inside = ~np.isfinite(height)
+    if not np.any(inside) or np.all(inside):
+        return height
+    tiled = np.tile(height, 3)
+    window = np.tile(inside, 3)
+    index = np.arange(3 * frames)
+    before = np.maximum.accumulate(np.where(window, -1, index))
+    after = np.minimum.accumulate(np.where(window, 3 * frames, index)[::-1])[::-1]
+    rows = np.flatnonzero(window[frames : 2 * frames]) + frames
+    a, b = before[rows], after[rows]
+    span = (b - a).astype(float)
+    t = (rows - a) / span
+    slope_a = (tiled[a] - tiled[a - 1]) * span
+    # Arriving no faster than level: the pelvis is lowest at the landing, not just before it.
+    slope_b = np.minimum((tiled[b + 1] - tiled[b]) * span, 0.0)
+    t2, t3 = t * t, t * t * t
+    bridged = height.copy()
+    bridged[rows - frames] = ((2 * t3 - 3 * t2 + 1) * tiled[a] + (t3 - 2 * t2 + t) * slope_a
+                              + (3 * t2 - 2 * t3) * tiled[b] + (t3 - t2) * slope_b)
+    return bridged
 
 
 def _root_height(
@@ -137,37 +169,59 @@ def _root_height(
     hip_offsets: np.ndarray,
     root_x: np.ndarray,
     root_z: np.ndarray,
-    frames_per_cycle: float,
 ) -> np.ndarray:
-    """Hips height (cm) per frame, shape ``(F,)``: as high as every supporting knee allows.
+    """Hips height (cm) per frame, shape ``(F,)``: where the supporting knees are at their natural flexion.
 
-    Each stance leg proposes the root height at which its knee would be at its target
-    flexion, each swing leg the height at which it still reaches its ankle target; the
-    lowest proposal keeps every foot within reach. ``vertical_bounce`` then deepens or
-    flattens the bob without ever exceeding that reach. Rows of ``targets`` and
-    ``hip_offsets`` are both legs stacked (left, then right); ``root_x`` and ``root_z`` have
-    shape ``(F,)``.
+    Each leg that carries the body (:attr:`LegTargets.proposes`: from contact to
+    mid-stance) proposes the root height at which its knee is at its natural flexion, with its
+    heel raised first where the ankle would over-dorsiflex
+    (:func:`actorsh.motion.leg_stance.heel_for_dorsiflexion`); the lowest proposal is the
+    height, bridged by a cubic from mid-stance to the next landing. It never exceeds what every
+    stance leg reaches with its knee at :data:`HARD_KNEE` (a late-stance leg with its heel up
+    :data:`TIPTOE_HEEL_UP`). ``vertical_bounce`` then flattens the bob by lowering its highs
+    or deepens it by lowering its lows. Rows of ``targets`` and ``hip_offsets`` are both
+    legs stacked (left, then right); ``root_x`` and ``root_z`` have shape ``(F,)``.
     """
     frames = root_x.shape[0]
-    hip_xz = np.stack([np.tile(root_x, 2) + hip_offsets[:, 0], np.tile(root_z, 2) + hip_offsets[:, 2]], axis=1)
-    horizontal = np.linalg.norm(targets.ankle[:, [0, 2]] - hip_xz, axis=1)
-    reach = leg_length(targets.knee_target)
-    rise = np.sqrt(np.maximum(reach**2 - horizontal**2, 1.0))
-    height = targets.ankle[:, 1] + rise - hip_offsets[:, 1]
-    # A swing foot may fall a little short of its target near heel strike rather than
-    # dragging the whole body down early (the IK then stops at 1° knee flexion).
-    slack = SWING_REACH_SLACK + 20.0 * (1.0 - smoothstep((targets.swing - 0.7) / 0.3))
-    proposals = np.where(targets.stance, height, height + slack).reshape(2, frames)
-    supported = proposals.min(axis=0)
-    # The envelope drops abruptly when a foot lands; a smoothed erosion starts the descent
-    # before heel strike, and the final minimum keeps every stance foot within reach.
-    window = max(3, int(round(0.08 * frames_per_cycle)))
-    eroded = minimum_filter1d(supported, size=window, mode="wrap")
-    root_y = np.minimum(gaussian_filter1d(eroded, sigma=window / 4.0, mode="wrap"), supported)
+    hip_x = np.tile(root_x, 2) + hip_offsets[:, 0]
+    hip_z = np.tile(root_z, 2) + hip_offsets[:, 2]
+
+    def height_for(rows: np.ndarray | slice, ankle: np.ndarray, reach: np.ndarray | float) -> np.ndarray:
+        horizontal2 = (ankle[:, 0] - hip_x[rows]) ** 2 + (ankle[:, 2] - hip_z[rows]) ** 2
+        return ankle[:, 1] + np.sqrt(np.maximum(reach**2 - horizontal2, 1.0)) - hip_offsets[rows, 1]
+
+    every = slice(None)
+    ankle = targets.ankle
+    knee = np.where(targets.stance, targets.knee_target, 0.0)
+    height = height_for(every, ankle, leg_length(knee))
+    free = np.flatnonzero(targets.proposes & targets.heel_free)
+    if free.size:
+        hip = np.column_stack([hip_x[free], height[free] + hip_offsets[free, 1], hip_z[free]])
+        design = -targets.stance_pitch[free]
+        raised = heel_for_dorsiflexion(hip, targets.ball_point[free], targets.forward[free], design)
+        if np.any(raised > design + 1e-9):
+            ankle = ankle.copy()
+            ankle[free] = ankle_about_ball(targets.ball_point[free], targets.forward[free], raised)
+            height[free] = height_for(free, ankle[free], leg_length(knee[free]))
+    straight = height_for(every, ankle, float(leg_length(np.array(HARD_KNEE))))
+    trailing = np.flatnonzero(targets.stance & ~targets.proposes)
+    if trailing.size:
+        tiptoe = ankle_about_ball(targets.ball_point[trailing], targets.forward[trailing], np.full(trailing.size, TIPTOE_HEEL_UP))
+        straight[trailing] = height_for(trailing, tiptoe, float(leg_length(np.array(HARD_KNEE))))
+    natural = np.where(targets.proposes, height, np.inf).reshape(2, frames).min(axis=0)
+    reach = np.where(targets.stance, straight, np.inf).reshape(2, frames).min(axis=0)
+    natural = np.where(np.isfinite(natural), np.minimum(natural, reach), natural)
+    # From mid-stance to the other foot's landing no knee sets the height: the root descends
+    # on the cubic from the stance leg's natural height (and slope) to the landing leg's just
+    # at contact (near full extension a millimetre of height is a degree of knee), and the
+    # stance leg follows through its heel. It never goes above what every stance leg reaches
+    # with its knee at HARD_KNEE.
+    root_y = np.minimum(_bridge_landings(natural), reach)
+    # vertical_bounce < 1 flattens the bob by lowering its highs; > 1 deepens it by lowering
+    # its lows (the knees bend more at landing), up to MAX_BOB_CM. Lowering never costs reach.
+    natural_bob = max(float(np.ptp(root_y)), 1e-9)
     bounce = values["vertical_bounce"]
-    if bounce >= 1.0:
-        # Deepen the bob, but never beyond ≈10 cm peak to peak (a bouncing, not a squatting walk).
-        natural = max(root_y.max() - root_y.min(), 1e-6)
-        bounce = min(bounce, max(1.0, MAX_BOB_CM / natural))
-        return root_y.max() - bounce * (root_y.max() - root_y)
-    return root_y.min() + bounce * (root_y - root_y.min())
+    if bounce <= 1.0:
+        return root_y.min() + bounce * (root_y - root_y.min())
+    bounce = min(bounce, max(1.0, MAX_BOB_CM / natural_bob))
+    return root_y.max() - bounce * (root_y.max() - root_y)

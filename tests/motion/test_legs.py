@@ -1,4 +1,4 @@
-"""The legs: planted stance foot, natural knee, early heel rise, swing clearance."""
+"""The legs: planted stance foot, natural knee, smooth foot pitch, swing clearance."""
 
 from __future__ import annotations
 
@@ -6,10 +6,8 @@ import numpy as np
 
 from actorsh.motion import gait, legs, skeleton
 from actorsh.motion.fourier import KNEE_FLEXION
-from actorsh.motion.kinematics import axis_rotation
-from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL, foot_rotation
-from actorsh.motion.leg_targets import leg_targets
-from tests.motion.helpers import inputs, positions
+from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL
+from tests.motion.helpers import positions
 
 J = skeleton.JOINT_INDEX
 DOF = {name: index for index, name in enumerate(skeleton.DOF_NAMES)}
@@ -30,45 +28,28 @@ def test_stance_ball_does_not_move_while_the_foot_is_flat_or_rolling_over_it() -
 def test_knee_never_locks_and_follows_the_normative_shape() -> None:
     motion = gait.generate(cycles=1, fps=100)
     knee = motion.dof_angles()[:, DOF["LeftLeg.X"]]
-    assert knee.min() >= 0.9
-    assert 50.0 < knee.max() < 80.0  # swing peak ≈60–65°
+    assert knee.min() >= 2.4  # never near the IK's 1° limit
+    assert 55.0 < knee.max() < 75.0  # swing peak ≈60–65°
     normative = KNEE_FLEXION(motion.phase % 1.0)
-    assert np.corrcoef(knee, normative)[0, 1] > 0.85
-    assert np.sqrt(np.mean((knee - normative) ** 2)) < 12.0
+    assert np.corrcoef(knee, normative)[0, 1] > 0.93
+    assert np.sqrt(np.mean((knee - normative) ** 2)) < 7.0
 
 
-def _shank(pitch_deg: float, rows: int) -> np.ndarray:
-    """Shank rotations whose foot-forward axis (local Z) is pitched by ``pitch_deg`` (toe up +)."""
-    return np.broadcast_to(axis_rotation("X", np.deg2rad(-pitch_deg)), (rows, 3, 3))
+def test_swing_pitch_leaves_from_the_stance_pose_and_lands_at_the_strike_pitch() -> None:
+    motion = gait.generate(cycles=2, fps=240)
+    world = quality_rotations(motion)
+    foot = world[:, J["LeftFoot"]]
+    pitch = np.rad2deg(np.arctan2(foot[:, 1, 2], foot[:, 2, 2]))  # toe up +
+    step = np.abs(np.diff(pitch)).max()
+    assert step < 3.0  # no jump anywhere, toe-off and heel strike included (240 fps)
+    strike = np.flatnonzero(np.diff(motion.stance[:, 0].astype(int)) == 1) + 1
+    assert strike.size >= 1 and np.all(pitch[strike] > 5.0)  # toe up at heel strike
 
 
-def test_heel_rises_about_the_planted_ball_only_when_the_ankle_would_over_dorsiflex() -> None:
-    setup = inputs()
-    targets = leg_targets(setup.values, setup.timing, setup.timeline, setup.noise)
-    rows = targets.ankle.shape[0]
-    assert legs.limit_dorsiflexion(targets, _shank(0.0, rows)) is targets  # upright shank: nothing to do
-    leaning = legs.limit_dorsiflexion(targets, _shank(-50.0, rows))  # shank 50° forward of vertical
-    lifted = leaning.stance_pitch < targets.stance_pitch
-    assert lifted.any() and np.all(targets.stance[lifted] & targets.after_heel_rocker[lifted])
-    dorsiflexion = leaning.stance_pitch[lifted] + 50.0  # foot pitch − shank pitch
-    assert np.all(dorsiflexion <= legs.DORSIFLEXION_COMFORT + 1e-9)
-    ball = leaning.ankle + np.einsum("fij,j->fi", foot_rotation(leaning.yaw, leaning.stance_pitch), ANKLE_TO_BALL)
-    assert np.allclose(ball[lifted], targets.ball_point[lifted])
-    excess = targets.stance_pitch - leaning.stance_pitch
-    assert np.allclose(leaning.toe_extension - targets.toe_extension, excess)
-    assert np.array_equal(leaning.ankle[~lifted], targets.ankle[~lifted])
+def quality_rotations(motion: gait.Motion) -> np.ndarray:
+    from actorsh.motion.quality import world_positions
 
-
-def test_swing_pitch_meets_the_stance_poses_at_toe_off_and_heel_strike() -> None:
-    setup = inputs(frames_per_cycle=600)
-    targets = leg_targets(setup.values, setup.timing, setup.timeline, setup.noise)
-    pitch = legs.foot_pitch(targets, _shank(-20.0, targets.ankle.shape[0]))
-    stance = targets.stance
-    assert np.array_equal(pitch[stance], targets.stance_pitch[stance])
-    toe_off, strike = targets.boundary_pitch
-    swing = targets.swing
-    assert np.allclose(pitch[~stance & (swing < 0.002)], toe_off, atol=0.05)
-    assert np.allclose(pitch[~stance & (swing > 0.998)], strike, atol=0.05)
+    return world_positions(motion.euler, motion.root_positions)[1]
 
 
 def test_clearance_lifts_a_dragging_swing_foot_and_leaves_a_high_one_alone() -> None:

@@ -1,0 +1,183 @@
+"""The stance foot's heel rise: how high the heel must be for the knee and the ankle.
+
+The roll-over design (:mod:`actorsh.motion.leg_targets`) starts the heel rise at ≈33 % of the
+cycle. One mechanism moves it, about the planted ball (so the ball never moves), wherever the
+leg needs it:
+
+* **Reach** — from mid-stance on, the stance leg no longer sets the body's height (the root
+  descends smoothly to the other foot's landing); its heel goes where its knee is at the
+  natural late-stance flexion (:func:`heel_for_reach`), so knee flexion, heel rise and toe-off
+  come out together.
+* **Ankle range** — where the shank leans further over the foot than
+  :data:`DORSIFLEXION_COMFORT` (a deep crouch, a long stride), the heel rises early
+  (:func:`heel_for_dorsiflexion`).
+
+* **Toe rocker** — in pre-swing the toes roll up about their tips at a steady rate, lifting
+  the ball the heel turns about, still so that the knee follows its curve.
+
+:func:`raise_heels` applies them to the rows that need them; the root height
+(:func:`actorsh.motion.pelvis.root_position`) calls :func:`heel_for_dorsiflexion` on the legs it
+is chosen from, so the pelvis already sits where the raised heel puts it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from actorsh.motion import skeleton
+from actorsh.motion.curves import smoothstep
+from actorsh.motion.leg_ik import ANKLE_TO_BALL, leg_length
+from actorsh.motion.leg_targets import CARRY_UNTIL, TOE_ROCKER_S, LegTargets
+
+DORSIFLEXION_COMFORT = 24.0
+"""Stance dorsiflexion (°) beyond which the heel rises early (normative peak ≈13°, captured
+walks 20–30°, the joint's range 45°)."""
+REACH_BLEND = 0.05
+"""Cycles after mid-stance over which the heel passes from the design to the reach."""
+ROCKER_TOE_LIFT = 32.0
+"""Roll (°) of the toes about their tips over the toe rocker, at a steady rate: the ball is
+then ≈5 cm up, clear of the skating measure's contact height, when the foot swings away, and
+has moved slower than 0.4 m/s."""
+TOE_FLEXION_FLOOR = -8.0
+"""Least toe extension (°) in the toe rocker (toes curled a little, within their −10° range)."""
+MAX_HEEL_UP = 75.0
+"""Highest heel-up pitch (°) of a stance foot (the toe joint's range)."""
+BALL_TO_ANKLE = -ANKLE_TO_BALL
+BALL_LEVER = float(np.linalg.norm(BALL_TO_ANKLE))
+FLAT_ANGLE = float(np.arctan2(BALL_TO_ANKLE[1], BALL_TO_ANKLE[2]))
+"""Angle (rad) of ball→ankle in the foot's (forward, up) plane with the foot flat."""
+TIP_TO_BALL = -skeleton.TOE_OFFSET
+TOE_LEVER = float(np.linalg.norm(TIP_TO_BALL))
+TOE_ANGLE = float(np.arctan2(TIP_TO_BALL[1], TIP_TO_BALL[2]))
+"""Length (cm) and flat angle (rad) of toe tip→ball."""
+UP = np.array([0.0, 1.0, 0.0])
+
+
+def _in_plane(pivot: np.ndarray, forward: np.ndarray, length: np.ndarray | float, angle: np.ndarray) -> np.ndarray:
+    """``pivot`` + a vector of ``length`` at ``angle`` (rad) in the (forward, up) plane, ``(N, 3)``."""
+    return pivot + np.asarray(length)[..., None] * (np.cos(angle)[:, None] * forward + np.sin(angle)[:, None] * UP)
+
+
+def ankle_about_ball(ball: np.ndarray, forward: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
+    """Ankle position with the heel raised ``heel_up`` degrees about the ball, shape ``(N, 3)``.
+
+    ``ball`` and ``forward`` (the foot's unit heading) have shape ``(N, 3)``, ``heel_up`` ``(N,)``.
+    """
+    return _in_plane(ball, forward, BALL_LEVER, FLAT_ANGLE - np.deg2rad(heel_up))
+
+
+def heel_for_reach(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee_deg: np.ndarray,
+                   length: np.ndarray | float = BALL_LEVER, angle: np.ndarray | float = FLAT_ANGLE) -> np.ndarray:
+    """Heel-up pitch (°) that puts the ankle ``leg_length(knee_deg)`` from the hip, shape ``(N,)``.
+
+    The ankle turns on a circle about the pivot (the ball by default); its distance to the hip is
+    ``|D|² + l² − 2 l ρ cos(ψ − ψ_D)`` with ``D`` = hip − pivot, so the angle has a closed
+    form. Out-of-reach targets give the nearest pitch (the cosine is clipped).
+    """
+    offset = hip - pivot
+    along = np.sum(offset * forward, axis=1)
+    up = offset[:, 1]
+    rho = np.maximum(np.hypot(along, up), 1e-9)
+    reach = leg_length(knee_deg)
+    cosine = (np.sum(offset * offset, axis=1) + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
+    direction = np.arctan2(up, along) + np.arccos(np.clip(cosine, -1.0, 1.0))
+    return np.rad2deg(angle - direction)
+
+
+def stance_dorsiflexion(hip: np.ndarray, ankle: np.ndarray, forward: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
+    """Ankle dorsiflexion (°) of a stance leg from its geometry, shape ``(N,)``.
+
+    In the foot's sagittal plane: the shank leans forward of the ankle→hip line by the
+    ankle's angle in the leg triangle (the knee bends forward); that lean minus the heel-up
+    pitch is the dorsiflexion. Sideways offsets of the hip change it by well under a degree.
+    """
+    line = hip - ankle
+    along = np.sum(line * forward, axis=1)
+    distance = np.sqrt(np.sum(line * line, axis=1))
+    thigh, shank = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
+    cos_angle = np.clip((shank**2 + distance**2 - thigh**2) / (2.0 * shank * distance), -1.0, 1.0)
+    lean = np.arctan2(along, line[:, 1]) + np.arccos(cos_angle)
+    return np.rad2deg(lean) - heel_up
+
+
+HINGE_WIDTH = 3.0
+
+
+def soft_hinge(excess: np.ndarray, width: float = HINGE_WIDTH) -> np.ndarray:
+    """A smooth max(0, excess): 0 below −width, quadratic within ±width, then excess; any shape."""
+    return np.where(excess <= -width, 0.0, np.where(excess >= width, excess, (excess + width) ** 2 / (4.0 * width)))
+
+
+def heel_for_dorsiflexion(hip: np.ndarray, ball: np.ndarray, forward: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
+    """The heel-up pitch (°, ≥ ``heel_up``) that keeps stance dorsiflexion near the comfort limit.
+
+    Two fixed-point steps on the rows near the limit: raising the heel also stands the shank
+    up, so each step asks for the remaining excess. All arrays have ``N`` rows.
+    """
+    excess = stance_dorsiflexion(hip, ankle_about_ball(ball, forward, heel_up), forward, heel_up) - DORSIFLEXION_COMFORT
+    near = np.flatnonzero(excess > -HINGE_WIDTH)
+    if near.size == 0:
+        return heel_up
+    raised = heel_up.copy()
+    for step in range(2):
+        if step:
+            lifted = ankle_about_ball(ball[near], forward[near], raised[near])
+            excess[near] = stance_dorsiflexion(hip[near], lifted, forward[near], raised[near]) - DORSIFLEXION_COMFORT
+        raised[near] += soft_hinge(excess[near])
+    return np.minimum(raised, MAX_HEEL_UP)
+
+
+def raise_heels(targets: LegTargets, hip: np.ndarray) -> LegTargets:
+    """Heel rise for the late-stance knee, the ankle's range and the toe rocker, under the final hips.
+
+    Parameters
+    ----------
+    targets : LegTargets
+        The roll-over design, rows ``2F``.
+    hip : np.ndarray
+        World hip joints, shape ``(2F, 3)``.
+
+    Returns
+    -------
+    LegTargets
+        ``targets`` with ``ankle``, ``stance_pitch``, ``toe_extension`` and (pre-swing)
+        ``ball_point`` moved where needed.
+    """
+    rows = np.flatnonzero(targets.heel_free)
+    if rows.size == 0:
+        return targets
+    design = -targets.stance_pitch[rows]
+    ball, forward = targets.ball_point[rows].copy(), targets.forward[rows]
+    late = ~targets.proposes[rows]
+    heel_up = design.copy()
+    if np.any(late):
+        # In late stance the knee follows its curve: the heel goes where that puts the ankle,
+        # taking over from the design over REACH_BLEND of a cycle. In the toe rocker the
+        # ball rises on its arc about the toe tip at a steady rate while it does.
+        t = rows[late]
+        pivot = targets.ball_point[t].copy()
+        roll = ROCKER_TOE_LIFT * targets.rocker[t]
+        rocking = roll > 0.0
+        if np.any(rocking):
+            r = t[rocking]
+            pivot[rocking] = _in_plane(targets.toe_tip[r], targets.forward[r], TOE_LEVER, TOE_ANGLE - np.deg2rad(roll[rocking]))
+        reach = heel_for_reach(hip[t], pivot, targets.forward[t], targets.knee_target[t])
+        blend = smoothstep((targets.leg_phase[t] - CARRY_UNTIL) / REACH_BLEND)
+        heel_up[late] = np.clip(design[late] + blend * (reach - design[late]), np.maximum(roll + TOE_FLEXION_FLOOR, 0.0), MAX_HEEL_UP)
+        ball[late] = pivot
+        toe_roll = np.zeros(rows.size)
+        toe_roll[late] = roll
+    else:
+        toe_roll = np.zeros(rows.size)
+    # Only a foot still near flat can over-dorsiflex (a raised heel has already taken the lean).
+    flat = heel_up < DORSIFLEXION_COMFORT
+    if np.any(flat):
+        heel_up[flat] = heel_for_dorsiflexion(hip[rows[flat]], ball[flat], forward[flat], heel_up[flat])
+    ankle, pitch, toe = targets.ankle.copy(), targets.stance_pitch.copy(), targets.toe_extension.copy()
+    ball_point = targets.ball_point.copy()
+    ankle[rows] = ankle_about_ball(ball, forward, heel_up)
+    ball_point[rows] = ball
+    pitch[rows], toe[rows] = -heel_up, heel_up - toe_roll
+    return replace(targets, ankle=ankle, stance_pitch=pitch, toe_extension=toe, ball_point=ball_point)
