@@ -27,7 +27,7 @@ import numpy as np
 from actorsh.atomic import write_text_atomic
 from actorsh.errors import DataError
 from actorsh.motion import gait
-from actorsh.motion.params import PARAM_NAMES, SPEC_BY_NAME
+from actorsh.motion.params import DEFAULTS, PARAM_NAMES, SPEC_BY_NAME
 from actorsh.paths import DATA_DIR
 from actorsh.corpus.lexicon import BASIC_EMOTIONS, MAX_INTENSITY, Lexicon, load_lexicon
 
@@ -161,7 +161,8 @@ def _number(path: Path, line: int, column: str, raw: str) -> float:
 
 
 def parse_row(
-    path: Path, line: int, cells: Sequence[str], lexicon: Lexicon, *, free_words: bool = False
+    path: Path, line: int, cells: Sequence[str], lexicon: Lexicon, *, free_words: bool = False,
+    param_columns: Sequence[str] = PARAM_NAMES,
 ) -> CorpusWalk:
     """Check one data row and return its walk.
 
@@ -176,16 +177,20 @@ def parse_row(
     free_words
         Accept any emotion word (files collected from people); otherwise the word must be
         a lexicon headword.
+    param_columns
+        The file's parameter columns (a file written before a parameter existed lacks it;
+        the walk then has that parameter's default).
 
     Raises
     ------
     DataError
         Naming the file, the line and the problem.
     """
-    if len(cells) != len(COLUMNS):
-        raise _error(path, line, f"列の数が {len(cells)} です（{len(COLUMNS)} 列のはず、タブ区切り）",
-                     f"has {len(cells)} columns, expected {len(COLUMNS)} (tab-separated)")
-    for name, cell in zip(COLUMNS, cells):
+    columns = LABEL_COLUMNS + tuple(param_columns)
+    if len(cells) != len(columns):
+        raise _error(path, line, f"列の数が {len(cells)} です（{len(columns)} 列のはず、タブ区切り）",
+                     f"has {len(cells)} columns, expected {len(columns)} (tab-separated)")
+    for name, cell in zip(columns, cells):
         if not cell:
             raise _error(path, line, f"{name} が空です", f"{name} is empty")
     ident, subject, situation, basic, word, raw_intensity, raw_seed = cells[: len(LABEL_COLUMNS)]
@@ -214,8 +219,8 @@ def parse_row(
     if not raw_seed.isdigit() or int(raw_seed) > MAX_SEED:
         raise _error(path, line, f"seed {raw_seed!r} は 0〜{MAX_SEED} の整数ではありません",
                      f"seed {raw_seed!r} is not an integer in 0..{MAX_SEED}")
-    params: dict[str, float] = {}
-    for name, raw in zip(PARAM_NAMES, cells[len(LABEL_COLUMNS):]):
+    params: dict[str, float] = {name: round_param(DEFAULTS[name]) for name in PARAM_NAMES}
+    for name, raw in zip(param_columns, cells[len(LABEL_COLUMNS):]):
         spec = SPEC_BY_NAME[name]
         value = _number(path, line, name, raw)
         if not spec.low <= value <= spec.high:
@@ -232,6 +237,7 @@ def parse_corpus(text: str, path: Path, lexicon: Lexicon, *, free_words: bool = 
     header_seen = False
     first_id: dict[str, int] = {}
     first_pair: dict[tuple[str, str], int] = {}
+    param_columns: tuple[str, ...] = PARAM_NAMES
     for number, raw in enumerate(text.lstrip("\ufeff").splitlines(), start=1):
         if not raw.strip():
             continue
@@ -241,12 +247,15 @@ def parse_corpus(text: str, path: Path, lexicon: Lexicon, *, free_words: bool = 
             continue
         cells = tuple(cell.strip() for cell in raw.split("\t"))
         if not header_seen:
-            if cells != COLUMNS:
+            param_columns = cells[len(LABEL_COLUMNS):]
+            # A file written before a parameter existed lacks its column (the walk gets its default).
+            known = [name for name in PARAM_NAMES if name in param_columns]
+            if cells[: len(LABEL_COLUMNS)] != LABEL_COLUMNS or list(param_columns) != known or not known:
                 raise _error(path, number, f"見出し行は {' / '.join(COLUMNS)} のはずですが {' / '.join(cells)} です",
                              f"header must be {', '.join(COLUMNS)}, found {', '.join(cells)}")
             header_seen = True
             continue
-        walk = parse_row(path, number, cells, lexicon, free_words=free_words)
+        walk = parse_row(path, number, cells, lexicon, free_words=free_words, param_columns=param_columns)
         if walk.id in first_id:
             raise _error(path, number, f"id {walk.id} が重複しています（{first_id[walk.id]} 行目と同じ）",
                          f"duplicate id {walk.id} (same as line {first_id[walk.id]})")

@@ -2,12 +2,13 @@
 
 Harmonics 1–3 of the normative shoulder flexion/abduction and elbow curves (gait-facts.md §2)
 swing the arms against the legs: the left arm peaks forward at ≈48 % of the left cycle, the
-right arm half a cycle later, with a small random left/right asymmetry (±3 %) and the walk's
-per-cycle amplitude fluctuation. Amplitudes grow with speed.
+right arm half a cycle later, with the walker's left/right asymmetry (up to ±8 %), a balance
+and a timing that wander from cycle to cycle, and the walk's per-cycle amplitude fluctuation.
+Amplitudes grow with speed.
 
 Steered by ``arm_swing`` (shoulder swing), ``forearm_swing`` (elbow swing), ``elbow_flexion``
 (mean elbow angle), ``arm_out`` (mean abduction), ``shoulder_raise`` (clavicle elevation and
-protraction), ``trunk_lean`` (the arms hang with the chest), ``energy`` (phase sharpening),
+protraction), ``shoulder_forward`` (clavicle protraction alone: rounded shoulders), ``trunk_lean`` (the arms hang with the chest), ``energy`` (phase sharpening),
 ``speed`` and ``regularity`` (through the amplitude fluctuation).
 """
 
@@ -20,9 +21,17 @@ import numpy as np
 from actorsh.motion import fourier
 from actorsh.motion.curves import channels_from_anatomical, energy_sharpness, sharpen
 
+from actorsh.motion.variation import ARM_PHASE, ARM_SIDE
+
 if TYPE_CHECKING:
     from actorsh.motion.gait import GaitTiming
     from actorsh.motion.trunk import TrunkMotion
+
+ARM_CURVES = (fourier.SHOULDER_FLEXION, fourier.SHOULDER_ABDUCTION, fourier.ELBOW_FLEXION)
+ARM_BALANCE = 0.07
+"""Standard deviation of the cycle-to-cycle wander of the left/right arm-swing balance."""
+ARM_TIMING = 0.018
+"""Standard deviation (cycles) of the arms' timing wander against the legs."""
 
 
 def arm_channels(
@@ -31,7 +40,8 @@ def arm_channels(
     phase: np.ndarray,
     trunk: TrunkMotion,
     amplitude_noise: np.ndarray,
-    rng: np.random.Generator,
+    drifts: np.ndarray,
+    arm_ratio: float = 1.0,
 ) -> dict[str, np.ndarray]:
     """Rotations of both arms over the frames.
 
@@ -48,8 +58,10 @@ def arm_channels(
         The trunk motion (the arms hang with the chest's pitch).
     amplitude_noise : np.ndarray
         Per-cycle amplitude factor ≈ 1, shape ``(F,)`` (shared with the pelvis).
-    rng : np.random.Generator
-        The walk's generator; one draw, the left/right asymmetry.
+    drifts : np.ndarray
+        The walk's drifts at the frames, shape ``(7, F)``: the arms' balance and timing wander.
+    arm_ratio : float
+        The walker's left/right arm-swing ratio.
 
     Returns
     -------
@@ -59,26 +71,31 @@ def arm_channels(
     frames = phase.shape[0]
     sf = timing.speed_factor
     sharp = energy_sharpness(values["energy"])
-    asym = 1.0 + rng.uniform(-0.03, 0.03)  # small left/right asymmetry of arm swing
+    # A walker's arms are not twins: a fixed left/right ratio, a balance that wanders from
+    # cycle to cycle, and a timing that is not locked to the legs (gait-facts.md §5.11).
+    balance = arm_ratio * (1.0 + ARM_BALANCE * drifts[ARM_SIDE])
+    lag = ARM_TIMING * drifts[ARM_PHASE]
     arm_speed = float(np.clip(timing.speed / 1.35, 0.35, 1.5))
     lean = values["trunk_lean"]
     chest_pitch = lean + trunk.bob
     raise_ = values["shoulder_raise"]
     channels: dict[str, np.ndarray] = {}
-    for side, offset, side_scale in (("Left", 0.0, asym), ("Right", 0.5, 1.0 / asym)):
-        side_phase = fourier.HarmonicBasis(sharpen(phase + offset, sharp))
+    for side, offset, side_scale in (("Left", 0.0, balance), ("Right", 0.5, 1.0 / balance)):
+        side_phase = fourier.HarmonicBasis(sharpen(phase + offset + lag, sharp))
+        flex_wave, abduction_wave, elbow_wave = fourier.oscillations(ARM_CURVES, side_phase)
         swing = values["arm_swing"] * arm_speed * side_scale * amplitude_noise
-        flexion = -5.0 + 0.8 * chest_pitch + fourier.SHOULDER_FLEXION.oscillation(side_phase) * swing
-        abduction = values["arm_out"] + 0.3 * fourier.SHOULDER_ABDUCTION.oscillation(side_phase) * swing
-        elbow = values["elbow_flexion"] + fourier.ELBOW_FLEXION.oscillation(side_phase) * (
+        flexion = -5.0 + 0.8 * chest_pitch + flex_wave * swing
+        abduction = values["arm_out"] + 0.3 * abduction_wave * swing
+        elbow = values["elbow_flexion"] + elbow_wave * (
             values["forearm_swing"] * arm_speed * side_scale
         )
         elbow = 4.0 + np.logaddexp(0.0, elbow - 4.0)  # soft floor: the elbow is never straight
         angles: dict[str, dict[str, np.ndarray | float]] = {
-            "Shoulder": {"Z": 0.9 * raise_ + 0.6 * sf * np.cos(4.0 * np.pi * (phase - 0.2)), "Y": 0.6 * raise_ + 0.15 * lean},
+            "Shoulder": {"Z": 0.9 * raise_ + 0.6 * sf * np.cos(4.0 * np.pi * (phase - 0.2)),
+                         "Y": 0.6 * raise_ + 0.15 * lean + values["shoulder_forward"]},
             "Arm": {"Y": flexion, "Z": 90.0 - abduction, "X": np.full(frames, 5.0)},
             "ForeArm": {"Y": elbow},
-            "Hand": {"Z": 8.0 + 3.0 * fourier.SHOULDER_FLEXION.oscillation(side_phase) / 14.4},
+            "Hand": {"Z": 8.0 + 3.0 * flex_wave / 14.4},
         }
         for joint, joint_angles in angles.items():
             channels[f"{side}{joint}"] = channels_from_anatomical(f"{side}{joint}", joint_angles, frames)

@@ -48,6 +48,17 @@ class HarmonicBasis:
         self.sin = np.sin(multiples * angle)
 
 
+def oscillations(curves: tuple[FourierCurve, ...], basis: HarmonicBasis) -> np.ndarray:
+    """Several curves' oscillations on one basis at once, shape ``(len(curves),) + basis.shape``.
+
+    One matrix product instead of six array operations per curve (the generator runs often).
+    """
+    harmonics = basis.cos.shape[0]
+    coefficients = np.array([list(c.cos[:harmonics]) + list(c.sin[:harmonics]) for c in curves])  # (C, 2H)
+    stacked = np.concatenate([basis.cos, basis.sin]).reshape(2 * harmonics, -1)  # (2H, N)
+    return (coefficients @ stacked).reshape((len(curves),) + basis.shape)
+
+
 # Harmonics 1–3 (gait-facts.md §2, dataset A "Spont").
 PELVIS_TILT = FourierCurve(11.41, (-0.03, 0.65, 0.02), (0.04, 0.11, 0.02))
 PELVIS_OBLIQUITY = FourierCurve(0.0, (0.55, 0.0, -1.91), (4.96, 0.0, 0.84))

@@ -32,9 +32,10 @@ import numpy as np
 
 from actorsh.errors import UsageError
 from actorsh.motion import arms, head, leg_targets, legs, pelvis, skeleton, trunk
+from actorsh.motion.curves import smoothstep
 from actorsh.motion.kinematics import euler_to_matrix, unwrap_degrees
 from actorsh.motion.params import make_params
-from actorsh.motion.variation import periodic_pink_noise
+from actorsh.motion.variation import AMPLITUDE, LENGTH, TIME, WalkVariation, draw_variation
 
 J = skeleton.JOINT_INDEX
 
@@ -146,6 +147,40 @@ class Timeline:
         return self.stride_cm * (phase + np.interp(wrapped, self.grid, self.length_noise))
 
 
+PAUSE_CYCLES = 0.07
+"""How long (in gait phase) a hesitation's slow-down is spread over, centred in double support."""
+
+
+def make_timeline(values: Mapping[str, float], timing: GaitTiming, cycles: int, fps: float,
+                  variation: WalkVariation, rng: np.random.Generator) -> Timeline:
+    """Gait phase per frame and the stride integral of a loop of ``cycles``.
+
+    time(φ) = T·(φ + ∫ stride-time noise + pauses) is monotone and periodic in its increments,
+    so the loop stays seamless. ``hesitation`` > 0 adds pauses (drawn from ``rng``): about one
+    every 2 / hesitation cycles, at a random cycle, in the double support after the left or the
+    right heel strike, lasting up to 0.6 s × hesitation, during which the walker all but stops
+    (feet planted, arms and trunk held).
+    """
+    grid = np.linspace(0.0, cycles, 64 * cycles + 1)
+    time_noise = variation.cycle.integral(grid, TIME)
+    time_grid = grid + time_noise
+    time_grid *= cycles / time_grid[-1]
+    hesitation = values["hesitation"]
+    if hesitation > 0.0:
+        count = int(rng.binomial(cycles, min(1.0, 0.5 * hesitation)))
+        starts = rng.choice(cycles, size=count, replace=False) if count else np.zeros(0, dtype=int)
+        sides = rng.integers(0, 2, size=count) * 0.5
+        lengths = rng.uniform(0.25, 0.6, size=count) * hesitation / timing.stride_time  # in cycles
+        for centre, extra in zip(starts + sides + 0.05, lengths):
+            time_grid = time_grid + extra * smoothstep((grid - centre) / PAUSE_CYCLES + 0.5)
+    total = float(time_grid[-1])
+    n_frames = max(4, int(round(total * timing.stride_time * fps)))
+    phase = np.interp(np.arange(n_frames) * total / n_frames, time_grid, grid)
+    # Stride length fluctuates with stride time (correlated) plus a part of its own.
+    length_noise = 0.6 * time_noise + 1.1 * variation.cycle.integral(grid, LENGTH)
+    return Timeline(phase, cycles, timing.stride_length * 100.0, grid, length_noise)
+
+
 def generate(
     params: Mapping[str, float] | None = None,
     *,
@@ -180,30 +215,24 @@ def generate(
         cycles = 2 if seconds is None else max(1, int(round(seconds / timing.stride_time)))
     if not (1 <= cycles <= 1000):
         raise UsageError(f"周期数は 1〜1000 です（{cycles}）", f"cycles must be 1..1000, not {cycles}")
-    n_frames = max(4, int(round(cycles * timing.stride_time * fps)))
+    # The walk's random draws, in this order: its variation (cycle noise, drifts, asymmetries),
+    # the hesitation pauses (only when hesitation > 0), the glances (only when glance > 0).
     rng = np.random.default_rng(seed)
-    cv = 0.005 + 0.045 * (1.0 - values["regularity"])
-    noise = periodic_pink_noise(rng, cycles, channels=6, std=cv)
+    variation = draw_variation(rng, cycles, values["regularity"])
+    timeline = make_timeline(values, timing, cycles, fps, variation, rng)
+    phase = timeline.phase
+    n_frames = phase.shape[0]
 
-    # Phase per frame: time(φ) = T·(φ + ∫noise) is monotone and periodic in its increments.
-    grid = np.linspace(0.0, cycles, 64 * cycles + 1)
-    time_grid = grid + noise.integral(grid, 0)
-    time_grid *= cycles / time_grid[-1]
-    phase = np.interp(np.arange(n_frames) * cycles / n_frames, time_grid, grid)
-    # Stride length fluctuates with stride time (correlated) plus a part of its own.
-    length_noise = 0.6 * noise.integral(grid, 0) + 0.8 * noise.integral(grid, 1)
-    timeline = Timeline(phase, cycles, timing.stride_length * 100.0, grid, length_noise)
-
-    # Upper body. After the noise, the walk's random draws are, in this order: the arms'
-    # left/right asymmetry, then the head's glance curve (only when glance > 0).
-    amplitude_noise = 1.0 + noise(phase, 2)
+    # Upper body.
+    amplitude_noise = 1.0 + variation.cycle(phase, AMPLITUDE)
+    drifts = variation.drift.all(phase)
     pelvis_pose = pelvis.pelvis_angles(values, timing, phase, amplitude_noise)
     hips_channels = pelvis_pose.channels()
-    trunk_motion = trunk.trunk_motion(values, timing, phase, pelvis_pose)
+    trunk_motion = trunk.trunk_motion(values, timing, phase, pelvis_pose, drifts)
     upper = {
         **trunk_motion.channels,
-        **arms.arm_channels(values, timing, phase, trunk_motion, amplitude_noise, rng),
-        **head.head_channels(values, phase, trunk_motion, rng),
+        **arms.arm_channels(values, timing, phase, trunk_motion, amplitude_noise, drifts, variation.arm_ratio),
+        **head.head_channels(values, phase, trunk_motion, drifts, rng),
     }
 
     # Legs and root. Order matters: stance targets → root (height from the stance knees) →
@@ -211,9 +240,9 @@ def generate(
     # loop (the loop continues there), so every swing lies between two stance poses.
     pelvis_rot = euler_to_matrix(hips_channels, "ZXY")  # (F, 3, 3)
     extended = np.concatenate([[phase[-1] - cycles], phase, [float(cycles)]])
-    all_targets = leg_targets.leg_targets(values, timing, timeline, noise, extended)
+    all_targets = leg_targets.leg_targets(values, timing, timeline, variation, extended)
     targets = all_targets.inner(1, n_frames + 1)
-    root = pelvis.root_position(values, timing, timeline, targets, legs.hip_offsets(pelvis_rot))
+    root = pelvis.root_position(values, timing, timeline, targets, legs.hip_offsets(pelvis_rot), variation)
     loop = np.array([0.0, 0.0, timeline.stride_cm * cycles])
     root_ext = np.concatenate([root[-1:] - loop, root, root[:1] + loop])
     rot_ext = np.concatenate([pelvis_rot[-1:], pelvis_rot, pelvis_rot[:1]])

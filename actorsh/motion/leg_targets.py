@@ -22,9 +22,10 @@ that every swing has a stance frame on both sides).
   following it while the heel rises where that puts the ankle.
 
 Steered by ``speed`` (speed factor and stance fraction), ``walk_ratio`` (stride length,
-through the timeline), ``step_width``, ``foot_lift`` (strike pitch), ``heaviness`` (flatter,
+through the timeline), ``step_width``, ``path_wander`` (a path that is not a ruled line), ``foot_lift`` (strike pitch), ``heaviness`` (flatter,
 quicker heel rocker, deeper loading knee), ``knee_crouch`` (extra stance knee flexion) and
-the per-cycle step-width fluctuation (``regularity``).
+the per-cycle step-width fluctuation (``regularity``); the walker's step asymmetry shifts
+the left footprints a little.
 """
 
 from __future__ import annotations
@@ -36,8 +37,8 @@ import numpy as np
 
 from actorsh.motion import skeleton
 from actorsh.motion.curves import smoothstep
-from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL, foot_rotation
-from actorsh.motion.variation import PeriodicNoise
+from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL
+from actorsh.motion.variation import WIDTH, WalkVariation
 
 if TYPE_CHECKING:
     from actorsh.motion.gait import GaitTiming, Timeline
@@ -161,13 +162,27 @@ def swing_shape(values: Mapping[str, float], timing: GaitTiming) -> tuple[float,
     return peak, 0.0
 
 
+def path_offset(values: Mapping[str, float], variation: WalkVariation, phase: np.ndarray) -> np.ndarray:
+    """Sideways offset (cm) of the walking path at gait ``phase`` (any shape): ``path_wander``
+    times the walk's slow path drift, so footprints and pelvis follow a gently wandering line."""
+    return values["path_wander"] * variation.path(phase, 0)
+
+
+_UP = np.array([0.0, 1.0, 0.0])
+_HEEL_LEVER = float(np.hypot(ANKLE_TO_HEEL[1], ANKLE_TO_HEEL[2]))
+_HEEL_ANGLE = float(np.arctan2(-ANKLE_TO_HEEL[1], -ANKLE_TO_HEEL[2]))
+_BALL_LEVER = float(np.hypot(ANKLE_TO_BALL[1], ANKLE_TO_BALL[2]))
+_BALL_ANGLE = float(np.arctan2(-ANKLE_TO_BALL[1], -ANKLE_TO_BALL[2]))
+"""Heel→ankle and ball→ankle in the foot's (forward, up) plane, foot flat: length and angle."""
+
+
 def speed_table(timing: GaitTiming, table: tuple[float, ...]) -> float:
     """A :data:`SPEED_FACTORS` table interpolated at the walk's speed factor."""
     return float(np.interp(timing.speed_factor, SPEED_FACTORS, table))
 
 
 def leg_targets(
-    values: Mapping[str, float], timing: GaitTiming, timeline: Timeline, noise: PeriodicNoise, phase: np.ndarray
+    values: Mapping[str, float], timing: GaitTiming, timeline: Timeline, variation: WalkVariation, phase: np.ndarray
 ) -> LegTargets:
     """World ankle targets, stance foot pitch, toe angle and knee targets of both feet.
 
@@ -180,8 +195,8 @@ def leg_targets(
         The walk's timing (speed factor, stance fraction).
     timeline : Timeline
         The stride integral D(φ).
-    noise : PeriodicNoise
-        The walk's per-cycle fluctuations (channel 3: step width).
+    variation : WalkVariation
+        The walk's per-cycle step-width fluctuation, its step asymmetry and its path's wander.
     phase : np.ndarray
         Gait phase of the samples, shape ``(F,)`` (may extend past the loop).
 
@@ -208,15 +223,19 @@ def leg_targets(
     yaw = side_sign * 7.0  # toe-out (foot progression angle, §1.2)
 
     def flat_ankle(k: np.ndarray) -> np.ndarray:
-        # Footprint: the flat ankle lies under the hip at FOOT_UNDER_HIP of stance.
-        z = timeline.distance(k + offset + FOOT_UNDER_HIP * stance)
-        width = values["step_width"] * (1.0 + 0.5 * noise(k + offset, 3))
-        return np.stack([side_sign * width / 2.0, np.full_like(z, skeleton.ANKLE_HEIGHT), z], axis=-1)
+        # Footprint: the flat ankle lies under the hip at FOOT_UNDER_HIP of stance, the left
+        # ones a little ahead or behind (the walker's step asymmetry), along the wandering path.
+        under = k + offset + FOOT_UNDER_HIP * stance
+        z = timeline.distance(under) + side_sign * variation.step_shift * 0.5 * timeline.stride_cm
+        width = values["step_width"] * (1.0 + 0.5 * variation.cycle(k + offset, WIDTH))
+        x = side_sign * width / 2.0 + path_offset(values, variation, under)
+        return np.stack([x, np.full_like(z, skeleton.ANKLE_HEIGHT), z], axis=-1)
 
-    rest_rot = foot_rotation(yaw, np.zeros_like(yaw))
+    # The foot's heading (toe-out) on the floor; sole points in its (forward, up) plane.
+    forward = np.stack([np.sin(np.deg2rad(yaw)), np.zeros_like(yaw), np.cos(np.deg2rad(yaw))], axis=1)
     current = flat_ankle(cycle)
-    heel_point = current + rest_rot @ ANKLE_TO_HEEL
-    ball_point = current + rest_rot @ ANKLE_TO_BALL
+    heel_point = current + forward * ANKLE_TO_HEEL[2] + _UP * ANKLE_TO_HEEL[1]
+    ball_point = current + forward * ANKLE_TO_BALL[2] + _UP * ANKLE_TO_BALL[1]
 
     # Roll-over: heel rocker (shorter when heavy: the foot slaps down), flat, forefoot.
     q = np.where(in_stance, u / stance, 1.0)
@@ -227,12 +246,13 @@ def leg_targets(
     rocker_span = min(0.4, TOE_ROCKER_S / (stance * timing.stride_time))  # fraction of stance
     rocker = np.where(in_stance, np.clip((q - 1.0 + rocker_span) / rocker_span, 0.0, 1.0), 0.0)
     pitch = np.where(q < q_flat, strike_pitch * (1.0 - smoothstep(q / q_flat)), -heel_up)
-    rotation = foot_rotation(yaw, pitch)
-    ankle_heel_rocker = heel_point + np.einsum("fij,j->fi", rotation, -ANKLE_TO_HEEL)
-    ankle_toe_rocker = ball_point + np.einsum("fij,j->fi", rotation, -ANKLE_TO_BALL)
-    ankle = np.where((q < q_flat)[:, None], ankle_heel_rocker, np.where((heel_up > 0.0)[:, None], ankle_toe_rocker, current))
-
-    forward = np.stack([np.sin(np.deg2rad(yaw)), np.zeros_like(yaw), np.cos(np.deg2rad(yaw))], axis=1)
+    # Pitch (toe up +) turns the foot about the pivot in its (forward, up) plane.
+    turn = np.deg2rad(pitch)
+    heel_pivot = np.where((q < q_flat)[:, None], heel_point, ball_point)
+    lever = np.where(q < q_flat, _HEEL_LEVER, _BALL_LEVER)
+    angle = np.where(q < q_flat, _HEEL_ANGLE, _BALL_ANGLE) + turn
+    rolled = heel_pivot + lever[:, None] * (np.cos(angle)[:, None] * forward + np.sin(angle)[:, None] * _UP)
+    ankle = np.where(((q < q_flat) | (heel_up > 0.0))[:, None], rolled, current)
     return LegTargets(
         ankle=ankle,
         stance_pitch=np.where(in_stance, pitch, 0.0),
@@ -240,7 +260,7 @@ def leg_targets(
         ball_point=ball_point,
         strike_pitch=strike_pitch,
         toe_extension=np.where(in_stance, heel_up, 0.0),
-        toe_tip=ball_point + rest_rot @ skeleton.TOE_OFFSET,
+        toe_tip=ball_point + forward * skeleton.TOE_OFFSET[2] + _UP * skeleton.TOE_OFFSET[1],
         rocker=rocker,
         stance=in_stance,
         leg_phase=u,

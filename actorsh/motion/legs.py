@@ -140,9 +140,10 @@ def ensure_clearance(
 
     The ToeBase joint must stay above :data:`BALL_CLEARANCE` whenever it moves faster than
     0.3 m/s, and no sole point may go below 0.5 cm during swing (the heel's margin shrinks
-    to 0 from half-way through swing: it is landing). Each deficit is spread in time
-    (:func:`_spread`) and windowed to zero at toe-off and heel strike (the sole margins over
-    the last quarter of swing), except that no sole point is ever left below the floor.
+    to 0 from half-way through swing: it is landing). The deficits, faded out before heel
+    strike (the sole margins over the last quarter of swing), are spread in time
+    (:func:`_spread`) and faded in after toe-off, except that no sole point is ever left
+    below the floor.
 
     Parameters
     ----------
@@ -178,11 +179,11 @@ def ensure_clearance(
     below = np.where(swinging, np.maximum(-np.minimum(heel[:, 1], toe[:, 1]), 0.0), 0.0)  # never under the floor
     if not (np.any(low_ball > 0.0) or np.any(low_sole > 0.0) or np.any(below > 0.0)):
         return ankle
-    start = smoothstep(swing_progress / 0.06)
     # The ball must stay clear while it moves, up to the last frames; the sole margins fade
     # over the last quarter of swing (the foot is landing).
-    lift = np.maximum(_spread(low_ball, fps) * start * smoothstep((1.0 - swing_progress) / 0.06),
-                      _spread(low_sole, fps) * start * smoothstep((1.0 - swing_progress) / 0.25))
+    deficit = np.maximum(low_ball * smoothstep((1.0 - swing_progress) / 0.06),
+                         low_sole * smoothstep((1.0 - swing_progress) / 0.25))
+    lift = _spread(deficit, fps) * smoothstep(swing_progress / 0.06)
     raised = ankle.copy()
     raised[:, 1] += np.where(in_stance, 0.0, np.maximum(lift, below))
     return raised

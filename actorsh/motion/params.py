@@ -45,7 +45,7 @@ PARAM_SPECS: tuple[ParamSpec, ...] = (
               "歩幅÷歩調（大きいほど大股でゆっくり、小さいほど小股でせかせか）",
               "step length / cadence: high = long slow strides, low = short quick steps"),
     ParamSpec("step_width", "cm", 2.0, 25.0, 10.0, "左右の足の間隔", "lateral distance between the feet"),
-    ParamSpec("arm_swing", "×", 0.0, 2.5, 1.0, "腕（肩）の振りの大きさ", "shoulder (upper-arm) swing amplitude"),
+    ParamSpec("arm_swing", "×", 0.0, 3.5, 1.0, "腕（肩）の振りの大きさ", "shoulder (upper-arm) swing amplitude"),
     ParamSpec("forearm_swing", "×", 0.0, 2.5, 1.0, "前腕（肘）の振りの大きさ", "forearm (elbow) swing amplitude"),
     ParamSpec("elbow_flexion", "deg", 10.0, 100.0, 36.0, "肘の平均の曲がり", "mean elbow flexion"),
     ParamSpec("arm_out", "deg", 2.0, 35.0, 11.0, "腕の開き（外転）", "mean shoulder abduction"),
@@ -54,6 +54,8 @@ PARAM_SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("head_pitch", "deg", -20.0, 40.0, 0.0, "うつむき（＋）／見上げ（−）", "head down (+) or up (−)"),
     ParamSpec("shoulder_raise", "deg", -10.0, 25.0, 0.0,
               "肩をすくめる（＋）／肩を落とす（−）", "shoulder elevation and protraction (hunch +, drop −)"),
+    ParamSpec("shoulder_forward", "deg", -10.0, 20.0, 0.0,
+              "肩が前に丸まる（＋）／胸を開く（−）", "shoulders rounded forward (+) or drawn back, chest open (−)"),
     ParamSpec("knee_crouch", "deg", 0.0, 30.0, 0.0, "膝を曲げた低い姿勢", "extra knee flexion (crouched gait)"),
     ParamSpec("foot_lift", "×", 0.4, 2.0, 1.0, "足の上げ方（小さいと引きずる）", "swing foot lift (low = shuffling)"),
     ParamSpec("vertical_bounce", "×", 0.0, 2.5, 1.0, "上下の弾み", "vertical bob of the body"),
@@ -65,6 +67,9 @@ PARAM_SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("regularity", "0–1", 0.0, 1.0, 0.8,
               "歩みの規則正しさ（低いとばらつき・ためらい）", "regularity (low = variable, hesitant)"),
     ParamSpec("glance", "deg", 0.0, 40.0, 0.0, "きょろきょろ見回す大きさ", "amplitude of looking around"),
+    ParamSpec("hesitation", "0–1", 0.0, 1.0, 0.0,
+              "ためらって立ち止まる（0=なし、1=たびたび）", "hesitant pauses (0 none, 1 often)"),
+    ParamSpec("path_wander", "cm", 0.0, 12.0, 1.5, "歩く道筋の左右のゆらぎ", "sideways wander of the walking path"),
 )
 
 PARAM_NAMES: tuple[str, ...] = tuple(spec.name for spec in PARAM_SPECS)

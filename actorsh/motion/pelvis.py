@@ -24,11 +24,19 @@ from actorsh.motion import fourier
 from actorsh.motion.curves import channels_from_anatomical, heel_impacts
 from actorsh.motion.leg_ik import leg_length
 from actorsh.motion.leg_stance import ankle_about_ball, heel_for_dorsiflexion
+from actorsh.motion.leg_targets import path_offset
 
 if TYPE_CHECKING:
     from actorsh.motion.gait import GaitTiming, Timeline
     from actorsh.motion.leg_targets import LegTargets
+    from actorsh.motion.variation import WalkVariation
 
+SPRING_TOP = 0.27
+"""Phase of the bob's highs (mid-stance, gait-facts.md §1.4); a springy walk dips half a step
+away from them, just after each landing."""
+JOLT_CM, JOLT_PEAK = 1.6, 0.03
+"""Depth (cm, at heaviness 1) and timing (cycles after contact) of a heavy footfall's dip."""
+PELVIS_CURVES = (fourier.PELVIS_TILT, fourier.PELVIS_OBLIQUITY, fourier.PELVIS_ROTATION)
 TIPTOE_HEEL_UP = 55.0
 """Heel-up pitch (°) with which a late-stance leg is assumed to reach when bounding the root
 height: well short of the foot's range, so the toe rocker always has room."""
@@ -83,10 +91,10 @@ def pelvis_angles(
     PelvisAngles
     """
     pelvis_scale = 0.45 + 0.55 * timing.speed_factor
-    basis = fourier.HarmonicBasis(phase)
-    tilt = fourier.PELVIS_TILT.oscillation(basis) * pelvis_scale + 1.2 * values["heaviness"] * heel_impacts(phase)
-    obliquity = fourier.PELVIS_OBLIQUITY.oscillation(basis) * pelvis_scale * (0.75 + 0.25 * values["lateral_sway"])
-    rotation = fourier.PELVIS_ROTATION.oscillation(basis) * pelvis_scale * values["pelvis_rotation"] * amplitude_noise
+    tilt_wave, obliquity_wave, rotation_wave = fourier.oscillations(PELVIS_CURVES, fourier.HarmonicBasis(phase))
+    tilt = tilt_wave * pelvis_scale + 1.2 * values["heaviness"] * heel_impacts(phase)
+    obliquity = obliquity_wave * pelvis_scale * (0.75 + 0.25 * values["lateral_sway"])
+    rotation = rotation_wave * pelvis_scale * values["pelvis_rotation"] * amplitude_noise
     return PelvisAngles(tilt=tilt, obliquity=obliquity, rotation=rotation)
 
 
@@ -96,6 +104,7 @@ def root_position(
     timeline: Timeline,
     targets: LegTargets,
     hip_offsets: np.ndarray,
+    variation: WalkVariation,
 ) -> np.ndarray:
     """World position of the Hips joint (cm) over the frames, before the start is moved to 0.
 
@@ -111,6 +120,8 @@ def root_position(
         Both legs' ankle targets and knee targets, rows ``(2F,)`` (left, then right).
     hip_offsets : np.ndarray
         Hip joints relative to the root in the world, shape ``(2F, 3)`` (left, then right).
+    variation : WalkVariation
+        The walk's path wander (the pelvis follows the footprints' wandering line).
 
     Returns
     -------
@@ -127,9 +138,26 @@ def root_position(
     )
     # Lateral sway toward the stance leg, larger when slow (Orendurff 2004).
     sway_cm = (1.6 + 1.6 * (1.5 - sf) / 1.2) * values["lateral_sway"]
-    root_x = sway_cm * np.cos(2.0 * np.pi * (phase - 0.3))
-    root_y = _root_height(values, targets, hip_offsets, root_x, root_z)
+    root_x = sway_cm * np.cos(2.0 * np.pi * (phase - 0.3)) + path_offset(values, variation, phase)
+    root_y = _root_height(values, targets, hip_offsets, root_x, root_z, phase) - heel_jolt(values, phase)
+    bob = float(np.ptp(root_y))
+    if bob > MAX_BOB_CM:  # lowering the highs keeps every foot within reach
+        root_y = root_y.min() + (root_y - root_y.min()) * (MAX_BOB_CM / bob)
     return np.stack([root_x, root_y, root_z], axis=1)
+
+
+def heel_jolt(values: Mapping[str, float], phase: np.ndarray) -> np.ndarray:
+    """How far (cm) a heavy footfall drops the pelvis just after each heel strike, shape ``(F,)``.
+
+    ``heaviness``² × :data:`JOLT_CM` (less when ``vertical_bounce`` < 1), a quick dip peaking
+    3 % of a cycle after contact (zero,
+    with zero slope, at contact): the body is caught hard, the stomp of anger (gait-facts.md
+    §3: "strong, sudden, high peak acceleration, stomping"). Lowering the pelvis never costs
+    a foot its reach; the landing knee bends a little more.
+    """
+    since = np.mod(phase, 0.5) / JOLT_PEAK
+    depth = JOLT_CM * values["heaviness"] ** 2 * min(1.0, values["vertical_bounce"])  # a flat walk stays flat
+    return depth * since**2 * np.exp(2.0 * (1.0 - since))
 
 
 def _bridge_landings(height: np.ndarray) -> np.ndarray:
@@ -169,6 +197,7 @@ def _root_height(
     hip_offsets: np.ndarray,
     root_x: np.ndarray,
     root_z: np.ndarray,
+    phase: np.ndarray,
 ) -> np.ndarray:
     """Hips height (cm) per frame, shape ``(F,)``: where the supporting knees are at their natural flexion.
 
@@ -179,8 +208,8 @@ def _root_height(
     height, bridged by a cubic from mid-stance to the next landing. It never exceeds what every
     stance leg reaches with its knee at :data:`HARD_KNEE` (a late-stance leg with its heel up
     :data:`TIPTOE_HEEL_UP`). ``vertical_bounce`` then flattens the bob by lowering its highs
-    or deepens it by lowering its lows. Rows of ``targets`` and ``hip_offsets`` are both
-    legs stacked (left, then right); ``root_x`` and ``root_z`` have shape ``(F,)``.
+    or deepens it with a smooth dip around each landing. Rows of ``targets`` and ``hip_offsets`` are both
+    legs stacked (left, then right); ``root_x``, ``root_z`` and ``phase`` have shape ``(F,)``.
     """
     frames = root_x.shape[0]
     hip_x = np.tile(root_x, 2) + hip_offsets[:, 0]
@@ -217,11 +246,12 @@ def _root_height(
     # stance leg follows through its heel. It never goes above what every stance leg reaches
     # with its knee at HARD_KNEE.
     root_y = np.minimum(_bridge_landings(natural), reach)
-    # vertical_bounce < 1 flattens the bob by lowering its highs; > 1 deepens it by lowering
-    # its lows (the knees bend more at landing), up to MAX_BOB_CM. Lowering never costs reach.
+    # vertical_bounce < 1 flattens the bob by lowering its highs; > 1 adds a smooth second
+    # harmonic that lowers the pelvis around each landing (springy, not jolting), up to
+    # MAX_BOB_CM. Lowering never costs reach.
     natural_bob = max(float(np.ptp(root_y)), 1e-9)
     bounce = values["vertical_bounce"]
     if bounce <= 1.0:
         return root_y.min() + bounce * (root_y - root_y.min())
-    bounce = min(bounce, max(1.0, MAX_BOB_CM / natural_bob))
-    return root_y.max() - bounce * (root_y.max() - root_y)
+    extra = min((bounce - 1.0) * natural_bob, MAX_BOB_CM - natural_bob)
+    return root_y - max(extra, 0.0) * 0.5 * (1.0 - np.cos(4.0 * np.pi * (phase - SPRING_TOP)))

@@ -207,6 +207,29 @@ def test_file_level_errors(tmp_path: Path) -> None:
     assert len(load_corpus(only_header)) == 0
 
 
+def test_a_file_from_before_a_parameter_existed_still_loads(tmp_path: Path) -> None:
+    """A person's collected file keeps working after the generator gains parameters: the
+    missing columns take their defaults. Unknown or reordered columns are still errors."""
+    from actorsh.corpus.walks import LABEL_COLUMNS
+    from actorsh.motion.params import DEFAULTS
+
+    older = [name for name in PARAM_NAMES if name not in ("hesitation", "path_wander", "shoulder_forward")]
+    row = ["m0001", "s1", "s01", "joy", "うきうき", "0.80", "7"] + [f"{DEFAULTS[name] + 0.0:.4f}" for name in older]
+    row[LABEL_COLUMNS.index("seed") + 1 + older.index("speed")] = "1.5000"
+    path = tmp_path / "old.tsv"
+    path.write_text("\t".join(LABEL_COLUMNS + tuple(older)) + "\n" + "\t".join(row) + "\n", encoding="utf-8")
+    walk = load_corpus(path).walks[0]
+    assert walk.params["speed"] == 1.5 and walk.params["path_wander"] == DEFAULTS["path_wander"]
+    assert set(walk.params) == set(PARAM_NAMES)
+    swapped = list(LABEL_COLUMNS) + older[::-1]
+    path.write_text("\t".join(swapped) + "\n", encoding="utf-8")
+    with pytest.raises(DataError, match="header must be"):
+        load_corpus(path)
+    path.write_text("\t".join(list(LABEL_COLUMNS) + older + ["wobble"]) + "\n", encoding="utf-8")
+    with pytest.raises(DataError, match="header must be"):
+        load_corpus(path)
+
+
 def test_info_command(capsys) -> None:  # type: ignore[no-untyped-def]
     assert main(["--lang", "en", "corpus", "info"]) == 0
     out = capsys.readouterr().out

@@ -1,4 +1,5 @@
-"""Inputs for unit tests of single gait sub-motions: parameters, timing, a noise-free timeline."""
+"""Inputs for unit tests of single gait sub-motions: parameters, timing, a noise-free timeline
+and a walk variation without fluctuations, drifts or asymmetries."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ from typing import Mapping
 import numpy as np
 
 from actorsh.motion import gait, params, quality
-from actorsh.motion.variation import PeriodicNoise, periodic_pink_noise
+from actorsh.motion.variation import DRIFT_CHANNELS, WalkVariation, periodic_pink_noise
 
 
 @dataclass(frozen=True)
@@ -18,12 +19,17 @@ class Inputs:
     values: dict[str, float]
     timing: gait.GaitTiming
     timeline: gait.Timeline
-    noise: PeriodicNoise
+    variation: WalkVariation
 
     @property
     def phase(self) -> np.ndarray:
         """Gait phase per frame, shape ``(F,)``."""
         return self.timeline.phase
+
+    @property
+    def drifts(self) -> np.ndarray:
+        """The (zero) drifts at the frames, shape ``(7, F)``."""
+        return self.variation.drift.all(self.phase)
 
 
 def inputs(overrides: Mapping[str, float] | None = None, cycles: int = 2, frames_per_cycle: int = 120) -> Inputs:
@@ -34,8 +40,9 @@ def inputs(overrides: Mapping[str, float] | None = None, cycles: int = 2, frames
     grid = np.linspace(0.0, cycles, 64 * cycles + 1)
     phase = np.arange(frames) * cycles / frames
     timeline = gait.Timeline(phase, cycles, timing.stride_length * 100.0, grid, np.zeros_like(grid))
-    noise = periodic_pink_noise(np.random.default_rng(0), cycles, channels=6, std=0.0)
-    return Inputs(values, timing, timeline, noise)
+    quiet = periodic_pink_noise(np.random.default_rng(0), cycles, channels=DRIFT_CHANNELS, std=0.0)
+    variation = WalkVariation(quiet, quiet, quiet, arm_ratio=1.0, step_shift=0.0)
+    return Inputs(values, timing, timeline, variation)
 
 
 def positions(motion: gait.Motion) -> np.ndarray:

@@ -12,7 +12,7 @@ from tests.motion.helpers import Inputs, inputs
 def _head(setup: Inputs, rng: np.random.Generator) -> tuple[dict[str, np.ndarray], trunk.TrunkMotion]:
     pose = pelvis.pelvis_angles(setup.values, setup.timing, setup.phase, np.ones_like(setup.phase))
     motion = trunk.trunk_motion(setup.values, setup.timing, setup.phase, pose)
-    return head.head_channels(setup.values, setup.phase, motion, rng), motion
+    return head.head_channels(setup.values, setup.phase, motion, setup.drifts, rng), motion
 
 
 def test_neck_cancels_the_trunk_pitch_and_head_pitch_tilts_the_gaze() -> None:
@@ -43,9 +43,26 @@ def test_glance_curve_loops_and_stays_within_one(cycles: int) -> None:
     assert np.ptp(curve) > 0.5
 
 
-@pytest.mark.xfail(strict=True, reason="glance_curve runs cycles/2 glances per loop: not periodic for odd cycles >= 3")
 @pytest.mark.parametrize("cycles", [3, 5])
 def test_glance_curve_loops_for_odd_cycle_counts(cycles: int) -> None:
     phase = np.linspace(0.0, cycles, 200 * cycles + 1)
     curve = head.glance_curve(phase, np.random.default_rng(cycles))
     assert np.isclose(curve[0], curve[-1], atol=1e-6)
+
+
+def test_glances_are_not_tied_to_the_gait_cycle() -> None:
+    """Over 8 cycles no cycle's glance pattern repeats another's (the old curve repeated every 2)."""
+    cycles = 8
+    phase = np.linspace(0.0, cycles, 120 * cycles, endpoint=False)
+    curve = head.glance_curve(phase, np.random.default_rng(3)).reshape(cycles, 120)
+    looking = [i for i in range(cycles) if np.abs(curve[i]).max() > 0.1]
+    assert len(looking) >= 2
+    differences = [np.abs(curve[i] - curve[j]).max() for i in looking for j in looking if i < j]
+    assert min(differences) > 0.1
+
+
+def test_the_head_rolls_a_little_with_each_step() -> None:
+    z = skeleton.CHANNEL_AXES.index("Z")
+    channels, _ = _head(inputs(), np.random.default_rng(0))
+    roll = channels["Neck"][:, z]
+    assert 2.0 < np.ptp(roll) < 8.0

@@ -11,7 +11,7 @@ from tests.motion.helpers import Inputs, inputs
 
 
 def _targets(setup: Inputs) -> LegTargets:
-    return leg_targets(setup.values, setup.timing, setup.timeline, setup.noise, setup.phase)
+    return leg_targets(setup.values, setup.timing, setup.timeline, setup.variation, setup.phase)
 
 
 def _first_left_stance(setup: Inputs) -> np.ndarray:
