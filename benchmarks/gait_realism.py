@@ -1,6 +1,6 @@
 """How much our walks move like people: generated walks and the 28 real walks side by side.
 
-Run: ``.venv/bin/python benchmarks/gait_realism.py [--library DIR] [--cycles N] [--json FILE]``
+Run: ``.venv/bin/python benchmarks/gait_realism.py [--library DIR] [--cycles N] [--json FILE] [--coverage-only]``
 
 Every walk is measured the way a user's analysis tool would: each generated walk is written
 as a BVH file by ``actorsh walk … -o FILE`` (a separate process), read back with the BVH
@@ -12,7 +12,10 @@ for the perceptual properties. The real files are never copied into the reposito
 
 Sections: (1) legs, (2) normative bands, (3) variation, (4) emotion cues of one walk per
 basic emotion (three words each), (5) coverage: the nearest corpus walk to each real walk in
-the evaluation's perceptual properties (:mod:`actorsh.evaluate.percept`, used as it is).
+the evaluation's perceptual properties (:mod:`actorsh.evaluate.percept`, used as it is), over
+all 28 takes and separately over the takes ``*_003``/``*_004`` that the subjects' habit centre
+(:data:`actorsh.corpus.subjects.HABIT_CENTRE`) was not fitted to. ``--coverage-only`` prints
+section (5) alone (about 30 s).
 """
 
 from __future__ import annotations
@@ -44,6 +47,8 @@ EMOTION_WORDS: dict[str, tuple[str, ...]] = {
     "fear": ("おどおど", "びくびく", "こわごわ"),
 }
 """Three words per basic emotion: a mimetic everybody knows, a second mimetic, a plain word."""
+HELD_OUT_TAKES = ("_003", "_004")
+"""Takes of each real style that :data:`actorsh.corpus.subjects.HABIT_CENTRE` was not fitted to."""
 
 LEG_KEYS = ("knee_at_strike", "knee_near_extreme_pct", "knee_speed_peak", "knee_jump_after_contact",
             "loading_flexion", "thigh_retraction", "dorsiflexion_peak", "second_ankle_bump",
@@ -175,13 +180,35 @@ def _real_summary(real: list[tuple[str, str, dict[str, float]]]) -> list[tuple[s
     return rows
 
 
+def print_coverage(covered: list[dict[str, object]]) -> None:
+    """Section (5): one row per real walk, then the medians (all takes; held-out takes)."""
+    print("\n### Coverage: nearest shipped-corpus walk to each real walk (perceptual units)\n")
+    print("| real walk | style | distance | after subtracting each set's normal walk | nearest (word) | largest differences (z) |")
+    print("|---|---|---|---|---|---|")
+    for row in covered:
+        print(f"| {row['id']} | {row['label']} | {row['distance']:.2f} | {row['relative_distance']:.2f} | "
+              f"{row['nearest']} ({row['word']}) | {row['off']} |")
+    distances = [float(row["distance"]) for row in covered]
+    relative = [float(row["relative_distance"]) for row in covered]
+    print(f"\nmedian nearest distance {np.median(distances):.2f} (relative {np.median(relative):.2f}); "
+          f"max {np.max(distances):.2f}; ≤ 0.5: {sum(d <= 0.5 for d in distances)} of {len(distances)}")
+    held_out = [float(row["distance"]) for row in covered if str(row["id"]).endswith(HELD_OUT_TAKES)]
+    print(f"held-out takes ({', '.join(HELD_OUT_TAKES)}; not used to fit the habit centre): "
+          f"median {np.median(held_out):.2f} over {len(held_out)}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--library", type=Path, help="an imported copy of the real walks (default: import now)")
     parser.add_argument("--cycles", type=int, default=8, help="cycles per generated walk (default 8)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", type=Path, help="also write every number as JSON")
+    parser.add_argument("--coverage-only", action="store_true", help="only section (5), the coverage")
     args = parser.parse_args()
+    if args.coverage_only:
+        with tempfile.TemporaryDirectory() as tmp:
+            print_coverage(coverage(args.library or import_real(Path(tmp) / "real")))
+        return
     bands = normative_bands()
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
@@ -203,16 +230,7 @@ def main() -> None:
     _table("Against the normative band (CGM2.3 Spont mean ± 1 SD; thigh = hip − pelvic tilt)", band_keys, ours + summary)
     _table("Variation", VARIATION_KEYS, ours + summary)
     _table("Emotion cues", gait_measures.CUE_NAMES, ours + summary)
-    print("\n### Coverage: nearest shipped-corpus walk to each real walk (perceptual units)\n")
-    print("| real walk | style | distance | after subtracting each set's normal walk | nearest (word) | largest differences (z) |")
-    print("|---|---|---|---|---|---|")
-    for row in covered:
-        print(f"| {row['id']} | {row['label']} | {row['distance']:.2f} | {row['relative_distance']:.2f} | "
-              f"{row['nearest']} ({row['word']}) | {row['off']} |")
-    distances = [float(row["distance"]) for row in covered]
-    relative = [float(row["relative_distance"]) for row in covered]
-    print(f"\nmedian nearest distance {np.median(distances):.2f} (relative {np.median(relative):.2f}); "
-          f"max {np.max(distances):.2f}; ≤ 0.5: {sum(d <= 0.5 for d in distances)} of {len(distances)}")
+    print_coverage(covered)
     if args.json:
         args.json.write_text(json.dumps({"ours": ours, "real": real, "coverage": covered}, ensure_ascii=False, indent=1))
 

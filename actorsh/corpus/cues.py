@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from actorsh.corpus.lexicon import BASIC_EMOTIONS
+from actorsh.corpus.subjects import habitual_neutral
 from actorsh.corpus.walks import Corpus, walk_motion
 from actorsh.motion import gait, skeleton
 
@@ -81,7 +82,8 @@ EXPECTED_DIRECTIONS: dict[str, dict[str, int]] = {
 
 @dataclass(frozen=True)
 class CueTable:
-    """Mean cues per basic emotion, the corpus mean and the neutral walk's cues."""
+    """Mean cues per basic emotion, the corpus mean and the average subject's neutral walk's cues
+    (:func:`~actorsh.corpus.subjects.habitual_neutral`)."""
 
     means: dict[str, dict[str, float]]
     """basic → cue → mean over that emotion's walks."""
@@ -116,7 +118,9 @@ def cue_table(corpus: Corpus, cues: np.ndarray | None = None) -> CueTable:
         for basic in BASIC_EMOTIONS if np.any(labels == basic)
     }
     corpus_mean = {name: float(values[:, i].mean()) for i, name in enumerate(CUES)}
-    neutral = kinematic_cues(gait.generate({}, cycles=2, fps=30.0, seed=0))
+    # The subjects' habits are centred away from the generator's default, so an emotion's
+    # direction is judged against the neutral walk of the average subject.
+    neutral = kinematic_cues(gait.generate(habitual_neutral(), cycles=2, fps=30.0, seed=0))
     counts = {basic: int(np.count_nonzero(labels == basic)) for basic in BASIC_EMOTIONS}
     return CueTable(means, corpus_mean, neutral, counts)
 

@@ -4,8 +4,9 @@ Each virtual subject is a small model of a person at the walking generator (pape
 
 * a **personal vocabulary** — a subset of the 220 lexicon words, overlapping with the other
   subjects' (every word belongs to at least two vocabularies), with favourite words weighted up;
-* a **style bias** — a personal offset in (normalised) parameter space: a habitual speed,
-  posture and arm swing that colours every walk they dial;
+* a **style bias** — a personal offset in (normalised) parameter space: a habitual speed and
+  stride, posture, arm swing, knee bend, bob, sway, looking about (:data:`HABITS` around
+  :data:`HABIT_CENTRE`) that colours every walk they dial;
 * a **noise level** — how precisely they dial; an **expressiveness** gain on the intensity;
 * a **mis-dial rate** — how often a trial is an obvious failure (a parameter turned the wrong
   way or knocked to a random value).
@@ -44,11 +45,32 @@ rare. Columns sum so that each emotion receives about a quarter of the trials.
 
 MISDIAL_PARAMS = 3
 """How many parameters one mis-dial spoils."""
-HABIT_PARAMS: tuple[str, ...] = ("speed", "walk_ratio", "arm_swing", "trunk_lean", "head_pitch")
-"""Parameters that carry a subject's habitual style (larger personal bias)."""
-HABIT_BIAS_STD = 0.05
+HABITS: dict[str, float] = {
+    "speed": 0.18, "walk_ratio": 0.11, "step_width": 3.75, "arm_swing": 0.52, "forearm_swing": 0.38,
+    "elbow_flexion": 12.0, "arm_out": 5.0, "trunk_lean": 7.5, "head_pitch": 10.5, "shoulder_raise": 10.0,
+    "shoulder_forward": 6.0, "knee_crouch": 6.0, "foot_lift": 0.38, "vertical_bounce": 0.75,
+    "lateral_sway": 0.68, "pelvis_rotation": 0.38, "path_wander": 3.75, "glance": 4.0,
+}
+"""How much people's habitual gaits differ (standard deviation of a subject's personal bias, in
+each parameter's own unit): a subject's habitual speed and stride, how much they swing their
+arms and how bent their elbows, how upright they hold trunk, head and shoulders, how bent their
+knees, how high they lift their feet, how much they bob, sway, wander and look about. Sized so
+that the protocol's walks span the styles of real walkers: the walk ratio 0.52–0.64 of adult
+norms (gait-facts.md §1.1) and the seven styles of the Bandai Namco sample (benchmarks/gait_realism.py,
+coverage section; docs/corpus.md, "Habitual styles")."""
+HABIT_CENTRE: dict[str, float] = {
+    "walk_ratio": 0.02, "arm_swing": 0.29, "elbow_flexion": -0.9, "arm_out": 4.0, "trunk_lean": 7.2,
+    "head_pitch": -1.2, "shoulder_raise": -3.0, "shoulder_forward": 0.8, "knee_crouch": -1.5,
+    "foot_lift": 0.26, "path_wander": 1.0, "glance": 4.0,
+}
+"""Mean of the subjects' habitual biases (parameter units; unlisted: 0): how people's everyday
+walks differ from the generator's textbook default — a longer, slower-cadence step, a larger arm
+swing with arms further out, some forward lean, lowered shoulders, higher feet and a
+head that moves about. Fitted (least squares on the generator's local property response) to
+the mean visible properties of half the Bandai Namco takes (``*_001``, ``*_002``); the other
+half is held out when the coverage is reported."""
 BIAS_STD = 0.015
-"""Standard deviations of the personal bias, in units of each parameter's range."""
+"""Standard deviation of the personal bias of the other parameters, in units of their range."""
 NOISE_RANGE = (0.015, 0.05)
 GAIN_RANGE = (0.85, 1.15)
 MISDIAL_RANGE = (0.03, 0.07)
@@ -61,6 +83,9 @@ FAVOURITE_POWER = 1.0
 _LOW = np.array([spec.low for spec in PARAM_SPECS])
 _SPAN = np.array([spec.high - spec.low for spec in PARAM_SPECS])
 _DEFAULT_U = (np.array([DEFAULTS[name] for name in PARAM_NAMES]) - _LOW) / _SPAN
+_HABIT_INDEX = np.array([PARAM_NAMES.index(name) for name in HABITS])
+_HABIT_STD = np.array([HABITS[name] for name in HABITS]) / _SPAN[_HABIT_INDEX]
+_HABIT_CENTRE = np.array([HABIT_CENTRE.get(name, 0.0) for name in HABITS]) / _SPAN[_HABIT_INDEX]
 
 
 @dataclass(frozen=True)
@@ -90,6 +115,11 @@ class VirtualSubject:
 def to_unit(params: Mapping[str, float]) -> np.ndarray:
     """Parameters as fractions of their ranges, shape ``(P,)``."""
     return (np.array([params[name] for name in PARAM_NAMES]) - _LOW) / _SPAN
+
+
+def habitual_neutral() -> dict[str, float]:
+    """The average person's neutral walk: the generator's defaults moved by :data:`HABIT_CENTRE`."""
+    return from_unit(_DEFAULT_U + np.bincount(_HABIT_INDEX, _HABIT_CENTRE, len(PARAM_NAMES)))
 
 
 def from_unit(units: np.ndarray) -> dict[str, float]:
@@ -135,8 +165,7 @@ def make_subjects(lexicon: Lexicon, seed_sequence: np.random.SeedSequence) -> tu
             for basic in BASIC_EMOTIONS
         }
         bias = rng.normal(0.0, BIAS_STD, len(PARAM_NAMES))
-        for name in HABIT_PARAMS:
-            bias[PARAM_NAMES.index(name)] = rng.normal(0.0, HABIT_BIAS_STD)
+        bias[_HABIT_INDEX] = _HABIT_CENTRE + rng.normal(0.0, 1.0, len(_HABIT_INDEX)) * _HABIT_STD
         subjects.append(VirtualSubject(
             name=f"s{number}",
             vocabulary=vocabulary,

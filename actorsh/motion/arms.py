@@ -28,6 +28,10 @@ if TYPE_CHECKING:
     from actorsh.motion.trunk import TrunkMotion
 
 ARM_CURVES = (fourier.SHOULDER_FLEXION, fourier.SHOULDER_ABDUCTION, fourier.ELBOW_FLEXION)
+ARM_CLEARANCE_DEG = 6.0
+"""Least mean abduction (°) of an upright walker's arms: the swinging hands clear the thighs."""
+ARM_SWING_CLEARANCE_DEG = 3.0
+"""More abduction (°) per unit of ``arm_swing`` above 1: a wide swing carries the hand past the thigh."""
 ARM_BALANCE = 0.07
 """Standard deviation of the cycle-to-cycle wander of the left/right arm-swing balance."""
 ARM_TIMING = 0.018
@@ -79,13 +83,19 @@ def arm_channels(
     lean = values["trunk_lean"]
     chest_pitch = lean + trunk.bob
     raise_ = values["shoulder_raise"]
+    # Arms held close still clear the thighs: rounded shoulders, a forward lean and a wide
+    # swing bring the hands in, so the abduction has a soft floor that grows with each.
+    floor = (ARM_CLEARANCE_DEG + 0.5 * max(values["shoulder_forward"], 0.0) + 0.2 * max(lean, 0.0)
+             + ARM_SWING_CLEARANCE_DEG * max(values["arm_swing"] - 1.0, 0.0))
+    gap = values["arm_out"] - floor
+    held_out = floor + (gap if gap >= 2.0 else (gap + 2.0) ** 2 / 8.0 if gap > -2.0 else 0.0)
     channels: dict[str, np.ndarray] = {}
     for side, offset, side_scale in (("Left", 0.0, balance), ("Right", 0.5, 1.0 / balance)):
         side_phase = fourier.HarmonicBasis(sharpen(phase + offset + lag, sharp))
         flex_wave, abduction_wave, elbow_wave = fourier.oscillations(ARM_CURVES, side_phase)
         swing = values["arm_swing"] * arm_speed * side_scale * amplitude_noise
         flexion = -5.0 + 0.8 * chest_pitch + flex_wave * swing
-        abduction = values["arm_out"] + 0.3 * abduction_wave * swing
+        abduction = held_out + 0.3 * abduction_wave * swing
         elbow = values["elbow_flexion"] + elbow_wave * (
             values["forearm_swing"] * arm_speed * side_scale
         )

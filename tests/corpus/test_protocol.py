@@ -18,7 +18,7 @@ from actorsh.corpus.protocol import (
     physical_check,
     run_protocol,
 )
-from actorsh.corpus.subjects import CONFUSION, choose_basic, choose_word, dial
+from actorsh.corpus.subjects import BIAS_STD, CONFUSION, HABIT_CENTRE, HABITS, choose_basic, choose_word, dial
 from actorsh.motion import gait
 from actorsh.motion.params import DEFAULTS, PARAM_NAMES, SPEC_BY_NAME
 from actorsh.motion.quality import Quality
@@ -41,10 +41,22 @@ def test_subjects(collection: Collection, lexicon) -> None:  # type: ignore[no-u
         assert 40 <= size < 200, "a subset, not everything"
         for basic, words in subject.vocabulary.items():
             assert words and all(lexicon.word(w).basic == basic for w in words)
-        assert np.abs(subject.bias).max() < 0.25
+        others = [i for i, name in enumerate(PARAM_NAMES) if name not in HABITS]
+        assert np.abs(subject.bias[others]).max() < 5 * BIAS_STD
         assert sorted(subject.order) == sorted(s.id for s in lexicon.situations)
         weights = np.array(sorted(subject.weights.values(), reverse=True))
         assert weights[:5].sum() > 5 * np.median(weights), "a few favourites"
+
+
+def test_habitual_styles_spread_around_their_centre(lexicon) -> None:  # type: ignore[no-untyped-def]
+    draws = np.random.SeedSequence(5).spawn(40)
+    bias = np.array([s.bias for seq in draws for s in subjects.make_subjects(lexicon, seq)])  # 320 people
+    for name, sd in HABITS.items():
+        span = SPEC_BY_NAME[name].high - SPEC_BY_NAME[name].low
+        values = bias[:, PARAM_NAMES.index(name)] * span
+        centre = HABIT_CENTRE.get(name, 0.0)
+        assert abs(values.mean() - centre) < 4 * sd / np.sqrt(len(values)), name
+        assert 0.8 * sd < values.std() < 1.2 * sd, name
 
 
 def test_confusion_rows_are_distributions_mostly_on_the_diagonal() -> None:
@@ -145,7 +157,7 @@ def test_physical_check() -> None:
     neutral = physical_check(gait.generate({}, cycles=2, fps=30))
     assert neutral.ok and neutral.hand_clearance_cm > 5
     clipping = physical_check(gait.generate(
-        {"arm_out": 2, "shoulder_raise": -10, "step_width": 25, "arm_swing": 2.5, "elbow_flexion": 10},
+        {"arm_out": 2, "shoulder_raise": -10, "step_width": 25, "arm_swing": 1.0, "elbow_flexion": 10},
         cycles=2, fps=30))
     assert clipping.reasons == ("self_intersection",)
     skating = PhysicalCheck(Quality(0.05, 1.0, 2.0, "LeftLeg.X"), 1.0)

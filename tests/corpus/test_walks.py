@@ -70,7 +70,7 @@ def test_exact_counts(shipped: Corpus) -> None:
 
 def test_basic_emotion_shares(shipped: Corpus) -> None:
     counts = Counter(walk.basic for walk in shipped.walks)
-    assert dict(counts) == {"joy": 109, "sad": 106, "angry": 117, "fear": 118}
+    assert dict(counts) == {"joy": 109, "sad": 108, "angry": 110, "fear": 123}
     for basic in BASIC_EMOTIONS:
         assert 0.2 <= counts[basic] / 450 <= 0.3
 
@@ -162,7 +162,7 @@ def _set(column: str, value: str):  # type: ignore[no-untyped-def]
         (_set("speed", "fast"), "speed value 'fast' is not a number"),
         (_set("speed", "nan"), "not a number"),
         (_set("subject", ""), "subject is empty"),
-        (lambda cells: cells[:-1], "has 25 columns, expected 26"),
+        (lambda cells: cells[:-1], "has 28 columns, expected 29"),
         (_set("word", "ｳｷｳｷ"), "NFKC"),
     ],
 )

@@ -95,7 +95,7 @@ def test_legs_set_the_height_from_contact_to_mid_stance_only() -> None:
 def test_swing_shape_grows_with_speed_and_foot_lift() -> None:
     setup = inputs()
     peak, retraction = swing_shape(setup.values, setup.timing)
-    assert 60.0 < peak < 68.0 and 0.0 <= retraction <= 3.0  # CGM2.3 65°, Schwartz free 59°
+    assert 60.0 < peak < 72.0 and 0.0 <= retraction <= 3.0  # CGM2.3 65 ± 4.7°, Bandai Namco 72°
     slow = inputs({"speed": 0.5})
     high = inputs({"foot_lift": 2.0})
     assert swing_shape(slow.values, slow.timing)[0] < peak - 8.0
