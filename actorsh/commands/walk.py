@@ -5,6 +5,7 @@ Examples::
     actorsh walk -o walk.bvh
     actorsh walk --set speed=0.8 --set head_pitch=25 --cycles 4 -o sad.bvh
     actorsh walk --word とぼとぼ --intensity 0.7 -o - | some-viewer
+    actorsh walk --word ぷんぷん -o angry.bvh --report angry.svg
     actorsh walk --list
 """
 
@@ -12,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from actorsh.bvh import format_bvh
@@ -42,8 +44,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--fps", type=float, default=60.0, metavar="F", help="frames per second (default 60)")
     parser.add_argument("--seed", type=int, default=0, metavar="N", help="seed of the stride-to-stride variation")
     parser.add_argument("-o", "--output", metavar="FILE", help="BVH file to write, or - for stdout")
+    parser.add_argument("--report", metavar="FILE.svg",
+                        help="also draw the gait: hip, knee, ankle curves against the normative band, foot height")
+    parser.add_argument("--norms", metavar="CSV", type=Path,
+                        help="normative band for --report (default: the CGM2.3 table in ../shared/reference, if present)")
     parser.add_argument("--list", action="store_true", help="list the parameters with units, ranges and defaults")
     parser.set_defaults(handler=run)
+
+
+DEFAULT_NORMS = Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "gait_mean_curves_CGM23_spont.csv"
+"""The CGM2.3 table next to a source checkout (not installed with the package: CC BY-SA data)."""
 
 
 def run(args: argparse.Namespace) -> int:
@@ -51,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
     if args.list:
         print(parameter_table())
         return EXIT_OK
-    if not args.output:
+    if not args.output and not args.report:
         raise UsageError("出力先を -o FILE（標準出力なら -o -）で指定してください", "give an output with -o FILE (or -o - for stdout)")
     if args.seconds is not None and not (0.2 <= args.seconds <= 3600):
         raise UsageError(f"--seconds は 0.2〜3600 です（{args.seconds}）", f"--seconds must be 0.2..3600, not {args.seconds}")
@@ -59,6 +69,10 @@ def run(args: argparse.Namespace) -> int:
     params = dict(word_params(args.word, args.intensity)) if args.word else {}
     params.update(overrides)
     motion = gait.generate(make_params(params), cycles=args.cycles, seconds=args.seconds, fps=args.fps, seed=args.seed)
+    if args.report:
+        write_report(args, motion)
+    if not args.output:
+        return EXIT_OK
     text = format_bvh(motion_to_document(motion))
     if args.output == "-":
         sys.stdout.write(text)
@@ -73,6 +87,28 @@ def run(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
     return EXIT_OK
+
+
+def write_report(args: argparse.Namespace, motion: gait.Motion) -> None:
+    """Draw the gait picture of ``motion`` into ``args.report`` (atomically)."""
+    from actorsh.errors import DataError
+    from actorsh.motion import gait_analysis
+    from actorsh.motion.gait_report import gait_curves, read_band, render_gait_svg
+
+    norms = args.norms if args.norms is not None else (DEFAULT_NORMS if DEFAULT_NORMS.is_file() else None)
+    band = None
+    if norms is not None:
+        try:
+            band = read_band(norms)
+        except (OSError, KeyError, ValueError, StopIteration, IndexError) as error:
+            raise DataError(f"{norms}: 基準帯の表として読めません（{type(error).__name__}）",
+                            f"{norms}: cannot read it as a normative band table ({type(error).__name__})") from None
+    name = args.word or tr("既定の歩行", "default walk")
+    title = tr(f"{name} の歩行（{motion.n_frames / motion.fps:.1f} 秒、{len(motion.cycle_starts)} 周期）",
+               f"Gait of {name} ({motion.n_frames / motion.fps:.1f} s, {len(motion.cycle_starts)} cycles)")
+    svg = render_gait_svg(gait_curves(gait_analysis.from_motion(motion)), band, title)
+    write_text_atomic(args.report, svg)
+    print(tr(f"{args.report} に歩行の図を書き出しました", f"wrote the gait picture {args.report}"), file=sys.stderr)
 
 
 def word_params(word: str, intensity: float) -> dict[str, float]:

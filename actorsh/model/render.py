@@ -199,7 +199,7 @@ def render_svg(model: EmotionModel, level: int) -> str:
     # axis
     out.append(f'<line x1="{left - 8:.1f}" y1="{y_of(0):.1f}" x2="{left - 8:.1f}" y2="{y_of(hmax):.1f}" '
                'stroke="#444" stroke-width="1"/>')
-    for tick in _ticks(hmax):
+    for tick in ticks(hmax):
         y = y_of(tick)
         out.append(f'<line x1="{left - 12:.1f}" y1="{y:.1f}" x2="{left - 8:.1f}" y2="{y:.1f}" stroke="#444"/>')
         out.append(f'<text x="{left - 14:.1f}" y="{y + 4:.1f}" text-anchor="end" font-size="10">{tick:g}</text>')
@@ -227,7 +227,7 @@ def render_svg(model: EmotionModel, level: int) -> str:
     return "\n".join(out) + "\n"
 
 
-def _ticks(top: float, count: int = 5) -> list[float]:
+def ticks(top: float, count: int = 5) -> list[float]:
     """Round tick values in ``[0, top]``."""
     if top <= 0:
         return [0.0]
