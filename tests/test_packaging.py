@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow  # the fast suite: README; CI runs these too (.ci/run)
+
 REPO = Path(__file__).resolve().parents[1]
 SHIPPED_FOLDERS = {"lexicon": "actorsh/lexicon", "data": "actorsh/data"}
 

@@ -112,6 +112,7 @@ def test_read_bvh_missing_file_and_bad_encoding(tmp_path: Path) -> None:
 SAMPLE_FILES = sorted(SAMPLES.glob("*.bvh")) if SAMPLES.is_dir() else []
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not SAMPLE_FILES, reason=f"real-world BVH samples not present at {SAMPLES}")
 def test_reads_bandai_namco_walks() -> None:
     for index, path in enumerate(SAMPLE_FILES):

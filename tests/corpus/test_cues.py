@@ -20,6 +20,8 @@ from actorsh.corpus.cues import (
 from actorsh.motion import gait
 from actorsh.corpus.lexicon import BASIC_EMOTIONS
 
+pytestmark = pytest.mark.slow  # the fast suite: README; CI runs these too (.ci/run)
+
 
 
 @pytest.fixture(scope="module")

@@ -24,6 +24,8 @@ from actorsh.motion.params import DEFAULTS, PARAM_NAMES, SPEC_BY_NAME
 from actorsh.motion.quality import Quality
 from actorsh.corpus.lexicon import BASIC_EMOTIONS
 
+pytestmark = pytest.mark.slow  # the fast suite: README; CI runs these too (.ci/run)
+
 
 
 

@@ -34,6 +34,7 @@ def sha256(path: Path) -> str:
 # --- reproducibility ---------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_build_reproduces_the_shipped_file_bit_for_bit(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     assert main(["corpus", "build", "--out", str(tmp_path)]) == 0
     assert sha256(tmp_path / "corpus.tsv") == sha256(CORPUS_PATH), (
@@ -47,6 +48,7 @@ def test_protocol_gives_the_shipped_corpus(collection: Collection, shipped: Corp
     assert format_corpus(collection.corpus) == CORPUS_PATH.read_text(encoding="utf-8")
 
 
+@pytest.mark.slow
 def test_other_seed_differs_but_keeps_the_counts() -> None:
     other = run_protocol(1).corpus
     assert other.content_hash() != load_corpus().content_hash()

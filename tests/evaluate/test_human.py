@@ -10,6 +10,8 @@ import pytest
 
 from actorsh.evaluate.human import order, plan
 
+pytestmark = pytest.mark.slow  # the fast suite: README; CI runs these too (.ci/run)
+
 TRANSCRIPT = Path(__file__).parent / "transcripts" / "study_p2.txt"
 
 

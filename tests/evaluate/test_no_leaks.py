@@ -28,6 +28,7 @@ def _registered() -> list[str]:
     return sorted(POLICIES)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", _registered())
 def test_walks_depend_on_the_lines_only(inputs: Any, name: str, monkeypatch: pytest.MonkeyPatch) -> None:
     from actorsh.shell.search import make_policy

@@ -59,6 +59,7 @@ def test_summary_holds_tables_measures_and_criteria(small: Any) -> None:
     assert {"emotion", "accept"} <= set(summary["understood"])
 
 
+@pytest.mark.slow
 def test_worker_processes_give_the_same_numbers(inputs: Any) -> None:
     tiny = Design(people_kinds=("drifting",), target_kinds=("changed",), n_people=2, n_targets=1, base_seed=5,
                   max_turns=4)

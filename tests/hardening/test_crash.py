@@ -205,6 +205,7 @@ def _kill_many(kind: str, folder: Path, kills: int, seed: int) -> dict[str, floa
             "torn_log_lines": torn, "temp_files_left": len(list(folder.glob(".*.tmp")))}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", sorted(WRITERS))
 def test_sigkill_never_leaves_a_partial_file(tmp_path: Path, kind: str) -> None:
     """10 kills per writer (40 in all) at random moments: every destination whole, nothing done lost."""
@@ -221,6 +222,7 @@ def test_sigkill_never_leaves_a_partial_file_many(tmp_path: Path, kind: str) -> 
     print(f"\n{kind}: {stats}")
 
 
+@pytest.mark.slow
 def test_killing_the_real_shell_mid_session(tmp_path: Path) -> None:
     """``actorsh --script - --json`` fed continuously and SIGKILLed, 4 times in the same folder."""
     from actorsh.bvh import validate_bvh_text

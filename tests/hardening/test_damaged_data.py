@@ -185,6 +185,7 @@ def test_a_corpus_too_small_for_a_tree_names_the_file(installed: Path, tmp_path:
     assert code == EXIT_DATA and "corpus.tsv" in err, err
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("damage", ["truncated", "directory", pytest.param("garbled", marks=pytest.mark.slow),
                                     pytest.param("empty", marks=pytest.mark.slow)])
 def test_damaged_model_caches_are_rebuilt(installed: Path, tmp_path: Path, damage: str,
@@ -210,6 +211,7 @@ def test_damaged_model_caches_are_rebuilt(installed: Path, tmp_path: Path, damag
     assert _fingerprint(installed / "data" / "model-weighted.npz") == shipped_before  # package left alone
 
 
+@pytest.mark.slow
 def test_a_cache_folder_that_cannot_be_written_is_not_an_error(installed: Path, tmp_path: Path,
                                                                monkeypatch: pytest.MonkeyPatch,
                                                                capsys: pytest.CaptureFixture[str]) -> None:
@@ -223,6 +225,7 @@ def test_a_cache_folder_that_cannot_be_written_is_not_an_error(installed: Path, 
     assert blocker.read_text() == "not a folder"
 
 
+@pytest.mark.slow
 def test_the_real_program_on_a_damaged_package(tmp_path: Path) -> None:
     """End to end, on a copy laid out as installed (lexicon and data inside the package):
     damaged lexicon → exit 3; damaged cache → rebuilt."""

@@ -148,6 +148,7 @@ _SETTINGS = dict(deadline=None, suppress_health_check=[HealthCheck.function_scop
                                                        HealthCheck.data_too_large])
 
 
+@pytest.mark.slow
 @settings(max_examples=FAST_EXAMPLES, **_SETTINGS)  # type: ignore[arg-type]
 @given(script=scripts, seed=st.integers(0, 2**31 - 1))
 def test_any_script_keeps_the_json_contract(runner: _Runner, script: list[str], seed: int) -> None:
@@ -155,6 +156,7 @@ def test_any_script_keeps_the_json_contract(runner: _Runner, script: list[str], 
     runner.run(script, seed)
 
 
+@pytest.mark.slow
 @settings(max_examples=FAST_EXAMPLES // 3, **_SETTINGS)  # type: ignore[arg-type]
 @given(script=scripts, seed=st.integers(0, 2**31 - 1))
 def test_any_script_keeps_the_json_contract_with_synthesised_walks(proto_runner: _Runner, script: list[str],
@@ -202,6 +204,7 @@ def _random_line(rng: random.Random) -> bytes:
     return text.replace("\n", " ").replace("\r", " ").encode("utf-8")
 
 
+@pytest.mark.slow
 def test_real_actorsh_prints_exactly_one_json_object_per_line(tmp_path: Path) -> None:
     """A few hundred random lines through ``actorsh --script - --json``: stdout is JSON lines only."""
     rng = random.Random(20261213)

@@ -17,6 +17,8 @@ import pytest
 
 from tests.hardening.conftest import REPO
 
+pytestmark = pytest.mark.slow  # the fast suite: README; CI runs these too (.ci/run)
+
 TURNS = 2_000
 WARMUP = 200
 BLOCK = 450

@@ -15,7 +15,7 @@ from tests.support import BANDAI_SAMPLES
 SAMPLE = BANDAI_SAMPLES
 STYLES = ("active", "elderly", "exhausted", "feminine", "masculine", "normal", "youthful")
 
-pytestmark = pytest.mark.skipif(not SAMPLE.is_dir(), reason=f"Bandai Namco sample not found at {SAMPLE}")
+pytestmark = [pytest.mark.slow, pytest.mark.skipif(not SAMPLE.is_dir(), reason=f"Bandai Namco sample not found at {SAMPLE}")]
 
 
 @pytest.fixture(scope="module")

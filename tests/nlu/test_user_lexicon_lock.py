@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 import fcntl
 import json
 import os
@@ -38,6 +40,7 @@ def _wait_ready(children: list[subprocess.Popen[str]]) -> None:
         assert child.stdout is not None and child.stdout.readline().strip() == "ready"
 
 
+@pytest.mark.slow
 def test_parallel_processes_lose_no_word(tmp_path: Path) -> None:
     """Six processes teach 40 words each at once (without the lock about 1 in 7 was lost)."""
     path, go = tmp_path / "learned_words.json", tmp_path / "go"

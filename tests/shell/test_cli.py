@@ -24,6 +24,7 @@ def run(args: list[str], tmp_path: Path, stdin: str = "") -> subprocess.Complete
                           env=env, cwd=tmp_path, timeout=60)
 
 
+@pytest.mark.slow
 def test_script_json_contract_and_determinism(tmp_path: Path) -> None:
     (tmp_path / "s.txt").write_text(SCRIPT, encoding="utf-8")
     first = run(["--script", "s.txt", "--json", "--seed", "7", "--out", "out"], tmp_path)
@@ -76,6 +77,7 @@ def test_english_messages(tmp_path: Path) -> None:
     assert "No walk has been shown yet" in json.loads(done.stdout)["message"]
 
 
+@pytest.mark.slow
 def test_pipe_keeps_stdout_for_bvh_only(tmp_path: Path) -> None:
     done = run(["--pipe", "--seed", "1", "--out", "o"], tmp_path, stdin="うきうき\nasdf\n全然違う\n")
     assert done.returncode == 0, done.stderr

@@ -16,6 +16,7 @@ from actorsh.shell.report import summarise, table1
 from actorsh.shell.log import SessionLog, read_log
 
 
+@pytest.mark.slow
 def test_killing_the_process_loses_no_completed_turn(tmp_path: Path) -> None:
     env = {k: v for k, v in os.environ.items() if not k.startswith("ACTORSH")}
     env["ACTORSH_HOME"] = str(tmp_path / "home")

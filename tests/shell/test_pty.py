@@ -80,6 +80,7 @@ class Terminal:
         os.close(self.master)
 
 
+@pytest.mark.slow
 def test_type_a_word_a_feedback_and_ctrl_d(tmp_path: Path) -> None:
     env = {k: v for k, v in os.environ.items() if not k.startswith(("ACTORSH", "XDG_"))}
     env.update(ACTORSH_HOME=str(tmp_path / "home"), XDG_CACHE_HOME=os.environ.get("XDG_CACHE_HOME", str(tmp_path)),

@@ -24,6 +24,8 @@ from actorsh.sinks.base import PresentedWalk
 from actorsh.sinks.viewer import blender_script
 from tests.sinks.helpers import unavailable
 
+pytestmark = pytest.mark.slow  # the fast suite: README; CI runs these too (.ci/run)
+
 BACKGROUND = ["-b", "--factory-startup", "--python-exit-code", "1"]
 
 

@@ -19,6 +19,8 @@ from actorsh.sinks.web import WebSink
 from tests.sinks.cdp import CdpError, Chromium, find_chromium
 from tests.sinks.helpers import unavailable, walk_text
 
+pytestmark = pytest.mark.slow  # the fast suite: README; CI runs these too (.ci/run)
+
 STATUS = "JSON.parse(document.getElementById('study-status').textContent)"
 
 

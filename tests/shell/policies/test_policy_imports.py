@@ -7,6 +7,8 @@ loaded all its sub-commands, plus every module of ``actorsh/shell/policies/``.
 
 from __future__ import annotations
 
+import pytest
+
 import importlib
 from pathlib import Path
 
@@ -35,6 +37,7 @@ def _policy_modules() -> set[str]:
     return modules
 
 
+@pytest.mark.slow
 def test_no_policy_reaches_the_study() -> None:
     graph = import_graph(module_files(ROOT, "actorsh"))
     roots = _policy_modules()
@@ -74,6 +77,7 @@ def test_the_graph_sees_lazy_and_chained_imports(tmp_path: Path) -> None:
     assert not any(n.startswith("pkg.evaluate") for n in closure({"pkg.shell.clean"}, graph))
 
 
+@pytest.mark.slow
 def test_the_real_tree_has_the_edge_a_leak_would_use() -> None:
     """Sanity: the graph of actorsh itself sees the study's own imports of the perception."""
     graph = import_graph(module_files(ROOT, "actorsh"))

@@ -25,6 +25,7 @@ def _run(policy: str, out: Path, capsys: pytest.CaptureFixture[str], seed: int =
     return code, [json.loads(line) for line in capsys.readouterr().out.splitlines()]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("policy", ["synth", "steer", "steer-corpus"])
 def test_script_gives_json_lines_and_valid_bvh(policy: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from actorsh.bvh import has_errors, validate_bvh_file
