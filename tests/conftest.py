@@ -3,16 +3,33 @@
 Model caches (``XDG_CACHE_HOME``) and the person's data folder (``ACTORSH_HOME``) live in
 temporary folders for the whole run, and every test starts and ends with Japanese messages
 (an in-process ``--lang en`` would otherwise stick to the next test).
+
+Under pytest-xdist the tests of a package whose session fixture is expensive (the study's
+inputs, the protocol run) are sent to one worker (``--dist loadgroup``), so it is built once
+per run, not once per worker.
 """
 
 from __future__ import annotations
 
 import os
+from pathlib import Path
 from typing import Iterator
 
 import pytest
 
 from actorsh.i18n import set_language
+
+
+TESTS = Path(__file__).resolve().parent
+SHARED_FIXTURE_GROUPS = {"evaluate": "study-inputs", "corpus": "protocol-run"}
+"""Test package → xdist group: the packages whose tests share an expensive session fixture."""
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    for item in items:
+        parts = item.path.resolve().relative_to(TESTS).parts
+        if len(parts) > 1 and parts[0] in SHARED_FIXTURE_GROUPS:
+            item.add_marker(pytest.mark.xdist_group(SHARED_FIXTURE_GROUPS[parts[0]]))
 
 
 @pytest.fixture(scope="session", autouse=True)

@@ -42,6 +42,7 @@ def test_build_reproduces_the_shipped_file_bit_for_bit(tmp_path: Path, capsys) -
     assert "450" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_protocol_gives_the_shipped_corpus(collection: Collection, shipped: Corpus) -> None:
     assert collection.corpus.walks == shipped.walks
     assert collection.corpus.content_hash() == shipped.content_hash()

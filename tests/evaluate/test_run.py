@@ -23,6 +23,7 @@ def small(inputs: Any) -> Any:
     return run_study(inputs, systems_for(["belief"]), SMALL)
 
 
+@pytest.mark.slow
 def test_every_system_meets_the_same_people_and_targets(small: Any) -> None:
     for pk, tk in SMALL.cells:
         orders = [[(o.person, o.target) for o in small.outcomes[(s.name, pk, tk)]] for s in small.systems]
@@ -31,6 +32,7 @@ def test_every_system_meets_the_same_people_and_targets(small: Any) -> None:
         assert all(d == d_stars[0] for d in d_stars)
 
 
+@pytest.mark.slow
 def test_same_seed_same_numbers(inputs: Any, small: Any) -> None:
     again = run_study(inputs, systems_for(["belief"]), SMALL)
     a, b = summarise(small, 100), summarise(again, 100)
@@ -39,6 +41,7 @@ def test_same_seed_same_numbers(inputs: Any, small: Any) -> None:
     assert other["cells"]["strict/fresh"]["I"] != a["cells"]["strict/fresh"]["I"]
 
 
+@pytest.mark.slow
 def test_summary_holds_tables_measures_and_criteria(small: Any) -> None:
     summary = summarise(small, 200)
     assert set(summary["cells"]) == {"first-sight/fresh", "first-sight/changed", "strict/fresh", "strict/changed"}
@@ -68,6 +71,7 @@ def test_worker_processes_give_the_same_numbers(inputs: Any) -> None:
     assert one.outcomes == two.outcomes
 
 
+@pytest.mark.slow
 def test_tables_and_curves(small: Any) -> None:
     summary = summarise(small, 100)
     text = format_tables(summary)

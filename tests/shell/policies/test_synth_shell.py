@@ -56,6 +56,7 @@ def test_same_seed_same_synthesised_walks(tmp_path: Path, capsys: pytest.Capture
     assert (tmp_path / "a" / "0003.bvh").read_text() == (tmp_path / "b" / "0003.bvh").read_text()
 
 
+@pytest.mark.slow
 def test_toolbar_describes_a_synthesised_walk(tmp_path: Path) -> None:
     from actorsh.shell.repl import shell_info
     from actorsh.shell.render import toolbar_text
