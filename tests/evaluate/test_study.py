@@ -6,6 +6,7 @@ from dataclasses import replace
 from typing import Any
 
 import numpy as np
+import pytest
 
 from actorsh.evaluate.people import KINDS
 from actorsh.evaluate.percept import PROPERTIES
@@ -99,6 +100,7 @@ def test_a_refining_person_says_refine_and_the_policy_gets_it(inputs: Any) -> No
     assert not record.gave_up
 
 
+@pytest.mark.slow
 def test_synthesising_policy_in_a_search(inputs: Any) -> None:
     record, _ = _search(inputs, "strict", policy="synth", turns=6)
     assert record.walks and all(np.isfinite(record.true))
