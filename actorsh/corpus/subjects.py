@@ -46,18 +46,19 @@ rare. Columns sum so that each emotion receives about a quarter of the trials.
 MISDIAL_PARAMS = 3
 """How many parameters one mis-dial spoils."""
 HABITS: dict[str, float] = {
-    "speed": 0.18, "walk_ratio": 0.11, "step_width": 3.75, "arm_swing": 0.52, "forearm_swing": 0.38,
-    "elbow_flexion": 12.0, "arm_out": 5.0, "trunk_lean": 7.5, "head_pitch": 10.5, "shoulder_raise": 10.0,
-    "shoulder_forward": 6.0, "knee_crouch": 6.0, "foot_lift": 0.38, "vertical_bounce": 0.75,
-    "lateral_sway": 0.68, "pelvis_rotation": 0.38, "path_wander": 3.75, "glance": 4.0,
+    "speed": 0.09, "walk_ratio": 0.055, "step_width": 1.875, "arm_swing": 0.26, "forearm_swing": 0.19,
+    "elbow_flexion": 6, "arm_out": 2.5, "trunk_lean": 3.75, "head_pitch": 5.25, "shoulder_raise": 5,
+    "shoulder_forward": 3, "knee_crouch": 3, "foot_lift": 0.19, "vertical_bounce": 0.375,
+    "lateral_sway": 0.34, "pelvis_rotation": 0.19, "path_wander": 1.875, "glance": 2,
 }
 """How much people's habitual gaits differ (standard deviation of a subject's personal bias, in
 each parameter's own unit): a subject's habitual speed and stride, how much they swing their
 arms and how bent their elbows, how upright they hold trunk, head and shoulders, how bent their
-knees, how high they lift their feet, how much they bob, sway, wander and look about. Sized so
-that the protocol's walks span the styles of real walkers: the walk ratio 0.52–0.64 of adult
-norms (gait-facts.md §1.1) and the seven styles of the Bandai Namco sample (benchmarks/gait_realism.py,
-coverage section; docs/corpus.md, "Habitual styles")."""
+knees, how high they lift their feet, how much they bob, sway, wander and look about. Half the
+spread at which the protocol's walks reach the seven acted styles of the Bandai Namco sample
+(benchmarks/gait_realism.py, coverage section; docs/corpus.md, "Habitual styles"): at the full
+spread a person's habit outweighed their emotion (the 18-cluster tree's purity fell from 0.82
+to 0.60, 11 of 18 clusters mixed) for a small gain in coverage (median 0.74 → 0.67)."""
 HABIT_CENTRE: dict[str, float] = {
     "walk_ratio": 0.02, "arm_swing": 0.29, "elbow_flexion": -0.9, "arm_out": 4.0, "trunk_lean": 7.2,
     "head_pitch": -1.2, "shoulder_raise": -3.0, "shoulder_forward": 0.8, "knee_crouch": -1.5,
