@@ -163,8 +163,8 @@ def main() -> None:
         row = confusion[basic]
         n = sum(row.values())
         total, correct = total + n, correct + row[basic]
-        print(f"| {basic} ({n}) | " + " | ".join(str(row[name]) for name in TEMPLATES) + f" | {row[basic] / n:.0%} |")
-    print(f"\nall words: {correct} of {total} read as their own emotion ({correct / total:.0%})")
+        print(f"| {basic} ({n}) | " + " | ".join(str(row[name]) for name in TEMPLATES) + f" | {row[basic] / n:.1%} |")
+    print(f"\nall words: {correct} of {total} read as their own emotion ({correct / total:.1%})")
     for basic in BASIC_EMOTIONS:
         if misread[basic]:
             print(f"  misread {basic}: {', '.join(misread[basic])}")
