@@ -29,9 +29,9 @@ from actorsh.nlu import questions
 from actorsh.nlu.acts import Acts, is_final, read_acts
 from actorsh.nlu.mentions import Feeling
 from actorsh.nlu.mlask_index import MlaskIndex, default_index
-from actorsh.nlu.normalize import clean_ime, normalize
+from actorsh.nlu.normalize import clean_ime, is_laugh, normalize
 from actorsh.nlu.phrase_match import clause_ids, find_phrases, significant
-from actorsh.nlu.query import Query, find_query, is_question
+from actorsh.nlu.query import Query, find_query, is_marked_question, is_question, is_request
 from actorsh.nlu.reading import Reading, read_feelings
 from actorsh.nlu.resolve import LexiconLike, learned_index, lookup_whole_text, word_index
 from actorsh.nlu.tables import Tables, load_tables
@@ -199,6 +199,8 @@ def parse_instruction(
 
     if not norm.text:
         return done("empty", question=questions.nothing_typed())
+    if is_laugh(norm.text):  # ｗｗｗ, 草: a laugh, not a joy walk
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())
     fixed = tables.fixed.get(norm.text.lower().rstrip(_TRAILING)) or tables.fixed.get(kana.rstrip(_TRAILING))
     if fixed is not None:
         record({"step": "phrases", "matches": [{"act": fixed[0], "value": fixed[1], "surface": norm.text}]})
@@ -230,7 +232,32 @@ def parse_instruction(
     reading = read_feelings(tokens, sigs, clause_ids(tokens), tables, index, learned_index(user_lexicon),
                             mlask_source, norm.text, acts, raw.strip())
     record(reading.trace())
-    return _decide(done, acts, reading, tokens, lambda: read_typo(kana, tokens, lexicon))
+    result = _decide(done, acts, reading, tokens, lambda: read_typo(kana, tokens, lexicon))
+    if is_marked_question(norm.text, tokens) and not is_request(tokens):
+        return _asked(done, result, tokens)
+    if result.unknown_word and result.intent == "unknown" and _addressed(tokens):
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「君のこと好きだよ」
+    return result
+
+
+_ADDRESSEE = frozenset({"君", "あなた", "貴方", "御前", "お前", "きみ", "アクター"})
+
+
+def _addressed(tokens: Any) -> bool:
+    """The line speaks to the actor (君, あなた): about the actor, not about the walk."""
+    return any((t.lemma or t.surface) in _ADDRESSEE for t in tokens)
+
+
+def _asked(done: Any, result: Instruction, tokens: Any) -> Instruction:
+    """A line in question form that requests nothing (「楽しい？」「これでいい？」「君って歩くの
+    好き？」) is never a walk, an accept or a question about one of its words: a feeling named
+    asks about the walk shown; said to the actor, or accepting, it is small talk."""
+    addressed = _addressed(tokens)
+    if result.intent in ("emotion", "adjust") and not addressed:
+        return done("explain", query=Query("walk"))
+    if result.intent in ("emotion", "adjust", "accept") or (result.intent == "unknown" and result.unknown_word):
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())
+    return result
 
 
 def _fixed_act(fixed: tuple[str, str]) -> tuple[str | None, str | None, str | None]:
@@ -293,6 +320,10 @@ def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> 
         return done("emotion", **fields)
     if feeling.kind in ("mixed", "ask"):
         return done("unknown", **fields)
+    if feeling.kind == "negation" and len(feeling.excluded) == 1 and _toned_down(tokens):
+        # 「そんなにはしゃがなくていい」: not "anything but joy" — the same feeling, less of it
+        return done("emotion", basic=feeling.excluded[0], match="lemma",
+                    intensity=round(max(0.5, TONE_DOWN * reading.degree.factor), 3))
     if feeling.kind == "negation":
         return done("emotion", negated=True, excluded=feeling.excluded, intensity=reading.degree.factor,
                     choices=feeling.choices, unknown_word=feeling.phrase,
@@ -313,6 +344,24 @@ def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> 
         if found is not None:
             return done("emotion", word=found[1], basic=found[2], match="typo", typo=found[0])
     return _unknown(done, reading, tokens)
+
+
+TONE_DOWN = 0.7
+"""「そこまで落ち込まなくていい」: the feeling at 0.7 (like 少し)."""
+_EXTENT = frozenset({"そんな", "そんなに", "そこ", "あんな", "あんなに", "こんな", "こんなに", "其れ程", "それほど",
+                     "そう", "然う", "余り", "あまり", "あんまり", "其処"})
+
+
+def _toned_down(tokens: Any) -> bool:
+    """An extent word (そんなに, そこまで, あまり) and 〜なくていい / 〜なくてもいい: less, not not."""
+    surfaces = [t.surface for t in tokens]
+    extent = any((t.lemma or "") in _EXTENT or t.surface in _EXTENT for t in tokens)
+    for i, surface in enumerate(surfaces[:-2]):
+        if surface == "なく" and surfaces[i + 1] == "て":
+            rest = [t for t in tokens[i + 2 : i + 4] if t.surface != "も"]
+            if rest and (rest[0].lemma or "") == "良い":
+                return extent
+    return False
 
 
 def _topic_rejected(tokens: Any, acts: Acts) -> bool:

@@ -40,6 +40,8 @@ _KANA_ONLY_RE = re.compile(r"^[ぁ-ゖー ]+$")
 _CHOO_RE = re.compile(r"(?:ちょ|チョ)[ー〜~]+(?=[ぁ-ゖァ-ヺ一-鿿])")
 """「ちょー嬉しい」: casual 超 (very), before the long-vowel fold makes it ちょ (a little)."""
 _LAUGH_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿ー])\s*(?:[wｗ]+|\(笑\)|（笑）|笑)$")
+_LAUGH_ONLY_RE = re.compile(r"^(?:[wWｗ]+|[笑草]+|\(笑\)|（笑）|わら|(?:[あわ]?[はハ]+[!！]?)|(?:ふふ)+|(?:へへ)+|lol)+$")
+"""A line that is only a laugh (ｗｗｗ, 笑, 草, あはは): small talk, not a joy walk."""
 _STRAY_LETTER_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿])[A-Za-z](?=[ぁ-ゖァ-ヺ一-鿿]|$)")
 _SOKUON_RUN_RE = re.compile(r"[っッ]{2,}")
 _STRAY_SOKUON_RE = re.compile(r"(?<=し)っ(?=そう)")
@@ -155,6 +157,11 @@ def clean_ime(text: str) -> str:
     text = _STRAY_LETTER_RE.sub("", text)
     text = _SOKUON_RUN_RE.sub("っ", text)
     return _STRAY_SOKUON_RE.sub("", text)
+
+
+def is_laugh(text: str) -> bool:
+    """Whether the normalised ``text`` is a laugh and nothing else (ｗｗｗ, 笑笑, 草, あははは)."""
+    return bool(_LAUGH_ONLY_RE.match(text.replace(" ", "").rstrip("!！。.")))
 
 
 _KATA_TO_HIRA = {code: code - 0x60 for code in range(0x30A1, 0x30F7)}

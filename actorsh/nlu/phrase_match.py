@@ -94,6 +94,11 @@ def _is_significant(tokens: Sequence[Token], i: int, dialect: dict[str, str]) ->
     return True
 
 
+def _stop_verb(tokens: Sequence[Token], i: int) -> bool:
+    """やめる right after an adverb (もうやめる, そろそろやめよう) is the verb itself."""
+    return (tokens[i].lemma or "") in ("止める", "やめる") and i > 0 and tokens[i - 1].pos == "副詞"
+
+
 def _nominal_keys(tokens: Sequence[Token], i: int) -> frozenset[str] | None:
     """速さ, 強さ: an adjective stem with the noun suffix さ/み is the noun, not the adjective."""
     if i + 1 < len(tokens) and tokens[i + 1].pos == "接尾辞" and tokens[i + 1].surface in ("さ", "み"):
@@ -108,8 +113,8 @@ def significant(tokens: Sequence[Token], dialect: dict[str, str] | None = None) 
     flags = [_is_significant(tokens, i, dialect) for i in range(len(tokens))]
     sigs = []
     for i, token in enumerate(tokens):
-        if not flags[i] or (is_negation(token) and any(flags[:i])):  # やめる alone is a word
-            continue
+        if not flags[i] or (is_negation(token) and any(flags[:i]) and not _stop_verb(tokens, i)):
+            continue  # やめる alone is a word, and so is もうやめる (stop: not a negation of もう)
         negated = False
         for j in range(i + 1, len(tokens)):
             if flags[j] and not is_negation(tokens[j]):

@@ -21,8 +21,9 @@ NEGATION_LEMMAS: frozenset[str] = frozenset({"無い", "ない", "ぬ", "ず", "
 """Tokens that negate the word before them (嬉しくない, 怖がらずに, 怒るのやめて)."""
 
 SCOPE_NEGATORS: frozenset[str] = frozenset({"無し", "なし", "ナシ", "ng", "NG", "駄目", "だめ", "ダメ", "禁止",
-                                            "要らない", "いらない", "無用"})
-"""Nouns that negate the feeling before them in its clause (イライラはなしで, 不機嫌なのはNG)."""
+                                            "要らない", "いらない", "無用", "抜き", "勘弁", "無しで", "お預け"})
+"""Nouns that negate the feeling before them in its clause (イライラはなしで, 不機嫌なのはNG,
+喜びは抜きで, 泣きそうなのは勘弁して)."""
 
 PASSIVE_LEMMAS: frozenset[str] = frozenset({"れる", "られる"})
 """Auxiliaries of the passive: a word followed by one gets the key suffix :data:`PASSIVE`."""
@@ -35,7 +36,7 @@ STOP_LEMMAS: frozenset[str] = frozenset(
     "良い 無い 元 事 物 所 時 気 の ちゃん 君 さん 一 二 お願い 願う 下さる 頂く 欲しい 今度 次 "
     "もう 又 まだ 一緒 ゆっくり 速い 早い 遅い 普通 ちょっと 少し 気持ち 心情 感情 訳 言う 思う "
     "見る 見える 演技 演じる 表現 出す 具合 調子 程 位 くらい ぐらい 奴 やつ 今 此の 其の 彼の さっき 先程 前回 "
-    "今回 最初 最後 バージョン パターン 要る 駄目 だめ ダメ ずっと いつも 時々 段々 だんだん どんどん 少しずつ".split()
+    "出来る 今回 最初 最後 バージョン パターン 要る 駄目 だめ ダメ ずっと いつも 時々 段々 だんだん どんどん 少しずつ".split()
 )
 """Content lemmas that are never feeling candidates (walking, "feeling", light verbs …).
 

@@ -67,6 +67,44 @@ def is_question(text: str, tokens: Sequence[Token]) -> bool:
     return False
 
 
+def _potential(token: Token) -> bool:
+    """A potential verb (歩ける of 歩く, 戻せる of 戻す): 「戻せる？」 asks for the act itself."""
+    base, lemma = token.orth_base or "", token.lemma or ""
+    return (token.pos == "動詞" and len(base) >= 2 and len(lemma) >= 2 and base != lemma
+            and base.endswith("る") and base[:-2] == lemma[:-1] and lemma[-1] in "うくすつぬぶむるぐ")
+
+
+def _adverbial_ability(tokens: Sequence[Token]) -> bool:
+    """できる right after how the walk should be (強めにできる, 速くできる, ゆっくりできる):
+    a request put as a question, unlike 「戻すことってできる？」「歩き方以外もできるの？」."""
+    for i, token in enumerate(tokens[1:], start=1):
+        if (token.lemma or "") == "出来る":
+            before = tokens[i - 1]
+            if (before.surface == "に" and before.pos == "助動詞") or before.pos == "副詞" or (
+                    before.pos == "形容詞" and before.surface.endswith("く")):
+                return True
+    return False
+
+
+def is_request(tokens: Sequence[Token]) -> bool:
+    """A question that asks for something to be done: 〜てくれる？, 〜てもらえますか, 〜ない？
+    (もう少し速くならない？), a potential verb (２個前に戻せる？, 速く歩ける？), 強めにできる？."""
+    if any((t.lemma or "") in _REQUEST or (t.lemma or "") == "呉れる" or t.c_form == "意志推量形" for t in tokens):
+        return True  # 〜てくれる？, 〜いこか (a proposal)
+    content = [t for t in tokens if t.pos not in ("補助記号", "空白")]
+    if content and content[-1].surface in ("ない", "ん") and len(content) >= 2 and content[-2].pos == "動詞":
+        return True
+    return _adverbial_ability(tokens) or any(_potential(t) for t in tokens)
+
+
+def is_marked_question(text: str, tokens: Sequence[Token]) -> bool:
+    """A question by its mark (?, ？) or a final か — not a bare final の, which also explains
+    (「キレてるの」)."""
+    if text.rstrip(" 。.").endswith(("?", "？")):
+        return True
+    return bool(tokens) and tokens[-1].surface == "か" and tokens[-1].pos == "助詞"
+
+
 def _lemmas(tokens: Sequence[Token]) -> set[str]:
     return {t.lemma or t.surface for t in tokens} | {t.surface for t in tokens}
 
@@ -116,7 +154,8 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
     lemmas = _lemmas(tokens)
     question = is_question(text, tokens)
     marked = bool(_QUOTE_RE.search(text)) or any(t.surface in ("って", "とは") for t in tokens)
-    how = question and (bool(lemmas & _ABILITY) or any(h in text for h in _HOW)) and not lemmas & _REQUEST
+    how = question and ((bool(lemmas & _ABILITY) and not _adverbial_ability(tokens))
+                        or any(h in text for h in _HOW)) and not lemmas & _REQUEST
     if how:  # 「戻るのってどうやるの？」: how to use the shell, before any word question
         for about, cue in _TOPICS:
             if lemmas & cue:
@@ -134,7 +173,7 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
             return Query("word", words=words)
     if question and lemmas & _WALK_REF and lemmas & _WALK_ASK and ("感情" in lemmas or "気持ち" in lemmas):
         return Query("walk")
-    ability = lemmas & _ABILITY or any(t.lemma in ("られる", "れる") and t.pos == "助動詞" for t in tokens)
+    ability = (lemmas & _ABILITY and not _adverbial_ability(tokens)) or any(t.lemma in ("られる", "れる") and t.pos == "助動詞" for t in tokens)
     if question and ability and not lemmas & _REQUEST:
         for about, cue in _TOPICS:
             if lemmas & cue:

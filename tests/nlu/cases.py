@@ -343,7 +343,7 @@ CASES: list[tuple[str, dict[str, object]]] = [
     ("あいうえお", {"intent": Q, "basic": None}),
     ("xyz", {"intent": Q, "basic": None}),
     ("12345", {"intent": Q, "basic": None}),
-    ("w", {"intent": E, "basic": "joy", "match": "lexicon"}),  # ML-Ask modern: w = laughter
+    ("w", {"intent": Q, "reply": "chitchat"}),  # a laugh alone is small talk, not a joy walk
     ("😀😀😀😀😀😀", {"intent": E, "basic": "joy"}),
 
     # --- control phrases by meaning (issue 15): degree, accept, undo with a count, feedback, refine ---

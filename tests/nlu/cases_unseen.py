@@ -1,0 +1,48 @@
+"""Phrasings written for the mechanisms, in neither direction set (pinned to unidic-lite).
+
+Each row is ``(text, expected)`` like :mod:`tests.nlu.cases`; only the keys given are checked.
+They check that a mechanism works on words and forms its rows were not written for.
+"""
+
+from __future__ import annotations
+
+E, F, A, U, R, C, Q, X, J, D = ("emotion", "feedback", "accept", "undo", "replay", "command", "unknown", "explain",
+                               "adjust", "degree")
+
+UNSEEN: list[tuple[str, dict[str, object]]] = [
+    # --- a line in question form asks; it is a request only as 〜てくれる？/〜できる？/a potential verb ---
+    ("寂しいの？", {"intent": X}),
+    ("これで合ってる？", {"intent": Q, "reply": "chitchat"}),
+    ("あなたは散歩が好き？", {"intent": Q, "reply": "chitchat", "choices": []}),
+    ("今日の調子はどう？", {"intent": Q, "choices": []}),
+    ("もう少しゆっくり歩いてもらえる？", {"intent": J}),
+    ("ちょっと弱めにできる？", {"intent": E, "basic": None}),
+    ("三つ前に戻れる？", {"intent": U, "undo_steps": 3}),
+    ("歩き方以外も変えられる？", {"intent": X}),
+    # --- quitting and help by lemma, with thanks or a request verb around them ---
+    ("そろそろ終わりにします。お疲れさまでした", {"intent": C, "command": "quit"}),
+    ("もう終了で", {"intent": C, "command": "quit"}),
+    ("本日はここまで", {"intent": C, "command": "quit"}),
+    ("操作の説明を見せて", {"intent": C, "command": "help"}),
+    ("使い方を表示して", {"intent": C, "command": "help"}),
+    # --- replay verbs ---
+    ("もういっかい流してくれる？", {"intent": R}),
+    ("巻き戻して", {"intent": R}),
+    ("もう一度再生して", {"intent": R}),
+    # --- 〜は抜きで / 〜は勘弁 negate like なしで; そんなに〜なくていい tones the feeling down ---
+    ("怒りは抜きで", {"intent": E, "negated": True, "excluded": ["angry"]}),
+    ("びくびくするのは勘弁してほしい", {"intent": E, "negated": True, "excluded": ["fear"]}),
+    ("悲しみは抜きにして、嬉しそうに", {"intent": E, "basic": "joy", "excluded": ["sad"]}),
+    ("そこまでビクビクしなくていいよ", {"intent": E, "basic": "fear", "negated": False}),
+    ("あんまり怒らなくてもいい", {"intent": E, "basic": "angry", "negated": False}),
+    ("怖がらなくていい", {"intent": E, "negated": True, "excluded": ["fear"]}),
+    # --- a laugh alone is small talk; praise of the actor too ---
+    ("wwwwww", {"intent": Q, "reply": "chitchat"}),
+    ("笑笑", {"intent": Q, "reply": "chitchat"}),
+    ("草", {"intent": Q, "reply": "chitchat"}),
+    ("あはははは", {"intent": Q, "reply": "chitchat"}),
+    ("うきうき笑", {"intent": E, "basic": "joy"}),
+    ("へえ、さすがだね", {"intent": Q, "reply": "chitchat"}),
+    ("ふふ、可愛らしい", {"intent": Q, "reply": "chitchat"}),
+    ("あなたのこと好きだな", {"intent": Q, "reply": "chitchat", "choices": []}),
+]
