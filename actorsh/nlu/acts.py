@@ -26,7 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
-from actorsh.nlu.phrase_match import PhraseMatch, Sig, is_derived, is_function
+from actorsh.nlu.phrase_match import PhraseMatch, Sig, is_derived, is_function, is_negation
 from actorsh.nlu.phrases import FEEDBACK_RANK
 from actorsh.nlu.tokenize import Token
 
@@ -72,6 +72,9 @@ class Acts:
     positions: frozenset[int] = frozenset()
     steps: int | str | None = None
     score: int | None = None
+    judged: frozenset[int] = frozenset()
+    """Positions of the judgement (いい, 合ってる, その調子): never a feeling, even when the line
+    is weak (「方向は合ってる、もう少し」: 合う is not ML-Ask's joy)."""
 
 
 def _number(token: Token) -> int | None:
@@ -139,10 +142,10 @@ def is_final(tokens: Sequence[Token], index: int, *, walking: bool = False) -> b
         if token.surface in "、。,.!?！？…" or (token.pos == "助詞" and token.pos2 == "接続助詞"
                                                and token.surface not in ("て", "で")):
             return True
-        if is_function(token) or token.pos in ("感動詞",):
-            continue
-        if (token.lemma or token.surface) in _REQUEST_TAIL:
-            continue
+        if is_function(token) or token.pos in ("感動詞",) or is_negation(token):
+            continue  # 悪くないね: the negation is part of the word
+        if (token.lemma or token.surface) in _REQUEST_TAIL or token.lemma == tokens[index].lemma:
+            continue  # a request verb, or the word said twice (合ってる合ってる)
         return False
     return True
 
@@ -174,11 +177,13 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         if command in found:
             return Acts("command", command=command, positions=positions)
     more = weak or any(s.keys & _MORE for s in sigs if s.index not in positions)
-    hopeful = "positive" in found  # ほとんどそれ、あとちょっと is fine, いいね、もう少し refine
+    # ほとんどそれ、あとちょっと is fine; いいね / いい線 / 方向は合ってる + もう少し is refine
+    hopeful = "positive" in found or any(m.rule.hopeful for m in strong_feedback)
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
     if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)
-        return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs))
+        return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs),
+                    judged=positions - _more_positions(sigs))
     if strong_feedback:
         level = max((m.rule.value for m in strong_feedback), key=FEEDBACK_RANK.__getitem__)
         return Acts("feedback", level, positions=positions)

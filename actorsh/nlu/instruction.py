@@ -135,6 +135,9 @@ class Instruction:
         return body
 
 
+_SPACE_BREAK_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々]) (?=[ぁ-ゖァ-ヺ一-鿿々])")
+"""A space typed between Japanese words parts them like a comma (ｲｲｶﾝｼﾞ ﾓｳﾁｮｲ); the tagger drops it."""
+
 _REWRITE_RE: dict[int, tuple[Tables, re.Pattern[str] | None, dict[str, str]]] = {}
 
 
@@ -154,7 +157,7 @@ def rewrite(text: str, tables: Tables) -> str:
                 text = stripped[: len(stripped) - len(variant)] + standard + text[len(stripped):]
     if pattern is not None:
         text = pattern.sub(lambda found: anywhere[found.group(0)], text)
-    return clean_ime(text)
+    return _SPACE_BREAK_RE.sub("、", clean_ime(text))
 
 
 def parse_instruction(

@@ -189,7 +189,7 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     """Read one line (module docstring); ``acts`` are its control phrases (their words are taken);
     ``typed`` is the line as typed (quoted whole when a kaomoji is asked about)."""
     actions = find_actions(tokens, sigs, tables)  # 踊って: a request, before 踊るように may read it
-    skip = (frozenset() if acts.weak else acts.positions) | {sigs[i].index for _, span in actions for i in span}
+    skip = (acts.judged if acts.weak else acts.positions) | {sigs[i].index for _, span in actions for i in span}
     kaomoji, kaomoji_positions = _kaomoji(tokens, text, tables)
     shout = tables.exclamations.get(text.rstrip("!?！？。、~ー…."))  # わーい, ぐすん: a whole line only
     if shout is not None:

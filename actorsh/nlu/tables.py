@@ -71,6 +71,8 @@ class PhraseRule:
     whole: bool
     weak: bool
     ask: bool
+    hopeful: bool = False
+    """The judgement says the direction is right (いい線): with a go-on part the line is refine."""
 
 
 @dataclass(frozen=True)
@@ -220,7 +222,7 @@ def _load_phrases(path: Path) -> tuple[tuple[PhraseRule, ...], dict[str, tuple[s
         if act == "feedback" or (act == "continue" and value != "-"):
             _choice(path, line, "value", value, FEEDBACK_VALUES)
         names = set(flags.split(",")) - {"-"}
-        unknown = names - {"whole", "weak", "exact", "ask"}
+        unknown = names - {"whole", "weak", "exact", "ask", "hopeful"}
         if unknown:
             raise _bad(path, line, f"flags が不正です: {flags!r}", f"bad flags: {flags!r}")
         if "exact" in names:
@@ -228,7 +230,7 @@ def _load_phrases(path: Path) -> tuple[tuple[PhraseRule, ...], dict[str, tuple[s
                 fixed[normalize(text).text.lower()] = (act, value)
             continue
         rules.append(PhraseRule(act, value, _pattern(path, line, pattern), "whole" in names, "weak" in names,
-                                "ask" in names))
+                                "ask" in names, "hopeful" in names))
     rules.sort(key=lambda rule: -len(rule.pattern))
     return tuple(rules), fixed
 

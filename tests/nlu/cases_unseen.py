@@ -45,4 +45,15 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     ("へえ、さすがだね", {"intent": Q, "reply": "chitchat"}),
     ("ふふ、可愛らしい", {"intent": Q, "reply": "chitchat"}),
     ("あなたのこと好きだな", {"intent": Q, "reply": "chitchat", "choices": []}),
+    # --- refine: a right-direction judgement + a go-on part; fine: "almost" with or without it ---
+    ("悪くないね、もうちょっとだけ", {"intent": F, "feedback": "refine"}),
+    ("合ってる合ってる、もう少し", {"intent": F, "feedback": "refine", "basic": None}),
+    ("いい線きてる、あと少し", {"intent": F, "feedback": "refine"}),
+    ("この路線でもうちょい", {"intent": F, "feedback": "refine"}),
+    ("方向性はいい、あとは微調整で", {"intent": F, "feedback": "refine"}),
+    ("いい線いってるね", {"intent": F, "feedback": "fine"}),
+    ("あと一歩なんだよな", {"intent": F, "feedback": "fine"}),
+    ("ほぼほぼ合ってる、あとちょっと", {"intent": F, "feedback": "fine"}),
+    ("いいね、もっと怖がって", {"intent": E, "basic": "fear"}),
+    ("ｲｲﾈ ﾓｳｽｺｼ", {"intent": F, "feedback": "refine"}),
 ]
