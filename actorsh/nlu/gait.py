@@ -8,6 +8,8 @@ Per clause (:func:`~actorsh.nlu.phrase_match.clause_ids`):
 2. a **part** (歩幅, 腕, 重心) takes the nearest **size** word after it (大きく, 低め): the
    direction is the product of their signs (重心を低く: − × − = knee_crouch +); a **keep**
    word (そのまま) after a part leaves it alone (速さはそのままで);
+   a verb of change right after a phrase scales it by its sign (跳ねるの抑えて = vertical_bounce −,
+   キョロキョロするのを減らして = glance −);
 3. a negation flips the direction (腕を振らないで = arm_swing −, よそ見しない = glance −);
 4. the clause's degree modifiers scale the step (もうちょい 0.7, かなり 1.3; default 1).
 
@@ -130,6 +132,12 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
                 continue  # 財布をすられた: something done to someone, not a way to walk
             between = [size_at[k] for k in range(span[0] + 1, span[-1]) if k in size_at and k not in span]
             sign = rule.sign * _flip(view[span[-1]]) * (between[0] if between else 1)  # 腕を小さく振る: less
+            after = span[-1] + 1
+            end = view[span[-1]].index
+            named = end + 1 < len(tokens) and tokens[end + 1].surface == "の"  # 弾むのを控えめに
+            if after in size_at and (view[after].token.pos == "動詞" or named) and after not in taken:
+                sign *= size_at[after]  # 跳ねるのを抑えて, 腕を振るのを減らして: a verb of change on the phrase
+                taken.add(after)
             found.append((str(rule.param), sign))
             taken.update(range(span[0], span[-1] + 1))
             words.append(_text(view, range(span[0], span[-1] + 1)))

@@ -183,6 +183,25 @@ def _request(tokens: Sequence[Token], sigs: Sequence[Sig]) -> bool:
     return request and last.pos == "動詞" or (last.c_form or "").startswith("命令")
 
 
+def _body_phrase(tokens: Sequence[Token], hit: Hit) -> bool:
+    """A noun and a verb (胸を張る, 肩をすくめる): a posture, unlike a manner word (とぼとぼ)."""
+    span = [tokens[i] for i in _covered(list(hit.units))]
+    return any(t.pos == "名詞" for t in span) and any(t.pos == "動詞" for t in span)
+
+
+def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
+              strong_hits: list[Hit], used: set[int], gait: GaitRequest,
+              skip: frozenset[int]) -> tuple[list[Hit], set[int], GaitRequest]:
+    """「胸張って、顔上げて」「肩すくめて、膝曲げて」: feeling words that are postures too, asked
+    together with another body change, describe the body — a gait request, not a feeling."""
+    whole = find_gait(tokens, sigs, clauses, tables, {k for k, s in enumerate(sigs) if s.index in skip},
+                      actions=False)
+    postures = [h for h in strong_hits if _covered(list(h.units)) <= whole.positions and _body_phrase(tokens, h)]
+    if len(whole.changes) < 2 or len(postures) != len(strong_hits):
+        return strong_hits, used, gait
+    return [], {k for k, s in enumerate(sigs) if s.index in skip}, whole
+
+
 def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
                   index: WordIndex, learned: LearnedIndex, mlask: Callable[[], MlaskIndex], text: str,
                   acts: Acts, typed: str = "") -> Reading:
@@ -207,6 +226,8 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     used = {k for k, s in enumerate(sigs) if s.index in skip or s.index in strong_positions
             or s.index in kaomoji_positions}
     gait = find_gait(tokens, sigs, clauses, tables, used, actions=False)
+    if strong_hits and (gait.changes or len(strong_hits) >= 2):
+        strong_hits, used, gait = _postures(tokens, sigs, clauses, tables, strong_hits, used, gait, skip)
     if actions:
         gait = GaitRequest(gait.changes, tuple(rule for rule, _ in actions), gait.kept, gait.positions,
                            gait.words, tuple(sigs[span[-1]].index for _, span in actions))

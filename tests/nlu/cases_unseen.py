@@ -56,4 +56,14 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     ("ほぼほぼ合ってる、あとちょっと", {"intent": F, "feedback": "fine"}),
     ("いいね、もっと怖がって", {"intent": E, "basic": "fear"}),
     ("ｲｲﾈ ﾓｳｽｺｼ", {"intent": F, "feedback": "refine"}),
+    # --- a verb of reduction (抑える, 控える, 減らす, 弱める) on a gait phrase lowers it ---
+    ("弾むのを控えめにして", {"intent": J, "adjust": {"vertical_bounce": -1.0}}),
+    ("キョロキョロするのを抑えて", {"intent": J, "adjust": {"glance": -1.0}}),
+    ("腕振るの減らして", {"intent": J}),
+    ("腕の振りを強めて", {"intent": J, "adjust": {"arm_swing": 1.0}}),
+    # --- posture idioms asked together describe the body (adjust); one alone stays a feeling ---
+    ("胸を張って、顎を上げて", {"intent": J}),
+    ("背中を丸めて、肩をすくめて", {"intent": J, "adjust": {"trunk_lean": 1.0, "shoulder_raise": 1.0}}),
+    ("胸を張って", {"intent": E, "basic": "joy"}),
+    ("背中を丸めて、とぼとぼ", {"intent": E, "basic": "sad"}),
 ]
