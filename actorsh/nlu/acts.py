@@ -112,10 +112,14 @@ def satisfaction_score(tokens: Sequence[Token]) -> int | None:
     for i, token in enumerate(tokens):
         if (token.lemma or token.surface) in _SCORE_WORDS:
             words_seen = True
+        if (token.lemma or token.surface) in _FULL_MARKS:
+            return 5
         if not token.surface.isdigit():
             continue
         value = int(token.surface)
         following = tokens[i + 1] if i + 1 < len(tokens) else None
+        if 1 <= value <= 5 and _alone(tokens, i):
+            return value  # 「まあこれでいいや、3で」: a bare number closing its clause
         if following is not None and following.surface == "点":
             if 1 <= value <= 5:
                 return value
@@ -126,6 +130,20 @@ def satisfaction_score(tokens: Sequence[Token]) -> int | None:
         elif words_seen and 1 <= value <= 5:
             return value
     return None
+
+
+_FULL_MARKS = frozenset({"満点", "百点", "パーフェクト"})
+_SCORE_TAIL = frozenset({"で", "かな", "か", "な", "ね", "よ", "!", "！", "。", "点", "くらい", "ぐらい", "位"})
+
+
+def _alone(tokens: Sequence[Token], index: int) -> bool:
+    """The number at ``index`` stands alone in its clause: 「、3で」「3かな」 (not 3個前, 3回)."""
+    if index == 0:
+        return False  # 「3」 alone answers a question (the shell's), it is not a score
+    before = tokens[index - 1].surface
+    rest = [t for t in tokens[index + 1:]]
+    end = next((k for k, t in enumerate(rest) if t.surface in "、,"), len(rest))
+    return before in "、, " and all(t.surface in _SCORE_TAIL or (t.lemma or "") == "だ" for t in rest[:end])
 
 
 def is_final(tokens: Sequence[Token], index: int, *, walking: bool = False) -> bool:

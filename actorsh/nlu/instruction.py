@@ -332,6 +332,8 @@ def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> 
                     choices=feeling.choices, unknown_word=feeling.phrase,
                     question=questions.negated(feeling.phrase, feeling.excluded[0], feeling.choices)
                     if feeling.excluded else None)
+    if reading.gait.actions and not reading.gait.changes:
+        return _unknown(done, reading, tokens)  # 「ちょっと踊ってみてよ」: another action, whatever its degree
     if reading.gait.changes:
         return done("adjust", adjust=tuple(reading.gait.changes.items()), intensity=reading.degree.factor)
     if reading.degree.directed and not reading.unknown:  # 「もうちょい大げさに」: a degree, not 「もう少し」

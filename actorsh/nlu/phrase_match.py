@@ -81,6 +81,8 @@ class PhraseMatch:
 def _is_significant(tokens: Sequence[Token], i: int, dialect: dict[str, str]) -> bool:
     token = tokens[i]
     if token.surface.lower() in dialect or (token.lemma or "").lower() in dialect:
+        if token.pos == "助動詞" and i > 0 and tokens[i - 1].pos == "動詞":
+            return False  # なっちゃった: the auxiliary ちゃう (〜てしまう), not Kansai ちゃう (違う)
         return token.pos != "補助記号"
     if token.pos == "接尾辞" and token.lemma in _KEPT_SUFFIXES:
         return True

@@ -26,6 +26,7 @@ _ABILITY = frozenset({"出来る", "できる", "可能", "方法", "やり方"}
 _HOW = ("どうやって", "どうしたら", "どうやったら", "どうやる", "どうすれば", "どうする")
 _WALK_REF = frozenset({"今", "此れ", "これ", "此の", "この"})
 _WALK_ASK = frozenset({"感情", "気持ち", "言葉", "気分", "何", "どんな"})
+_TEACH = frozenset({"教える", "教示", "説明", "解説", "教わる"})
 _REQUEST = frozenset({"願う", "頂く", "頂ける", "貰う", "もらえる", "下さる", "くれる"})
 _TOPICS: tuple[tuple[str, frozenset[str]], ...] = (
     ("undo", frozenset({"戻す", "戻る", "前", "取り消す", "やり直す"})),
@@ -165,7 +166,8 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
         if len(words) >= 2:
             return Query("word", words=words)
     meaning = bool(lemmas & _MEANING) or "ってこと" in text or "とは" in text
-    if marked and (question or "意味" in lemmas) and meaning:
+    teach = bool(lemmas & _TEACH)  # 「『恐怖』の表現とは…ご教示いただけますか」: a request to explain
+    if marked and (question or "意味" in lemmas or teach) and (meaning or teach):
         if lemmas & _WALK_REF and lemmas & _WALK_ASK and not _QUOTE_RE.search(text):
             return Query("walk")
         words = _topic_words(text, tokens)

@@ -66,4 +66,29 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     ("背中を丸めて、肩をすくめて", {"intent": J, "adjust": {"trunk_lean": 1.0, "shoulder_raise": 1.0}}),
     ("胸を張って", {"intent": E, "basic": "joy"}),
     ("背中を丸めて、とぼとぼ", {"intent": E, "basic": "sad"}),
+    # --- feedback by meaning: the direction itself wrong, a thing apart, not even grazing, slightly off ---
+    ("そもそも方向が違う", {"intent": F, "feedback": "coarse"}),
+    ("根本からズレてる", {"intent": F, "feedback": "coarse"}),
+    ("イメージとかけ離れてる", {"intent": F, "feedback": "coarse"}),
+    ("まるで別人みたい", {"intent": F, "feedback": "coarse"}),
+    ("かすってもいない", {"intent": F, "feedback": "coarse"}),
+    ("ちょっとズレてるかな", {"intent": F, "feedback": "medium"}),
+    ("ちげえよ", {"intent": F, "feedback": "medium"}),
+    # --- the auxiliary ちゃう (〜てしまう) is not Kansai ちゃう (違う) ---
+    ("悲しくなっちゃう感じで", {"intent": E, "basic": "sad"}),
+    ("怒っちゃった感じ", {"intent": E, "basic": "angry"}),
+    ("そんなんちゃうで", {"intent": F}),
+    # --- accept: nothing to complain about; full marks; a bare score closing the line ---
+    ("申し分ないです", {"intent": A}),
+    ("言うことなし！", {"intent": A}),
+    ("これで決定、5で", {"intent": A, "score": 5}),
+    ("いいね、満点", {"intent": A, "score": 5}),
+    ("二つ前", {"intent": U, "undo_steps": 2}),
+    # --- another action stays out of scope whatever its degree; a request to explain a word ---
+    ("ちょっとだけ歌ってみて", {"intent": Q, "reply": "scope"}),
+    ("もっと踊るように歩いて", {"intent": E, "basic": "joy"}),
+    ("『しょんぼり』について説明してください", {"intent": X}),
+    ("「哀愁」とは何か教えていただけますか", {"intent": X}),
+    # --- degree: トーンダウン / トーンアップ ---
+    ("トーンダウンで", {"intent": E, "basic": None}),
 ]
