@@ -29,6 +29,7 @@ from actorsh.nlu.phrase_match import Sig
 from actorsh.nlu.resolve import Hit, LearnedIndex, WordIndex, event_votes, full_hits, resolve_units
 from actorsh.nlu.tables import Tables
 from actorsh.nlu.tokenize import Token
+from actorsh.nlu.phrases import STOP_LEMMAS
 from actorsh.nlu.units import Unit, analyse, candidates
 
 EXCESS_FACTOR = 1.3
@@ -183,6 +184,37 @@ def _request(tokens: Sequence[Token], sigs: Sequence[Sig]) -> bool:
     return request and last.pos == "動詞" or (last.c_form or "").startswith("命令")
 
 
+_ADNOMINAL = frozenset({"た", "だ", "な", "の", "てる", "ていた"})
+
+
+def _attributive(tokens: Sequence[Token], hit: Hit) -> bool:
+    """The feeling word describes a noun after it (楽しみにしてた|ライブ, 怖い|上司): it is
+    what someone hoped or was, not how the line's walk should feel."""
+    position = max(_covered(list(hit.units))) + 1
+    last: Token | None = tokens[position - 1]
+    while position < len(tokens):
+        token = tokens[position]
+        if token.pos == "名詞" and (token.lemma or token.surface) not in STOP_LEMMAS:
+            return last is not None and (last.surface in _ADNOMINAL or (last.c_form or "").startswith("連体")) \
+                and last.pos != "名詞"
+        if token.pos in ("助詞", "助動詞") or (token.lemma or "") in ("為る", "居る"):
+            if token.pos2 == "接続助詞" and not (position + 1 < len(tokens) and tokens[position + 1].pos == "助動詞"
+                                                or position + 1 < len(tokens) and tokens[position + 1].lemma == "居る"):
+                return False  # 悲しくて、…: a clause of its own
+            last = token
+            position += 1
+            continue
+        return False
+    return False
+
+
+def _hopes(mentions: list[Mention], hits: list[Hit], tokens: Sequence[Token]) -> list[Mention]:
+    """A line that says what happened (a cue of weight 2): a feeling word describing a noun of
+    it (楽しみにしてたライブが中止になった) was the hope, not the outcome — the events decide."""
+    kept = [m for hit, m in zip(hits, mentions) if not (m.asserted and _attributive(tokens, hit))]
+    return kept + mentions[len(hits):]
+
+
 def _body_phrase(tokens: Sequence[Token], hit: Hit) -> bool:
     """A noun and a verb (胸を張る, 肩をすくめる): a posture, unlike a manner word (とぼとぼ)."""
     span = [tokens[i] for i in _covered(list(hit.units))]
@@ -243,6 +275,8 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
         [_mention(h, WEAK, tokens, typed) for h in weak_hits]
     mentions += [Mention(entry.basics, None, "situation", unit.surface, CUE, negated=False, weight=entry.weight)
                  for unit, entry in cues] + kaomoji
+    if any(entry.weight >= 2 for _, entry in cues):
+        mentions = _hopes(mentions, strong_hits + weak_hits, tokens)
     emphatic = any(m.double for m in mentions) and any(  # 「〜ないわけがない」, not 「わけじゃない」
         (t.lemma or "") == "訳" and i + 2 < len(tokens) and tokens[i + 1].surface == "が"
         and (tokens[i + 2].lemma or "") in ("無い", "ない") for i, t in enumerate(tokens))

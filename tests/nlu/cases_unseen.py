@@ -91,4 +91,10 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     ("「哀愁」とは何か教えていただけますか", {"intent": X}),
     # --- degree: トーンダウン / トーンアップ ---
     ("トーンダウンで", {"intent": E, "basic": None}),
+    # --- a situation reads its outcome: the hope in a noun's description does not decide ---
+    ("待ちに待った旅行が台無しになった日", {"intent": E, "basic": "sad"}),
+    ("楽しみにしていた花火大会が延期になった夜", {"intent": E, "basic": "sad"}),
+    ("怖い先輩に褒められた帰り", {"intent": E, "basic": "joy"}),
+    ("楽しみにしてた試合に勝った帰り", {"intent": E, "basic": "joy"}),
+    ("久しぶりに恋人に会いに行く朝", {"intent": E, "basic": "joy"}),
 ]
