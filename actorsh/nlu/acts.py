@@ -36,7 +36,8 @@ _SCORE_WORDS = frozenset({"評価", "満足度", "満足", "星", "スコア", "
 _REQUEST_TAIL = frozenset({"下さる", "頂く", "くれる", "貰う", "欲しい", "見る", "為る", "頼む", "願う", "御", "置く",
                            "良い", "宜しい", "出来る", "頂ける", "思う", "気"})
 """What may follow the line's own request: requests, hedges (いいと思う), endings."""
-_MORE = frozenset({"もっと", "更に", "さらに", "もう", "少し", "一寸", "ちょい", "一声"})
+_MORE = frozenset({"もっと", "更に", "さらに", "少し", "一寸", "ちょい", "一声"})
+"""A go-on part (もう少し, もうちょい); もう alone is not one (もういい: enough)."""
 _PREDICATES = frozenset({"undo", "accept", "positive", "chitchat"})
 """Acts that count only as the line's own predicate (is_final)."""
 _CONCESSIVE = frozenset({"けど", "けれど", "けれども", "が", "のに", "ものの", "だけど"})
@@ -181,6 +182,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         if not match.rule.whole and act in _PREDICATES and not is_final(tokens, match.indices[-1]) \
                 and (act != "undo" or _verb_undo(tokens, match)):
             continue  # 「OKもらった帰り」「ロッカールームに戻るところ」: part of a scene, not a request
+        if act in ("positive", "accept") and _enough(tokens, match.indices[0]):
+            continue  # 「怖がるのはもういい」: enough of it — a negation (units), not praise
         if act == "positive" and _conceded(tokens, match.indices[-1]):
             act = "concede"  # 「雰囲気は合ってるけど」: right direction, not there yet
         found.setdefault(act, []).append(match)
@@ -197,6 +200,9 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     more = weak or any(s.keys & _MORE for s in sigs if s.index not in positions)
     # ほとんどそれ、あとちょっと is fine; いいね / いい線 / 方向は合ってる + もう少し is refine
     hopeful = "positive" in found or any(m.rule.hopeful for m in strong_feedback)
+    if "accept" in found and not more and not strong_feedback and all(m.rule.hopeful for m in found.get("continue", [])):
+        # 「この感じ好き、採用」: decided — unless a go-on verb follows (方向性OK、あとは詰めたい)
+        return Acts("accept", positions=positions, score=satisfaction_score(tokens))
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
     if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)
@@ -217,6 +223,11 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     if weak:
         return Acts(None, "fine", weak=True, positions=positions)
     return Acts(positions=positions)
+
+
+def _enough(tokens: Sequence[Token], index: int) -> bool:
+    """〜はもういい / 〜はもう結構: the word at ``index`` follows は + もう."""
+    return index >= 2 and tokens[index - 1].surface == "もう" and tokens[index - 2].surface == "は"
 
 
 def _conceded(tokens: Sequence[Token], index: int) -> bool:

@@ -258,7 +258,8 @@ def _asked(done: Any, result: Instruction, tokens: Any) -> Instruction:
     addressed = _addressed(tokens)
     if result.intent in ("emotion", "adjust") and not addressed:
         return done("explain", query=Query("walk"))
-    if result.intent in ("emotion", "adjust", "accept") or (result.intent == "unknown" and result.unknown_word):
+    if result.intent in ("emotion", "adjust", "accept") or (result.intent == "unknown" and (
+            result.unknown_word or result.reply == "scope")):  # ご飯食べた？ asks, it requests no action
         return done("unknown", reply="chitchat", question=questions.chitchat_line())
     return result
 

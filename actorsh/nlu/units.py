@@ -135,13 +135,15 @@ def _quiet_degree(token: Token, degree_words: frozenset[str]) -> bool:
 
 
 def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
-    """なし/NG/駄目 after a feeling (イライラはなしで), or 嘘 in 「…と言ったら嘘になる」."""
+    """なし/NG/駄目 after a feeling (イライラはなしで), 〜はもういい, or 嘘 in 「…と言ったら嘘になる」."""
     token = tokens[i]
     lemma = token.lemma or token.surface
     if token.surface in SCOPE_NEGATORS or lemma in SCOPE_NEGATORS:
         return token.pos in ("名詞", "形状詞", "形容詞")
     if lemma == "嘘":
         return any((t.lemma or "") == "成る" for t in tokens[i + 1 : i + 4])
+    if lemma in ("良い", "結構", "十分") and i >= 2 and tokens[i - 1].surface == "もう" and tokens[i - 2].surface == "は":
+        return True  # 「怖がるのはもういい」: enough of it
     return False
 
 
@@ -200,14 +202,14 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             result.units.append(Unit(to_hiragana(surface), surface, to_hiragana(surface), "副詞", i, end - 1, clause))
             i = end
             continue
+        if is_negation(token) or (result.units and _scope_negator(tokens, i)):
+            _negate_last(result.units, clause, i)
+            i += 1
+            continue
         if _quiet_degree(token, degree_words):
             i += 1
             if i < len(tokens) and tokens[i].surface == "め" and tokens[i].lemma in ("目", "め"):
                 i += 1  # あっさり|め, 強|め: the -め of a degree word
-            continue
-        if is_negation(token) or (result.units and _scope_negator(tokens, i)):
-            _negate_last(result.units, clause, i)
-            i += 1
             continue
         used = _compare_marker(tokens, i)
         if used:

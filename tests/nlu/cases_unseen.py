@@ -97,4 +97,14 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     ("怖い先輩に褒められた帰り", {"intent": E, "basic": "joy"}),
     ("楽しみにしてた試合に勝った帰り", {"intent": E, "basic": "joy"}),
     ("久しぶりに恋人に会いに行く朝", {"intent": E, "basic": "joy"}),
+    # --- 〜はもういい / 〜はもう結構: enough of it (a negation), not praise ---
+    ("しょんぼりするのはもういい", {"intent": E, "negated": True, "excluded": ["sad"]}),
+    ("イライラはもう結構", {"intent": E, "negated": True, "excluded": ["angry"]}),
+    ("もういい", {"intent": A}),
+    # --- an explicit accept decides over a judgement (この感じ); a go-on verb still refines ---
+    ("この雰囲気好き、決定で", {"intent": A}),
+    ("いいね、その調子で仕上げて", {"intent": F, "feedback": "refine"}),
+    ("OK、あとは細かいとこ詰めよう", {"intent": F, "feedback": "refine"}),
+    # --- a question that requests no action is small talk ---
+    ("散歩とかするの？", {"intent": Q, "reply": "chitchat"}),
 ]
