@@ -161,6 +161,8 @@ def is_final(tokens: Sequence[Token], index: int, *, walking: bool = False) -> b
         if token.surface in "、。,.!?！？…" or (token.pos == "助詞" and token.pos2 == "接続助詞"
                                                and token.surface not in ("て", "で")):
             return True
+        if (token.lemma or "") in ("様", "みたい") and token.pos2 == "助動詞語幹" or token.surface == "みたい":
+            return False  # 踊るように, 胸が躍るみたいに: a manner, not a request
         if is_function(token) or token.pos in ("感動詞",) or is_negation(token):
             continue  # 悪くないね: the negation is part of the word
         if (token.lemma or token.surface) in _REQUEST_TAIL or token.lemma == tokens[index].lemma:

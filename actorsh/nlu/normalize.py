@@ -45,6 +45,8 @@ _LAUGH_ONLY_RE = re.compile(r"^(?:[wWｗ]+|[笑草]+|\(笑\)|（笑）|わら|(?
 _STRAY_LETTER_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿])[A-Za-z](?=[ぁ-ゖァ-ヺ一-鿿]|$)")
 _SOKUON_RUN_RE = re.compile(r"[っッ]{2,}")
 _STRAY_SOKUON_RE = re.compile(r"(?<=し)っ(?=そう)")
+_SOO_RE = re.compile(r"(?<=[ぁ-ゖ])そお(?=[になでだ]|$)")
+"""かなしそおに: そう typed as it sounds (そお), before に/な/で/だ or at the end."""
 
 
 @dataclass(frozen=True)
@@ -156,6 +158,7 @@ def clean_ime(text: str) -> str:
     text = _LAUGH_RE.sub("", text)
     text = _STRAY_LETTER_RE.sub("", text)
     text = _SOKUON_RUN_RE.sub("っ", text)
+    text = _SOO_RE.sub("そう", text)
     return _STRAY_SOKUON_RE.sub("", text)
 
 

@@ -8,7 +8,7 @@ here are the small sets the grammar itself is written in terms of.
 from __future__ import annotations
 
 FILLER_LEMMAS: frozenset[str] = frozenset(
-    "はい うん ええ じゃあ じゃ では よし さあ ああ あー うーん もう 下さる 頂く 願う 御 願い "
+    "はい うん ん んー ええ じゃあ じゃ では よし さあ ああ あー うーん もう 下さる 頂く 願う 御 願い "
     "為る 欲しい 頼む 今 ちょっと やっぱり 矢っ張り 矢張り やはり 一寸 此れ 其れ 何 其の 此の 本当 "
     "え えっ あ おお 取り敢えず とりあえず 一旦 イメージ 今の 寧ろ 凄い 然う 然し 所で".split()
 )

@@ -39,6 +39,8 @@ _MANNER_AFTER = frozenset({"そう", "気", "げ", "様", "よう", "みたい",
 _LETTERS_RE = re.compile(r"[ぁ-ゖァ-ヺ一-鿿々]")
 _LATIN_RE = re.compile(r"^[A-Za-z]+$")
 _STATEMENT_ENDINGS = frozenset({"ね", "よ", "な", "なあ", "なぁ", "わ", "ぞ", "さ", "かな"})
+_MIXING = frozenset({"半々", "半分半分", "入り交じる", "入り混じる", "混ざる", "交ざる", "混じる", "交じる", "ない交ぜ"})
+"""Words saying feelings are mixed: the line names them all (asked which)."""
 _KANA_PIECE_RE = re.compile(r"^[ぁ-ゖァ-ヺー]+$")
 
 
@@ -188,8 +190,8 @@ _ADNOMINAL = frozenset({"た", "だ", "な", "の", "てる", "ていた"})
 
 
 def _attributive(tokens: Sequence[Token], hit: Hit) -> bool:
-    """The feeling word describes a noun after it (楽しみにしてた|ライブ, 怖い|上司): it is
-    what someone hoped or was, not how the line's walk should feel."""
+    """The feeling word describes a noun after it (楽しみにしてた|ライブ, 怖い|上司) or a hope
+    that のに turns (期待してたのに): what someone hoped or was, not how the walk should feel."""
     position = max(_covered(list(hit.units))) + 1
     last: Token | None = tokens[position - 1]
     while position < len(tokens):
@@ -198,6 +200,9 @@ def _attributive(tokens: Sequence[Token], hit: Hit) -> bool:
             return last is not None and (last.surface in _ADNOMINAL or (last.c_form or "").startswith("連体")) \
                 and last.pos != "名詞"
         if token.pos in ("助詞", "助動詞") or (token.lemma or "") in ("為る", "居る"):
+            if token.surface == "のに" or (token.surface == "の" and position + 1 < len(tokens)
+                                           and tokens[position + 1].surface == "に" and tokens[position + 1].pos == "助詞"):
+                return True  # 期待してたのに裏切られた: the hope, dashed by what follows
             if token.pos2 == "接続助詞" and not (position + 1 < len(tokens) and tokens[position + 1].pos == "助動詞"
                                                 or position + 1 < len(tokens) and tokens[position + 1].lemma == "居る"):
                 return False  # 悲しくて、…: a clause of its own
@@ -280,6 +285,10 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     emphatic = any(m.double for m in mentions) and any(  # 「〜ないわけがない」, not 「わけじゃない」
         (t.lemma or "") == "訳" and i + 2 < len(tokens) and tokens[i + 1].surface == "が"
         and (tokens[i + 2].lemma or "") in ("無い", "ない") for i, t in enumerate(tokens))
+    if any((t.lemma or "") in _MIXING for t in tokens):  # 不安と期待が半々: every feeling named counts
+        mentions = [Mention(m.basics, m.word, m.match, m.surface, STRONG, m.negated, m.double, m.compared,
+                            m.preferred, m.weight, m.factor) if m.strength == WEAK and len(m.basics) == 1 else m
+                    for m in mentions]
     feeling = decide(mentions, emphatic)
     askable = next((dictionary_form(u, tokens) for u in unresolved if _askable(u, tokens)), None)
     ending = tokens[-1].surface if tokens else ""

@@ -107,4 +107,14 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     ("OK、あとは細かいとこ詰めよう", {"intent": F, "feedback": "refine"}),
     # --- a question that requests no action is small talk ---
     ("散歩とかするの？", {"intent": Q, "reply": "chitchat"}),
+    # --- a simile is a manner, not a request for another action ---
+    ("踊るみたいに軽やかに", {"intent": E, "basic": "joy"}),
+    ("踊ってください", {"intent": Q, "reply": "scope"}),
+    # --- mixing words make every feeling named count; a hope that のに turns does not decide ---
+    ("怒りと悲しみが入り混じった感じで", {"intent": Q, "choices": ["sad", "angry"]}),
+    ("期待と不安が半分半分", {"intent": Q, "choices": ["joy", "fear"]}),
+    ("わくわくしてたのに中止になった帰り", {"intent": E, "basic": "sad"}),
+    # --- typed as it sounds: そお, びみょー, んー ---
+    ("うれしそおな感じ", {"intent": E, "basic": "joy"}),
+    ("んー、びみょーかな", {"intent": F, "feedback": "medium"}),
 ]
