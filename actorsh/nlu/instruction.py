@@ -138,6 +138,9 @@ class Instruction:
 _SPACE_BREAK_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々]) (?=[ぁ-ゖァ-ヺ一-鿿々])")
 """A space typed between Japanese words parts them like a comma (ｲｲｶﾝｼﾞ ﾓｳﾁｮｲ); the tagger drops it."""
 
+_RHETORICAL_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?:ん|の)?(?:じゃない|じゃん|ではない)(?:かな|か)?[?？]$")
+"""〜んじゃない？ at the end of a line: an assertion put as a question (いいんじゃない？ = it is good)."""
+
 _REWRITE_RE: dict[int, tuple[Tables, re.Pattern[str] | None, dict[str, str]]] = {}
 
 
@@ -192,7 +195,9 @@ def parse_instruction(
                            question=questions.too_long(len(raw), MAX_INPUT_CHARS))
     tables = load_tables()
     norm = normalize(raw)
-    kana = rewrite(norm.kana_text, tables)
+    rhetorical = _RHETORICAL_RE.search(norm.kana_text) is not None
+    # 「いいんじゃない？」: an assertion put as a question, not a negation
+    kana = rewrite(_RHETORICAL_RE.sub("", norm.kana_text) if rhetorical else norm.kana_text, tables)
     record({"step": "normalize", "text": norm.text, "kana": kana, "romaji": norm.romaji})
 
     def done(intent: str, **fields: Any) -> Instruction:
@@ -215,6 +220,8 @@ def parse_instruction(
     whole = lookup_whole_text(kana.rstrip(_TRAILING), index)
     if whole is not None and not whole.ambiguous:
         record({"step": "whole", "match": whole.match, "word": whole.word, "basic": whole.basic})
+        if rhetorical:
+            return done("explain", query=Query("walk"))
         return done("emotion", word=whole.word, basic=whole.basic, match=whole.match)
 
     query = find_query(norm.text, tokens)
@@ -236,7 +243,9 @@ def parse_instruction(
                             mlask_source, norm.text, acts, raw.strip())
     record(reading.trace())
     result = _decide(done, acts, reading, tokens, lambda: read_typo(kana, tokens, lexicon))
-    if is_marked_question(norm.text, tokens) and not is_request(tokens):
+    if rhetorical and result.intent in ("emotion", "adjust") and not _addressed(tokens):
+        return done("explain", query=Query("walk"))  # 「嬉しいんじゃない？」: about the walk shown
+    if not rhetorical and is_marked_question(norm.text, tokens) and not is_request(tokens):
         return _asked(done, result, tokens)
     if result.unknown_word and result.intent == "unknown" and _addressed(tokens):
         return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「君のこと好きだよ」

@@ -98,9 +98,18 @@ def is_request(tokens: Sequence[Token]) -> bool:
     return _adverbial_ability(tokens) or any(_potential(t) for t in tokens)
 
 
+def _rhetorical(tokens: Sequence[Token]) -> bool:
+    """〜じゃない？ / 〜じゃん？ / 〜でしょ？: an assertion put as a question (いいんじゃない？)."""
+    content = [t for t in tokens if t.pos not in ("補助記号", "空白")]
+    tail = "".join(t.surface for t in content[-2:])
+    return tail.endswith(("じゃない", "じゃん", "でしょ", "でしょう", "だろ", "だろう", "ではない"))
+
+
 def is_marked_question(text: str, tokens: Sequence[Token]) -> bool:
     """A question by its mark (?, ？) or a final か — not a bare final の, which also explains
-    (「キレてるの」)."""
+    (「キレてるの」), nor an assertion put as a question (いいんじゃない？)."""
+    if _rhetorical(tokens):
+        return False
     if text.rstrip(" 。.").endswith(("?", "？")):
         return True
     return bool(tokens) and tokens[-1].surface == "か" and tokens[-1].pos == "助詞"

@@ -117,4 +117,15 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     # --- typed as it sounds: そお, びみょー, んー ---
     ("うれしそおな感じ", {"intent": E, "basic": "joy"}),
     ("んー、びみょーかな", {"intent": F, "feedback": "medium"}),
+    # --- an assertion put as a question (〜じゃない？) is no negation and no question ---
+    ("悪くないんじゃない？", {"intent": A}),
+    ("いいじゃん？", {"intent": A}),
+    ("寂しそうなんじゃない？", {"intent": X}),
+    # --- feedback by meaning: not clicking, something missing, feeling off ---
+    ("ピンと来ない", {"intent": F, "feedback": "medium"}),
+    ("ちょっと違和感", {"intent": F, "feedback": "medium"}),
+    ("うーん、物足りない", {"intent": F, "feedback": "fine"}),
+    # --- small talk about the person's own state ---
+    ("ちょっと休憩しよう", {"intent": Q, "reply": "chitchat"}),
+    ("お腹減ったなあ", {"intent": Q, "reply": "chitchat"}),
 ]
