@@ -26,7 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
-from actorsh.nlu.phrase_match import PhraseMatch, Sig, is_derived, is_function
+from actorsh.nlu.phrase_match import PhraseMatch, Sig, is_derived, is_function, is_negation
 from actorsh.nlu.phrases import FEEDBACK_RANK
 from actorsh.nlu.tokenize import Token
 
@@ -36,7 +36,8 @@ _SCORE_WORDS = frozenset({"評価", "満足度", "満足", "星", "スコア", "
 _REQUEST_TAIL = frozenset({"下さる", "頂く", "くれる", "貰う", "欲しい", "見る", "為る", "頼む", "願う", "御", "置く",
                            "良い", "宜しい", "出来る", "頂ける", "思う", "気"})
 """What may follow the line's own request: requests, hedges (いいと思う), endings."""
-_MORE = frozenset({"もっと", "更に", "さらに", "もう", "少し", "一寸", "ちょい", "一声"})
+_MORE = frozenset({"もっと", "更に", "さらに", "少し", "一寸", "ちょい", "一声"})
+"""A go-on part (もう少し, もうちょい); もう alone is not one (もういい: enough)."""
 _PREDICATES = frozenset({"undo", "accept", "positive", "chitchat"})
 """Acts that count only as the line's own predicate (is_final)."""
 _CONCESSIVE = frozenset({"けど", "けれど", "けれども", "が", "のに", "ものの", "だけど"})
@@ -72,6 +73,9 @@ class Acts:
     positions: frozenset[int] = frozenset()
     steps: int | str | None = None
     score: int | None = None
+    judged: frozenset[int] = frozenset()
+    """Positions of the judgement (いい, 合ってる, その調子): never a feeling, even when the line
+    is weak (「方向は合ってる、もう少し」: 合う is not ML-Ask's joy)."""
 
 
 def _number(token: Token) -> int | None:
@@ -109,10 +113,14 @@ def satisfaction_score(tokens: Sequence[Token]) -> int | None:
     for i, token in enumerate(tokens):
         if (token.lemma or token.surface) in _SCORE_WORDS:
             words_seen = True
+        if (token.lemma or token.surface) in _FULL_MARKS:
+            return 5
         if not token.surface.isdigit():
             continue
         value = int(token.surface)
         following = tokens[i + 1] if i + 1 < len(tokens) else None
+        if 1 <= value <= 5 and _alone(tokens, i):
+            return value  # 「まあこれでいいや、3で」: a bare number closing its clause
         if following is not None and following.surface == "点":
             if 1 <= value <= 5:
                 return value
@@ -123,6 +131,20 @@ def satisfaction_score(tokens: Sequence[Token]) -> int | None:
         elif words_seen and 1 <= value <= 5:
             return value
     return None
+
+
+_FULL_MARKS = frozenset({"満点", "百点", "パーフェクト"})
+_SCORE_TAIL = frozenset({"で", "かな", "か", "な", "ね", "よ", "!", "！", "。", "点", "くらい", "ぐらい", "位"})
+
+
+def _alone(tokens: Sequence[Token], index: int) -> bool:
+    """The number at ``index`` stands alone in its clause: 「、3で」「3かな」 (not 3個前, 3回)."""
+    if index == 0:
+        return False  # 「3」 alone answers a question (the shell's), it is not a score
+    before = tokens[index - 1].surface
+    rest = [t for t in tokens[index + 1:]]
+    end = next((k for k, t in enumerate(rest) if t.surface in "、,"), len(rest))
+    return before in "、, " and all(t.surface in _SCORE_TAIL or (t.lemma or "") == "だ" for t in rest[:end])
 
 
 def is_final(tokens: Sequence[Token], index: int, *, walking: bool = False) -> bool:
@@ -139,10 +161,12 @@ def is_final(tokens: Sequence[Token], index: int, *, walking: bool = False) -> b
         if token.surface in "、。,.!?！？…" or (token.pos == "助詞" and token.pos2 == "接続助詞"
                                                and token.surface not in ("て", "で")):
             return True
-        if is_function(token) or token.pos in ("感動詞",):
-            continue
-        if (token.lemma or token.surface) in _REQUEST_TAIL:
-            continue
+        if (token.lemma or "") in ("様", "みたい") and token.pos2 == "助動詞語幹" or token.surface == "みたい":
+            return False  # 踊るように, 胸が躍るみたいに: a manner, not a request
+        if is_function(token) or token.pos in ("感動詞",) or is_negation(token):
+            continue  # 悪くないね: the negation is part of the word
+        if (token.lemma or token.surface) in _REQUEST_TAIL or token.lemma == tokens[index].lemma:
+            continue  # a request verb, or the word said twice (合ってる合ってる)
         return False
     return True
 
@@ -160,6 +184,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         if not match.rule.whole and act in _PREDICATES and not is_final(tokens, match.indices[-1]) \
                 and (act != "undo" or _verb_undo(tokens, match)):
             continue  # 「OKもらった帰り」「ロッカールームに戻るところ」: part of a scene, not a request
+        if act in ("positive", "accept") and _enough(tokens, match.indices[0]):
+            continue  # 「怖がるのはもういい」: enough of it — a negation (units), not praise
         if act == "positive" and _conceded(tokens, match.indices[-1]):
             act = "concede"  # 「雰囲気は合ってるけど」: right direction, not there yet
         found.setdefault(act, []).append(match)
@@ -174,11 +200,16 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         if command in found:
             return Acts("command", command=command, positions=positions)
     more = weak or any(s.keys & _MORE for s in sigs if s.index not in positions)
-    hopeful = "positive" in found  # ほとんどそれ、あとちょっと is fine, いいね、もう少し refine
+    # ほとんどそれ、あとちょっと is fine; いいね / いい線 / 方向は合ってる + もう少し is refine
+    hopeful = "positive" in found or any(m.rule.hopeful for m in strong_feedback)
+    if "accept" in found and not more and not strong_feedback and all(m.rule.hopeful for m in found.get("continue", [])):
+        # 「この感じ好き、採用」: decided — unless a go-on verb follows (方向性OK、あとは詰めたい)
+        return Acts("accept", positions=positions, score=satisfaction_score(tokens))
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
     if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)
-        return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs))
+        return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs),
+                    judged=positions - _more_positions(sigs))
     if strong_feedback:
         level = max((m.rule.value for m in strong_feedback), key=FEEDBACK_RANK.__getitem__)
         return Acts("feedback", level, positions=positions)
@@ -194,6 +225,11 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     if weak:
         return Acts(None, "fine", weak=True, positions=positions)
     return Acts(positions=positions)
+
+
+def _enough(tokens: Sequence[Token], index: int) -> bool:
+    """〜はもういい / 〜はもう結構: the word at ``index`` follows は + もう."""
+    return index >= 2 and tokens[index - 1].surface == "もう" and tokens[index - 2].surface == "は"
 
 
 def _conceded(tokens: Sequence[Token], index: int) -> bool:

@@ -26,6 +26,7 @@ _ABILITY = frozenset({"出来る", "できる", "可能", "方法", "やり方"}
 _HOW = ("どうやって", "どうしたら", "どうやったら", "どうやる", "どうすれば", "どうする")
 _WALK_REF = frozenset({"今", "此れ", "これ", "此の", "この"})
 _WALK_ASK = frozenset({"感情", "気持ち", "言葉", "気分", "何", "どんな"})
+_TEACH = frozenset({"教える", "教示", "説明", "解説", "教わる"})
 _REQUEST = frozenset({"願う", "頂く", "頂ける", "貰う", "もらえる", "下さる", "くれる"})
 _TOPICS: tuple[tuple[str, frozenset[str]], ...] = (
     ("undo", frozenset({"戻す", "戻る", "前", "取り消す", "やり直す"})),
@@ -65,6 +66,53 @@ def is_question(text: str, tokens: Sequence[Token]) -> bool:
     if tokens and tokens[-1].surface in ("か", "の") and tokens[-1].pos == "助詞":
         return not any((t.lemma or "") in _REQUEST for t in tokens)
     return False
+
+
+def _potential(token: Token) -> bool:
+    """A potential verb (歩ける of 歩く, 戻せる of 戻す): 「戻せる？」 asks for the act itself."""
+    base, lemma = token.orth_base or "", token.lemma or ""
+    return (token.pos == "動詞" and len(base) >= 2 and len(lemma) >= 2 and base != lemma
+            and base.endswith("る") and base[:-2] == lemma[:-1] and lemma[-1] in "うくすつぬぶむるぐ")
+
+
+def _adverbial_ability(tokens: Sequence[Token]) -> bool:
+    """できる right after how the walk should be (強めにできる, 速くできる, ゆっくりできる):
+    a request put as a question, unlike 「戻すことってできる？」「歩き方以外もできるの？」."""
+    for i, token in enumerate(tokens[1:], start=1):
+        if (token.lemma or "") == "出来る":
+            before = tokens[i - 1]
+            if (before.surface == "に" and before.pos == "助動詞") or before.pos == "副詞" or (
+                    before.pos == "形容詞" and before.surface.endswith("く")):
+                return True
+    return False
+
+
+def is_request(tokens: Sequence[Token]) -> bool:
+    """A question that asks for something to be done: 〜てくれる？, 〜てもらえますか, 〜ない？
+    (もう少し速くならない？), a potential verb (２個前に戻せる？, 速く歩ける？), 強めにできる？."""
+    if any((t.lemma or "") in _REQUEST or (t.lemma or "") == "呉れる" or t.c_form == "意志推量形" for t in tokens):
+        return True  # 〜てくれる？, 〜いこか (a proposal)
+    content = [t for t in tokens if t.pos not in ("補助記号", "空白")]
+    if content and content[-1].surface in ("ない", "ん") and len(content) >= 2 and content[-2].pos == "動詞":
+        return True
+    return _adverbial_ability(tokens) or any(_potential(t) for t in tokens)
+
+
+def _rhetorical(tokens: Sequence[Token]) -> bool:
+    """〜じゃない？ / 〜じゃん？ / 〜でしょ？: an assertion put as a question (いいんじゃない？)."""
+    content = [t for t in tokens if t.pos not in ("補助記号", "空白")]
+    tail = "".join(t.surface for t in content[-2:])
+    return tail.endswith(("じゃない", "じゃん", "でしょ", "でしょう", "だろ", "だろう", "ではない"))
+
+
+def is_marked_question(text: str, tokens: Sequence[Token]) -> bool:
+    """A question by its mark (?, ？) or a final か — not a bare final の, which also explains
+    (「キレてるの」), nor an assertion put as a question (いいんじゃない？)."""
+    if _rhetorical(tokens):
+        return False
+    if text.rstrip(" 。.").endswith(("?", "？")):
+        return True
+    return bool(tokens) and tokens[-1].surface == "か" and tokens[-1].pos == "助詞"
 
 
 def _lemmas(tokens: Sequence[Token]) -> set[str]:
@@ -116,7 +164,8 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
     lemmas = _lemmas(tokens)
     question = is_question(text, tokens)
     marked = bool(_QUOTE_RE.search(text)) or any(t.surface in ("って", "とは") for t in tokens)
-    how = question and (bool(lemmas & _ABILITY) or any(h in text for h in _HOW)) and not lemmas & _REQUEST
+    how = question and ((bool(lemmas & _ABILITY) and not _adverbial_ability(tokens))
+                        or any(h in text for h in _HOW)) and not lemmas & _REQUEST
     if how:  # 「戻るのってどうやるの？」: how to use the shell, before any word question
         for about, cue in _TOPICS:
             if lemmas & cue:
@@ -126,7 +175,8 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
         if len(words) >= 2:
             return Query("word", words=words)
     meaning = bool(lemmas & _MEANING) or "ってこと" in text or "とは" in text
-    if marked and (question or "意味" in lemmas) and meaning:
+    teach = bool(lemmas & _TEACH)  # 「『恐怖』の表現とは…ご教示いただけますか」: a request to explain
+    if marked and (question or "意味" in lemmas or teach) and (meaning or teach):
         if lemmas & _WALK_REF and lemmas & _WALK_ASK and not _QUOTE_RE.search(text):
             return Query("walk")
         words = _topic_words(text, tokens)
@@ -134,7 +184,7 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
             return Query("word", words=words)
     if question and lemmas & _WALK_REF and lemmas & _WALK_ASK and ("感情" in lemmas or "気持ち" in lemmas):
         return Query("walk")
-    ability = lemmas & _ABILITY or any(t.lemma in ("られる", "れる") and t.pos == "助動詞" for t in tokens)
+    ability = (lemmas & _ABILITY and not _adverbial_ability(tokens)) or any(t.lemma in ("られる", "れる") and t.pos == "助動詞" for t in tokens)
     if question and ability and not lemmas & _REQUEST:
         for about, cue in _TOPICS:
             if lemmas & cue:

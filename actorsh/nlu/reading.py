@@ -29,6 +29,7 @@ from actorsh.nlu.phrase_match import Sig
 from actorsh.nlu.resolve import Hit, LearnedIndex, WordIndex, event_votes, full_hits, resolve_units
 from actorsh.nlu.tables import Tables
 from actorsh.nlu.tokenize import Token
+from actorsh.nlu.phrases import STOP_LEMMAS
 from actorsh.nlu.units import Unit, analyse, candidates
 
 EXCESS_FACTOR = 1.3
@@ -38,6 +39,8 @@ _MANNER_AFTER = frozenset({"そう", "気", "げ", "様", "よう", "みたい",
 _LETTERS_RE = re.compile(r"[ぁ-ゖァ-ヺ一-鿿々]")
 _LATIN_RE = re.compile(r"^[A-Za-z]+$")
 _STATEMENT_ENDINGS = frozenset({"ね", "よ", "な", "なあ", "なぁ", "わ", "ぞ", "さ", "かな"})
+_MIXING = frozenset({"半々", "半分半分", "入り交じる", "入り混じる", "混ざる", "交ざる", "混じる", "交じる", "ない交ぜ"})
+"""Words saying feelings are mixed: the line names them all (asked which)."""
 _KANA_PIECE_RE = re.compile(r"^[ぁ-ゖァ-ヺー]+$")
 
 
@@ -183,13 +186,66 @@ def _request(tokens: Sequence[Token], sigs: Sequence[Sig]) -> bool:
     return request and last.pos == "動詞" or (last.c_form or "").startswith("命令")
 
 
+_ADNOMINAL = frozenset({"た", "だ", "な", "の", "てる", "ていた"})
+
+
+def _attributive(tokens: Sequence[Token], hit: Hit) -> bool:
+    """The feeling word describes a noun after it (楽しみにしてた|ライブ, 怖い|上司) or a hope
+    that のに turns (期待してたのに): what someone hoped or was, not how the walk should feel."""
+    position = max(_covered(list(hit.units))) + 1
+    last: Token | None = tokens[position - 1]
+    while position < len(tokens):
+        token = tokens[position]
+        if token.pos == "名詞" and (token.lemma or token.surface) not in STOP_LEMMAS:
+            return last is not None and (last.surface in _ADNOMINAL or (last.c_form or "").startswith("連体")) \
+                and last.pos != "名詞"
+        if token.pos in ("助詞", "助動詞") or (token.lemma or "") in ("為る", "居る"):
+            if token.surface == "のに" or (token.surface == "の" and position + 1 < len(tokens)
+                                           and tokens[position + 1].surface == "に" and tokens[position + 1].pos == "助詞"):
+                return True  # 期待してたのに裏切られた: the hope, dashed by what follows
+            if token.pos2 == "接続助詞" and not (position + 1 < len(tokens) and tokens[position + 1].pos == "助動詞"
+                                                or position + 1 < len(tokens) and tokens[position + 1].lemma == "居る"):
+                return False  # 悲しくて、…: a clause of its own
+            last = token
+            position += 1
+            continue
+        return False
+    return False
+
+
+def _hopes(mentions: list[Mention], hits: list[Hit], tokens: Sequence[Token]) -> list[Mention]:
+    """A line that says what happened (a cue of weight 2): a feeling word describing a noun of
+    it (楽しみにしてたライブが中止になった) was the hope, not the outcome — the events decide."""
+    kept = [m for hit, m in zip(hits, mentions) if not (m.asserted and _attributive(tokens, hit))]
+    return kept + mentions[len(hits):]
+
+
+def _body_phrase(tokens: Sequence[Token], hit: Hit) -> bool:
+    """A noun and a verb (胸を張る, 肩をすくめる): a posture, unlike a manner word (とぼとぼ)."""
+    span = [tokens[i] for i in _covered(list(hit.units))]
+    return any(t.pos == "名詞" for t in span) and any(t.pos == "動詞" for t in span)
+
+
+def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
+              strong_hits: list[Hit], used: set[int], gait: GaitRequest,
+              skip: frozenset[int]) -> tuple[list[Hit], set[int], GaitRequest]:
+    """「胸張って、顔上げて」「肩すくめて、膝曲げて」: feeling words that are postures too, asked
+    together with another body change, describe the body — a gait request, not a feeling."""
+    whole = find_gait(tokens, sigs, clauses, tables, {k for k, s in enumerate(sigs) if s.index in skip},
+                      actions=False)
+    postures = [h for h in strong_hits if _covered(list(h.units)) <= whole.positions and _body_phrase(tokens, h)]
+    if len(whole.changes) < 2 or len(postures) != len(strong_hits):
+        return strong_hits, used, gait
+    return [], {k for k, s in enumerate(sigs) if s.index in skip}, whole
+
+
 def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
                   index: WordIndex, learned: LearnedIndex, mlask: Callable[[], MlaskIndex], text: str,
                   acts: Acts, typed: str = "") -> Reading:
     """Read one line (module docstring); ``acts`` are its control phrases (their words are taken);
     ``typed`` is the line as typed (quoted whole when a kaomoji is asked about)."""
     actions = find_actions(tokens, sigs, tables)  # 踊って: a request, before 踊るように may read it
-    skip = (frozenset() if acts.weak else acts.positions) | {sigs[i].index for _, span in actions for i in span}
+    skip = (acts.judged if acts.weak else acts.positions) | {sigs[i].index for _, span in actions for i in span}
     kaomoji, kaomoji_positions = _kaomoji(tokens, text, tables)
     shout = tables.exclamations.get(text.rstrip("!?！？。、~ー…."))  # わーい, ぐすん: a whole line only
     if shout is not None:
@@ -207,6 +263,8 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     used = {k for k, s in enumerate(sigs) if s.index in skip or s.index in strong_positions
             or s.index in kaomoji_positions}
     gait = find_gait(tokens, sigs, clauses, tables, used, actions=False)
+    if strong_hits and (gait.changes or len(strong_hits) >= 2):
+        strong_hits, used, gait = _postures(tokens, sigs, clauses, tables, strong_hits, used, gait, skip)
     if actions:
         gait = GaitRequest(gait.changes, tuple(rule for rule, _ in actions), gait.kept, gait.positions,
                            gait.words, tuple(sigs[span[-1]].index for _, span in actions))
@@ -222,9 +280,15 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
         [_mention(h, WEAK, tokens, typed) for h in weak_hits]
     mentions += [Mention(entry.basics, None, "situation", unit.surface, CUE, negated=False, weight=entry.weight)
                  for unit, entry in cues] + kaomoji
+    if any(entry.weight >= 2 for _, entry in cues):
+        mentions = _hopes(mentions, strong_hits + weak_hits, tokens)
     emphatic = any(m.double for m in mentions) and any(  # 「〜ないわけがない」, not 「わけじゃない」
         (t.lemma or "") == "訳" and i + 2 < len(tokens) and tokens[i + 1].surface == "が"
         and (tokens[i + 2].lemma or "") in ("無い", "ない") for i, t in enumerate(tokens))
+    if any((t.lemma or "") in _MIXING for t in tokens):  # 不安と期待が半々: every feeling named counts
+        mentions = [Mention(m.basics, m.word, m.match, m.surface, STRONG, m.negated, m.double, m.compared,
+                            m.preferred, m.weight, m.factor) if m.strength == WEAK and len(m.basics) == 1 else m
+                    for m in mentions]
     feeling = decide(mentions, emphatic)
     askable = next((dictionary_form(u, tokens) for u in unresolved if _askable(u, tokens)), None)
     ending = tokens[-1].surface if tokens else ""
