@@ -81,6 +81,8 @@ class PhraseMatch:
 def _is_significant(tokens: Sequence[Token], i: int, dialect: dict[str, str]) -> bool:
     token = tokens[i]
     if token.surface.lower() in dialect or (token.lemma or "").lower() in dialect:
+        if token.pos == "助動詞" and i > 0 and tokens[i - 1].pos == "動詞":
+            return False  # なっちゃった: the auxiliary ちゃう (〜てしまう), not Kansai ちゃう (違う)
         return token.pos != "補助記号"
     if token.pos == "接尾辞" and token.lemma in _KEPT_SUFFIXES:
         return True
@@ -92,6 +94,11 @@ def _is_significant(tokens: Sequence[Token], i: int, dialect: dict[str, str]) ->
     if token.lemma == "為る" and i > 0 and not is_function(tokens[i - 1]):
         return False  # the light verb of よそ見する, ぶらす: its negation belongs to the word before
     return True
+
+
+def _stop_verb(tokens: Sequence[Token], i: int) -> bool:
+    """やめる right after an adverb (もうやめる, そろそろやめよう) is the verb itself."""
+    return (tokens[i].lemma or "") in ("止める", "やめる") and i > 0 and tokens[i - 1].pos == "副詞"
 
 
 def _nominal_keys(tokens: Sequence[Token], i: int) -> frozenset[str] | None:
@@ -108,8 +115,8 @@ def significant(tokens: Sequence[Token], dialect: dict[str, str] | None = None) 
     flags = [_is_significant(tokens, i, dialect) for i in range(len(tokens))]
     sigs = []
     for i, token in enumerate(tokens):
-        if not flags[i] or (is_negation(token) and any(flags[:i])):  # やめる alone is a word
-            continue
+        if not flags[i] or (is_negation(token) and any(flags[:i]) and not _stop_verb(tokens, i)):
+            continue  # やめる alone is a word, and so is もうやめる (stop: not a negation of もう)
         negated = False
         for j in range(i + 1, len(tokens)):
             if flags[j] and not is_negation(tokens[j]):
