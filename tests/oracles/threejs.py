@@ -6,6 +6,7 @@ installed on demand with ``npm ci`` (gitignored, never committed).
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import shutil
@@ -16,6 +17,8 @@ from typing import Sequence
 JS_DIR = Path(__file__).resolve().parent / "js"
 SCRIPT = JS_DIR / "check_bvh.mjs"
 THREE_PACKAGE = JS_DIR / "node_modules" / "three" / "package.json"
+THREE_MODULE = JS_DIR / "node_modules" / "three" / "build" / "three.module.js"
+INSTALL_LOCK = JS_DIR / ".npm-install.lock"
 REQUIRE_ENV = "ACTORSH_REQUIRE_ORACLES"
 
 
@@ -43,20 +46,27 @@ def ensure_node_modules(timeout: float = 300.0) -> None:
     OracleUnavailable
         npm is missing or ``npm ci`` failed (e.g. no network).
     """
-    if THREE_PACKAGE.exists():
-        return
-    npm = shutil.which("npm")
-    if npm is None:
-        raise OracleUnavailable("npm is not installed, so three.js cannot be installed")
-    try:
-        done = subprocess.run(
-            [npm, "ci", "--no-audit", "--no-fund"],
-            cwd=JS_DIR, capture_output=True, text=True, timeout=timeout, check=False,
-        )
-    except subprocess.TimeoutExpired as exc:
-        raise OracleUnavailable(f"npm ci timed out after {timeout:.0f} s") from exc
-    if done.returncode != 0 or not THREE_PACKAGE.exists():
-        raise OracleUnavailable(f"npm ci failed ({done.returncode}): {done.stderr.strip()[-2000:]}")
+    # Parallel test workers: one installs while the others wait (npm ci first deletes
+    # node_modules, so a second install, or a read during the first, would break).
+    with open(INSTALL_LOCK, "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            if THREE_MODULE.exists():
+                return
+            npm = shutil.which("npm")
+            if npm is None:
+                raise OracleUnavailable("npm is not installed, so three.js cannot be installed")
+            try:
+                done = subprocess.run(
+                    [npm, "ci", "--no-audit", "--no-fund"],
+                    cwd=JS_DIR, capture_output=True, text=True, timeout=timeout, check=False,
+                )
+            except subprocess.TimeoutExpired as exc:
+                raise OracleUnavailable(f"npm ci timed out after {timeout:.0f} s") from exc
+            if done.returncode != 0 or not THREE_MODULE.exists():
+                raise OracleUnavailable(f"npm ci failed ({done.returncode}): {done.stderr.strip()[-2000:]}")
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
 
 
 def parse_with_threejs(
