@@ -106,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
 
 def write_report(args: argparse.Namespace, motion: gait.Motion) -> None:
     """Draw the gait picture of ``motion`` into ``args.report`` (atomically)."""
-    from actorsh.errors import DataError
+    from actorsh.errors import DataError, os_reason
     from actorsh.motion import gait_analysis
     from actorsh.motion.gait_report import gait_curves, read_band, render_gait_svg
 
@@ -115,9 +115,13 @@ def write_report(args: argparse.Namespace, motion: gait.Motion) -> None:
     if norms is not None:
         try:
             band = read_band(norms)
-        except (OSError, KeyError, ValueError, StopIteration, IndexError) as error:
-            raise DataError(f"{norms}: 基準帯の表として読めません（{type(error).__name__}）",
-                            f"{norms}: cannot read it as a normative band table ({type(error).__name__})") from None
+        except OSError as error:
+            reason = os_reason(error)
+            raise DataError(f"{norms}: 基準帯の表を読めません（{reason}）",
+                            f"{norms}: cannot read the normative band table ({reason})") from None
+        except (KeyError, ValueError, StopIteration, IndexError):
+            raise DataError(f"{norms}: 基準帯の表として読めません（列や数値が正しくありません）",
+                            f"{norms}: not a normative band table (wrong columns or values)") from None
     name = args.word or tr("既定の歩行", "default walk")
     title = tr(f"{name} の歩行（{motion.n_frames / motion.fps:.1f} 秒、{len(motion.cycle_starts)} 周期）",
                f"Gait of {name} ({motion.n_frames / motion.fps:.1f} s, {len(motion.cycle_starts)} cycles)")

@@ -55,13 +55,17 @@ def test_walk_report_draws_every_curve_where_it_belongs(tmp_path: Path) -> None:
     assert "knee flexion" in ET.tostring(root, encoding="unicode")
 
 
-def test_report_labels_are_japanese_by_default_and_a_bad_band_is_a_data_error(tmp_path: Path) -> None:
+def test_report_labels_are_japanese_by_default_and_a_bad_band_is_a_data_error(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "walk.svg"
     bad = tmp_path / "bad.csv"
     bad.write_text("a,b\n1,2\n", encoding="utf-8")
     assert main(["walk", "--report", str(out), "--norms", str(bad)]) == 3
     assert not out.exists()
+    assert "列や数値が正しくありません" in capsys.readouterr().err
     assert main(["walk", "--report", str(out), "--norms", str(tmp_path / "none.csv")]) == 3
+    err = capsys.readouterr().err
+    assert "ファイルやフォルダがありません" in err and "Error" not in err  # our words, not an exception name
     root = ET.fromstring(_report(tmp_path, []))
     text = ET.tostring(root, encoding="unicode")
     assert "膝の屈曲" in text and "knee flexion" not in text
