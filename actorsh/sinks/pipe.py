@@ -83,13 +83,13 @@ class PipeSink:
             try:
                 stream.write(text)
                 stream.flush()
-            except (BrokenPipeError, ValueError, OSError) as exc:
+            except (BrokenPipeError, ValueError, OSError):
                 self._dead.set()
                 self._silence(stream)
                 self._warn_once(
                     "pipe:broken",
-                    tr(f"警告: --pipe の出力先が閉じました（{type(exc).__name__}）。以後は書きません。",
-                       f"warning: the --pipe reader went away ({type(exc).__name__}); no more walks are written."),
+                    tr("警告: --pipe の出力先が閉じました。以後は書きません。",
+                       "warning: the --pipe reader went away; no more walks are written."),
                 )
                 return
 
