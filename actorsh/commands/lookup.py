@@ -57,9 +57,6 @@ _MATCH = {
 }
 """How a word was found (``match``) as a phrase: 「嬉しい」は語彙の『嬉しい』と完全に一致."""
 
-_SOURCE = {"words": ("語彙の", "the lexicon's "), "aliases": ("語彙の", "the lexicon's "), "user": ("", ""),
-           "basic": ("基本感情の名前", "the basic emotion's name "), "mlask": ("", "")}
-
 _FEEDBACK = {"coarse": ("全然違う（別の大きなグループへ）", "not it at all (another big group)"),
              "medium": ("ちょっと違う（近いグループへ）", "a little off (a nearby group)"),
              "fine": ("惜しい（すぐ隣の歩き方へ）", "close (the walk right next to it)"),
@@ -103,33 +100,10 @@ def _step_lines(step: dict[str, Any]) -> list[str]:
             return [tr("決まった言い回し: なし", "set phrases: none")]
         return [tr(f"決まった言い回し: {_q(m['surface'])}は{_phrase_meaning(m)}",
                    f"set phrase: {_q(m['surface'])} means {_phrase_meaning(m)}") for m in step["matches"]]
-    if kind == "degree":
-        if not step["words"]:
-            return [tr("程度を表す言葉: なし（強さ 1.0）", "degree words: none (strength 1.0)")]
-        words = tr("・", ", ").join(_q(w) for w in step["words"])
-        return [tr(f"程度を表す言葉: {words} → 強さ {step['intensity']}", f"degree words: {words} → strength {step['intensity']}")]
-    if kind == "candidates":
-        if not step["units"]:
-            return [tr("感情語の候補: なし", "emotion-word candidates: none")]
-        def unit(u: dict[str, Any]) -> str:
-            notes = ([tr(f"基本形 {u['key']}", f"lemma {u['key']}")] if u["key"] != u["surface"] else []) + (
-                [tr("打ち消し", "negated")] if u["negated"] else [])
-            return _q(u["surface"]) + (tr(f"（{'、'.join(notes)}）", f" ({', '.join(notes)})") if notes else "")
-
-        shown = tr("、", ", ").join(unit(u) for u in step["units"])
-        return [tr(f"感情語の候補: {shown}", f"emotion-word candidates: {shown}")]
-    if kind == "resolve":
-        lines = [_hit_sentence(hit) for hit in step["hits"]]
-        if step["unresolved"]:
-            words = tr("・", ", ").join(_q(w) for w in step["unresolved"])
-            lines.append(tr(f"知らない言葉: {words}（どの気持ちか尋ねます）", f"unknown words: {words} (the shell asks which feeling)"))
-        return lines
     if kind == "whole":
         how = tr(*_MATCH.get(step["match"], (step["match"], step["match"])))
         return [tr(f"入力全体が語彙の『{step['word']}』{how} → {_feeling(step['word'], step['basic'])}",
                    f"the whole input {how} the lexicon's “{step['word']}” → {_feeling(step['word'], step['basic'])}")]
-    if kind == "symbols":
-        return [tr(f"記号・顔文字から気持ちを読みました（{step['detail']}）", f"read a feeling from symbols ({step['detail']})")]
     if kind == "acts":
         return _acts_sentence(step)
     if kind == "feelings":
@@ -166,6 +140,14 @@ def _param_name(name: str) -> str:
     return tr(spec.ja.split("（")[0], spec.en.split(" (")[0]) if spec is not None else name
 
 
+def _undo_text(count: object) -> str:
+    """戻す（2 つ前の歩行へ） for an undo of ``count`` steps (``"first"``, a number, or none)."""
+    where = (tr("最初の歩行へ", "to the first walk") if count == "first" else
+             tr(f"{count} つ前の歩行へ", f"{count} walks back") if count not in (None, 1) else
+             tr("一つ前の歩行へ", "to the previous walk"))
+    return tr(f"戻す（{where}）", f"undo ({where})")
+
+
 def _acts_sentence(step: dict[str, Any]) -> list[str]:
     intent = step.get("intent")
     if intent is None:
@@ -174,11 +156,7 @@ def _acts_sentence(step: dict[str, Any]) -> list[str]:
         what = tr(*_FEEDBACK.get(step["feedback"], (step["feedback"], step["feedback"])))
         line = tr(f"歩行への評価: 「{what}」", f"about the walk: “{what}”")
     elif intent == "undo":
-        count = step.get("steps")
-        where = (tr("最初の歩行へ", "to the first walk") if count == "first" else
-                 tr(f"{count} つ前の歩行へ", f"{count} walks back") if count not in (None, 1) else
-                 tr("一つ前の歩行へ", "to the previous walk"))
-        line = tr(f"指示: 戻す（{where}）", f"instruction: undo ({where})")
+        line = tr("指示: ", "instruction: ") + _undo_text(step.get("steps"))
     elif intent == "accept" and step.get("score") is not None:
         line = tr(f"指示: {tr(*_INTENT['accept'])}、満足度 {step['score']}", f"instruction: accept, satisfaction {step['score']}")
     else:
@@ -213,7 +191,7 @@ def _mention_sentence(mention: dict[str, Any]) -> str:
 def _feelings_lines(step: dict[str, Any]) -> list[str]:
     lines = [_mention_sentence(m) for m in step["mentions"]]
     if step["degree"]["words"]:
-        words = tr("・", ", ").join(_q(w) for w in step["degree"]["words"])
+        words = tr("・", ", ").join(_q(w.replace(" ", "")) for w in step["degree"]["words"])
         lines.append(tr(f"程度を表す言葉: {words} → 強さ ×{step['degree']['factor']}",
                         f"degree words: {words} → strength ×{step['degree']['factor']}"))
     if step["gait"]:
@@ -226,24 +204,6 @@ def _feelings_lines(step: dict[str, Any]) -> list[str]:
         words = tr("・", ", ").join(_q(w) for w in step["unresolved"])
         lines.append(tr(f"気持ちの分からない言葉: {words}", f"words with no known feeling: {words}"))
     return lines
-
-
-def _hit_sentence(hit: dict[str, Any]) -> str:
-    """「嬉しく」は語彙の『嬉しい』と基本形で一致 → 喜び（打ち消されています）."""
-    how = tr(*_MATCH.get(hit["match"], (hit["match"], hit["match"])))
-    where = tr(*_SOURCE.get(hit["source"], ("", "")))
-    target = tr(f"『{hit['word']}』", f"“{hit['word']}”") if hit["word"] else ""
-    if hit["match"] == "lexicon":
-        head = tr(f"{_q(hit['surface'])}{how}（{hit['detail']}）", f"{_q(hit['surface'])} {how} ({hit['detail']})")
-    elif hit["source"] == "basic":
-        head = tr(f"{_q(hit['surface'])}は{where}", f"{_q(hit['surface'])} is {where}")
-    elif target:
-        head = tr(f"{_q(hit['surface'])}は{where}{target}{how}", f"{_q(hit['surface'])} {how} {where}{target}")
-    else:
-        head = tr(f"{_q(hit['surface'])}は{how.removeprefix('と').removeprefix('が')}",
-                  f"{_q(hit['surface'])} {how}")
-    negated = tr("（打ち消されています）", " (negated)") if hit["negated"] else ""
-    return tr("照合: ", "lookup: ") + f"{head} → {_feeling(None, hit['basic'], hit['choices'])}{negated}"
 
 
 def _result_sentence(body: dict[str, Any]) -> str:
@@ -270,7 +230,7 @@ def _result_sentence(body: dict[str, Any]) -> str:
         also = tr(f"。気持ちを{feeling}に変えます{strength}", f"; change the feeling to {feeling}{strength}") if feeling else ""
         return tr(f"評価「{kind}」です{also}。", f"the feedback “{kind}”{also}.")
     if intent == "undo":
-        return _acts_sentence({"intent": "undo", "steps": body.get("undo_steps")})[0].split(": ", 1)[1] + tr("。", ".")
+        return _undo_text(body.get("undo_steps")) + tr("。", ".")
     if intent in ("accept", "undo", "replay"):
         return tr(f"{tr(*_INTENT[intent])}の指示です。", f"{tr(*_INTENT[intent])}.")
     if intent == "command":
