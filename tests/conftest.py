@@ -27,7 +27,8 @@ SHARED_FIXTURE_GROUPS = {"evaluate": "study-inputs", "corpus": "protocol-run"}
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     for item in items:
-        parts = item.path.resolve().relative_to(TESTS).parts
+        path = item.path.resolve()
+        parts = path.relative_to(TESTS).parts if path.is_relative_to(TESTS) else ()
         if len(parts) > 1 and parts[0] in SHARED_FIXTURE_GROUPS:
             item.add_marker(pytest.mark.xdist_group(SHARED_FIXTURE_GROUPS[parts[0]]))
 
