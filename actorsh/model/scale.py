@@ -26,8 +26,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse
-from scipy.cluster.hierarchy import leaves_list, linkage
 
 EXACT_MAX_MOTIONS = 8000
 """Above this many motions ``method="auto"`` builds the exact tree with :mod:`actorsh.model.rnn`
@@ -89,6 +87,7 @@ def kmeans(points: np.ndarray, n_centroids: int, rng: np.random.Generator,
     assignment : np.ndarray
         Shape ``(N,)``: centroid index of every point.
     """
+    import scipy.sparse  # here, not at import: the shell loads cached trees without SciPy's start-up cost
     n = points.shape[0]
     m = min(n_centroids, n)
     points32 = np.ascontiguousarray(points, dtype=np.float32)
@@ -225,6 +224,7 @@ class MicroTree:
 
 def micro_ward(points: np.ndarray, n_micro: int, seed: int = 0) -> MicroTree:
     """Ward tree over k-means micro-clusters of ``points`` (shape ``(N, D)``)."""
+    from scipy.cluster.hierarchy import leaves_list, linkage
     rng = np.random.default_rng(seed)
     centroids, unit = kmeans(points, n_micro, rng)
     sizes = np.bincount(unit, minlength=centroids.shape[0])

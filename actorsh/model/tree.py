@@ -18,7 +18,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.cluster.hierarchy import fcluster, leaves_list, linkage
 
 
 def ward_linkage(points: np.ndarray) -> np.ndarray:
@@ -34,6 +33,7 @@ def ward_linkage(points: np.ndarray) -> np.ndarray:
     np.ndarray
         Shape ``(U − 1, 4)``; ``(0, 4)`` for a single point.
     """
+    from scipy.cluster.hierarchy import linkage  # here, not at import: SciPy costs ≈ 0.5 s of start-up
     if points.shape[0] < 2:
         return np.empty((0, 4))
     return linkage(points, method="ward")
@@ -41,6 +41,7 @@ def ward_linkage(points: np.ndarray) -> np.ndarray:
 
 def leaf_order(z: np.ndarray, n_units: int) -> np.ndarray:
     """Leaves left to right, shape ``(U,)``."""
+    from scipy.cluster.hierarchy import leaves_list
     if n_units < 2:
         return np.arange(n_units)
     return leaves_list(z)
@@ -78,6 +79,7 @@ def cut(z: np.ndarray, n_units: int, n_clusters: int) -> np.ndarray:
     np.ndarray
         Shape ``(U,)``, raw ids (renumber with :func:`renumber_in_leaf_order`).
     """
+    from scipy.cluster.hierarchy import fcluster
     c = min(n_clusters, n_units)
     if n_units < 2 or c <= 1:
         return np.zeros(n_units, dtype=int)

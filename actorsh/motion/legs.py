@@ -19,10 +19,10 @@ No control parameter is read here: the parameters steer the legs through their t
 from __future__ import annotations
 
 import numpy as np
-from scipy.ndimage import gaussian_filter1d, maximum_filter1d
 
 from actorsh.motion import skeleton
 from actorsh.motion.curves import smoothstep
+from actorsh.motion.filters import wrapped_gaussian, wrapped_maximum
 from actorsh.motion.kinematics import axis_rotation, matrix_to_euler_zxy
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL, foot_rotation, two_bone_ik
 from actorsh.motion.leg_stance import raise_heels
@@ -123,8 +123,8 @@ def _spread(deficit: np.ndarray, fps: float) -> np.ndarray:
     if not np.any(deficit > 0.0):
         return deficit
     width = max(3, int(round(0.08 * fps)))
-    spread = maximum_filter1d(deficit.reshape(2, -1), size=width, axis=1, mode="wrap")
-    spread = gaussian_filter1d(spread, sigma=max(1.0, 0.02 * fps), axis=1, mode="wrap").reshape(-1)
+    spread = wrapped_maximum(deficit.reshape(2, -1), width)
+    spread = wrapped_gaussian(spread, max(1.0, 0.02 * fps)).reshape(-1)
     return np.maximum(1.15 * spread + 0.05 * smoothstep(spread / 0.2), deficit)
 
 
