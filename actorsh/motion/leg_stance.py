@@ -5,9 +5,10 @@ cycle. One mechanism moves it, about the planted ball (so the ball never moves),
 leg needs it:
 
 * **Reach** — from mid-stance on, the stance leg no longer sets the body's height (the root
-  descends smoothly to the other foot's landing); its heel goes where its knee is at the
-  natural late-stance flexion (:func:`heel_for_reach`), so knee flexion, heel rise and toe-off
-  come out together.
+  descends smoothly to the other foot's landing); its heel goes where its knee and its ankle
+  are nearest their normative curves (:func:`heel_for_knee_and_ankle`: the knee's natural
+  late-stance flexion, the ankle's push-off from :mod:`actorsh.motion.leg_ankle`), so knee
+  flexion, heel rise, push-off and toe-off come out together.
 * **Ankle range** — where the shank leans further over the foot than
   :data:`DORSIFLEXION_COMFORT` (a deep crouch, a long stride), the heel rises early
   (:func:`heel_for_dorsiflexion`).
@@ -25,10 +26,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+from scipy.ndimage import gaussian_filter1d
 
 from actorsh.motion import skeleton
 from actorsh.motion.curves import smoothstep
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, leg_length
+from actorsh.motion.leg_swing import knee_from_length
 from actorsh.motion.leg_targets import CARRY_UNTIL, TOE_ROCKER_S, LegTargets
 
 DORSIFLEXION_COMFORT = 24.0
@@ -36,6 +39,12 @@ DORSIFLEXION_COMFORT = 24.0
 walks 20–30°, the joint's range 45°)."""
 REACH_BLEND = 0.05
 """Cycles after mid-stance over which the heel passes from the design to the reach."""
+SMOOTH_S = 0.03
+"""Time (s, a Gaussian's σ) over which the ankle's pull on the late-stance heel is smoothed: the
+heel then rises without the knee catching up in a jerk."""
+KNEE_SD, ANKLE_SD = 5.0, 3.0
+"""Spreads (°) of people's knee and ankle over push-off, in which the heel rise weighs their
+misses (CGM2.3 Spont SDs over 50–64 % of the cycle: knee 3.9–6.0°, ankle 4.0–6.2°)."""
 ROCKER_TOE_LIFT = 32.0
 """Roll (°) of the toes about their tips over the toe rocker, at a steady rate: the ball is
 then ≈5 cm up, clear of the skating measure's contact height, when the foot swings away, and
@@ -102,6 +111,58 @@ def stance_dorsiflexion(hip: np.ndarray, ankle: np.ndarray, forward: np.ndarray,
     return np.rad2deg(lean) - heel_up
 
 
+def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee_goal: np.ndarray,
+                            ankle_goal: np.ndarray, start: np.ndarray) -> np.ndarray:
+    """Heel-up pitch (°) about ``pivot`` that puts the knee and the ankle nearest their curves, ``(N,)``.
+
+    With the hip and the pivot fixed, the heel's pitch is the stance leg's one freedom: raising
+    it brings the ankle toward the hip, so the knee bends and the ankle plantar-flexes. The
+    pitch minimises ``((knee − knee_goal) / KNEE_SD)² + ((ankle − ankle_goal) / ANKLE_SD)²`` —
+    each joint in units of its normative spread — from the best of ``start`` and
+    :data:`HEEL_GRID`, by :data:`GAUSS_NEWTON_STEPS` Gauss–Newton steps.
+    The sensitivities weigh the two by themselves: near mid-stance the leg is almost straight
+    and the knee bends fast as the heel rises, so the knee's curve holds the heel down; toward
+    toe-off the knee is bent and the ankle's push-off leads.
+
+    ``hip``, ``pivot`` and ``forward`` have shape ``(N, 3)``; the others ``(N,)``.
+    """
+    def pose(heel_up: np.ndarray, rows: slice | np.ndarray = slice(None)) -> tuple[np.ndarray, np.ndarray]:
+        ankle = ankle_about_ball(pivot[rows], forward[rows], heel_up)
+        knee = knee_from_length(np.linalg.norm(hip[rows] - ankle, axis=1))
+        return knee, stance_dorsiflexion(hip[rows], ankle, forward[rows], heel_up)
+
+    def cost(heel_up: np.ndarray, rows: slice | np.ndarray = slice(None)) -> np.ndarray:
+        knee, ankle = pose(heel_up, rows)
+        return ((knee - knee_goal[rows]) / KNEE_SD) ** 2 + ((ankle - ankle_goal[rows]) / ANKLE_SD) ** 2
+
+    # The cost can be flat and have two dips where the goals cannot both be met: start each
+    # row from the best of a coarse grid of pitches (and ``start``), then refine.
+    count = start.shape[0]
+    candidates = np.concatenate([start[None, :], np.repeat(HEEL_GRID[:, None], count, axis=1)])
+    every = np.tile(np.arange(count), candidates.shape[0])
+    costs = cost(candidates.reshape(-1), every).reshape(candidates.shape)
+    best = np.argmin(costs, axis=0)
+    heel_up, least = candidates[best, np.arange(count)], costs[best, np.arange(count)]
+    for _ in range(GAUSS_NEWTON_STEPS):
+        knee, ankle = pose(heel_up)
+        knee_step, ankle_step = pose(heel_up + 1.0)
+        dk, da = (knee_step - knee) / KNEE_SD, (ankle_step - ankle) / ANKLE_SD
+        rk, ra = (knee - knee_goal) / KNEE_SD, (ankle - ankle_goal) / ANKLE_SD
+        step = np.clip(heel_up - (dk * rk + da * ra) / np.maximum(dk * dk + da * da, 1e-6), 0.0, MAX_HEEL_UP)
+        lower = cost(step)
+        better = lower < least  # a Gauss–Newton step may overshoot where the cost bends
+        heel_up, least = np.where(better, step, heel_up), np.where(better, lower, least)
+    return heel_up
+
+
+GAUSS_NEWTON_STEPS = 2
+LEAST_STANCE_KNEE = 7.0
+"""Least late-stance knee flexion (°) the ankle's pull may straighten the knee to (CGM2.3's
+stance minimum is 10 ± 4.6° at 37 %), well clear of the IK's 1° lock."""
+HEEL_GRID = np.linspace(0.0, 70.0, 8)
+"""Heel-up pitches (°) the search starts from."""
+
+
 HINGE_WIDTH = 3.0
 
 
@@ -129,7 +190,17 @@ def heel_for_dorsiflexion(hip: np.ndarray, ball: np.ndarray, forward: np.ndarray
     return np.minimum(raised, MAX_HEEL_UP)
 
 
-def raise_heels(targets: LegTargets, hip: np.ndarray) -> LegTargets:
+def _smooth_rows(values: np.ndarray, rows: np.ndarray, total: int, sigma: float) -> np.ndarray:
+    """``values`` on ``rows`` (of ``total``, two legs stacked) smoothed in time within each leg,
+    ``(len(rows),)``: a Gaussian of ``sigma`` samples normalised over the rows present."""
+    full, mask = np.zeros(total), np.zeros(total)
+    full[rows], mask[rows] = values, 1.0
+    smooth = gaussian_filter1d(full.reshape(2, -1), sigma, axis=1, mode="nearest").reshape(-1)
+    weight = gaussian_filter1d(mask.reshape(2, -1), sigma, axis=1, mode="nearest").reshape(-1)
+    return smooth[rows] / np.maximum(weight[rows], 1e-9)
+
+
+def raise_heels(targets: LegTargets, hip: np.ndarray, fps: float) -> LegTargets:
     """Heel rise for the late-stance knee, the ankle's range and the toe rocker, under the final hips.
 
     Parameters
@@ -164,8 +235,14 @@ def raise_heels(targets: LegTargets, hip: np.ndarray) -> LegTargets:
             r = t[rocking]
             pivot[rocking] = _in_plane(targets.toe_tip[r], targets.forward[r], TOE_LEVER, TOE_ANGLE - np.deg2rad(roll[rocking]))
         reach = heel_for_reach(hip[t], pivot, targets.forward[t], targets.knee_target[t])
+        goal = heel_for_knee_and_ankle(hip[t], pivot, targets.forward[t], targets.knee_target[t], targets.ankle_goal[t],
+                                       np.clip(reach, 0.0, MAX_HEEL_UP))
+        goal = reach + _smooth_rows(goal - reach, t, targets.stance.shape[0], SMOOTH_S * fps)
+        # The ankle may straighten the knee below its curve, but never toward its lock.
+        least = np.minimum(targets.knee_target[t], LEAST_STANCE_KNEE)
+        goal = np.maximum(goal, heel_for_reach(hip[t], pivot, targets.forward[t], least))
         blend = smoothstep((targets.leg_phase[t] - CARRY_UNTIL) / REACH_BLEND)
-        heel_up[late] = np.clip(design[late] + blend * (reach - design[late]), np.maximum(roll + TOE_FLEXION_FLOOR, 0.0), MAX_HEEL_UP)
+        heel_up[late] = np.clip(design[late] + blend * (goal - design[late]), np.maximum(roll + TOE_FLEXION_FLOOR, 0.0), MAX_HEEL_UP)
         ball[late] = pivot
         toe_roll = np.zeros(rows.size)
         toe_roll[late] = roll

@@ -37,6 +37,7 @@ import numpy as np
 
 from actorsh.motion import skeleton
 from actorsh.motion.curves import smoothstep
+from actorsh.motion.leg_ankle import ankle_goal
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL
 from actorsh.motion.variation import WIDTH, WalkVariation
 
@@ -60,9 +61,11 @@ CONTACT_KNEE = 4.0
 """Knee flexion (°) the root height is chosen for at heel strike (3–7° in people)."""
 SPEED_FACTORS = (0.3, 0.55, 0.8, 1.0, 1.25, 1.5)
 """Speed factors (speed / 1.35 m/s) of the tables below, from very slow to very fast."""
-LOADING_FLEXION = (2.0, 4.0, 9.0, 13.0, 16.0, 16.0)
+LOADING_FLEXION = (2.0, 4.0, 10.0, 15.0, 17.0, 17.0)
 """Loading-response knee flexion above the contact angle (°), Schwartz 2008 five speeds
-(8 → 23° peaks, contact 5–9°) and CGM2.3 (22° at 7.5°), gait-facts.md §1.2, §1.5."""
+(8 → 23° peaks, contact 5–9°) and CGM2.3 (22° at 7.5°), gait-facts.md §1.2, §1.5; at free
+speed a little above CGM2.3's 14°, since the knee already flexes before the Zeni strike the
+measures see (measured: 13.5°)."""
 TOE_OFF_KNEE = (24.0, 29.0, 36.0, 40.0, 43.0, 46.0)
 """Knee flexion (°) at toe-off (CGM2.3 41°, Schwartz free 34°; less when slow)."""
 
@@ -108,8 +111,9 @@ class LegTargets:
         ``(2F,)`` heading in degrees: 7° toe-out, +7 for the left foot, −7 for the right.
     toe_off_pitch : float
         Largest heel-up pitch of the design (reached at toe-off), degrees (positive).
-    swing_plantarflexion : float
-        Ankle angle (°, plantar flexion −) early in swing: :data:`SWING_PLANTARFLEXION`.
+    ankle_goal : np.ndarray
+        ``(2F,)`` the normative ankle dorsiflexion (°) at the row's progress through stance
+        or swing, at the walk's speed (:func:`actorsh.motion.leg_ankle.ankle_goal`).
     """
 
     ankle: np.ndarray
@@ -128,7 +132,7 @@ class LegTargets:
     forward: np.ndarray
     yaw: np.ndarray
     toe_off_pitch: float
-    swing_plantarflexion: float
+    ankle_goal: np.ndarray
 
     def inner(self, start: int, stop: int) -> "LegTargets":
         """The targets of samples ``start:stop`` of each leg (rows stay left, then right)."""
@@ -141,11 +145,8 @@ class LegTargets:
 
 
 _ROW_FIELDS = ("ankle", "stance_pitch", "heel_free", "ball_point", "toe_extension", "toe_tip", "rocker", "stance", "leg_phase", "swing",
-               "knee_target", "proposes", "forward", "yaw")
+               "knee_target", "proposes", "forward", "yaw", "ankle_goal")
 
-SWING_PLANTARFLEXION = (-2.0, -5.0, -10.0, -13.0, -15.0, -16.0)
-"""Ankle angle (°) just after toe-off: push-off grows with speed (Schwartz 2008: −5.7° very
-slow … −22° fast; CGM2.3 −13° at free speed), at :data:`SPEED_FACTORS`."""
 SWING_KNEE_PEAK = (0.70, 0.76, 0.93, 1.0, 1.03, 1.05)
 """Swing peak knee flexion relative to free speed (Schwartz 2008: 44.7 → 61.9°), at
 :data:`SPEED_FACTORS`."""
@@ -271,7 +272,7 @@ def leg_targets(
         forward=forward,
         yaw=yaw,
         toe_off_pitch=toe_off_pitch,
-        swing_plantarflexion=speed_table(timing, SWING_PLANTARFLEXION),
+        ankle_goal=ankle_goal(sf, in_stance, np.where(in_stance, q, (u - stance) / (1.0 - stance))),
     )
 
 

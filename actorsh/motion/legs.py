@@ -8,7 +8,8 @@ and the root (:func:`actorsh.motion.pelvis.root_position`) and runs: the heel ri
 trailing knee and the ankle's range (:func:`actorsh.motion.leg_stance.raise_heels`) → the
 swing planned in joint space between the stance poses
 (:func:`actorsh.motion.leg_swing.swing_ankles`) → :func:`foot_pitch` (the swing foot's pitch
-follows the shank with the normative ankle curve) → :func:`ensure_clearance` (the moving
+follows the shank with the normative ankle curve, :mod:`actorsh.motion.leg_ankle`, plus the
+late-swing dorsiflexion of :func:`clearance_toe_up`) → :func:`clearance_lift` (the moving
 swing foot is lifted clear of the floor and of the skating measure's contact height) →
 two-bone IK (:mod:`actorsh.motion.leg_ik`) → channels.
 
@@ -74,13 +75,13 @@ def leg_channels(
     """
     samples = root.shape[0]
     hip = np.tile(root, (2, 1)) + hips
-    targets = raise_heels(targets, hip)
+    targets = raise_heels(targets, hip, fps)
     plan = swing_ankles(targets.stance, hip, targets.ankle, targets.stance_pitch, targets.toe_extension,
                         knee_peak, retraction)
-    pitch = foot_pitch(targets, plan)
     toe = np.where(plan.planned, plan.start_toe * (1.0 - smoothstep(plan.progress / 0.35)), targets.toe_extension)
-    rotation = foot_rotation(targets.yaw, pitch)
-    ankle = ensure_clearance(plan.ankle, rotation, toe, ~plan.planned, plan.progress, fps)
+    rotation = foot_rotation(targets.yaw, foot_pitch(targets, plan, clearance_toe_up(targets, plan, toe, fps)))
+    ankle = plan.ankle.copy()
+    ankle[:, 1] += clearance_lift(plan.ankle, rotation, toe, ~plan.planned, plan.progress, fps)
     leg = two_bone_ik(hip, ankle, targets.forward)
     pelvis_both = np.concatenate([pelvis_rot, pelvis_rot])
     per_joint = {
@@ -97,24 +98,47 @@ def leg_channels(
     return channels
 
 
-def foot_pitch(targets: LegTargets, plan: SwingPlan) -> np.ndarray:
+def foot_pitch(targets: LegTargets, plan: SwingPlan, toe_up: np.ndarray | float = 0.0) -> np.ndarray:
     """World foot pitch (degrees, toe up +, shape ``(2N,)``): roll-over in stance, shank-led in swing.
 
-    In swing the ankle follows the normative curve relative to the shank (gait-facts.md
-    §1.2: plantar flexion after toe-off — ``swing_plantarflexion``, −13° at free speed — →
-    +4° dorsiflexion by half-way → 0° at heel strike), starting from the ankle angle the foot
-    left with and ending exactly at the heel-strike pitch.
+    In swing the ankle follows its normative curve relative to the shank
+    (:attr:`LegTargets.ankle_goal`: the push-off plantar flexion just after toe-off, back to
+    a few degrees of dorsiflexion by mid-swing), taking over from the ankle angle the foot
+    left with over the first quarter of swing, plus ``toe_up`` degrees of dorsiflexion
+    (:func:`clearance_toe_up`), and ending exactly at the heel-strike pitch.
     """
     s = plan.progress
     start = plan.start_pitch - plan.start_shank
-    # Push-off plantar flexion continues into swing (less when slow, Schwartz 2008), never
-    # more than 10° past the ankle the foot left with; then +4° of dorsiflexion by mid-swing.
-    push = np.maximum(targets.swing_plantarflexion, start - 20.0)
-    normative = push + (4.0 - push) * smoothstep(s / 0.5) - 4.0 * smoothstep((s - 0.65) / 0.35)
-    ankle = start + (normative - start) * smoothstep(s / 0.25)
+    ankle = start + (targets.ankle_goal - start) * smoothstep(s / 0.25) + toe_up
     landing = smoothstep((s - 0.8) / 0.2)
     swing = (1.0 - landing) * (plan.shank_pitch + ankle) + landing * targets.strike_pitch
     return np.where(plan.planned, swing, targets.stance_pitch)
+
+
+def clearance_toe_up(targets: LegTargets, plan: SwingPlan, toe: np.ndarray, fps: float) -> np.ndarray:
+    """Dorsiflexion (°, ``(2N,)``) that clears the floor in the second half of swing.
+
+    From mid-swing on the shank leads the foot forward and the leg reaches for the floor, so
+    lifting the ankle there would flex the thigh and pull it back again before contact (the
+    IK's answer: the foot paws back). People dorsiflex the ankle instead (gait-facts.md §1.2:
+    ≈5° at 85 %). So from σ ≈ 0.4 most (:data:`TOE_UP_SHARE`) of the lift
+    :func:`clearance_lift` asks for with the normative ankle becomes toe-up pitch about the
+    ankle — that lift over how far a degree of pitch raises the ball — at most
+    :data:`MAX_TOE_UP`; whatever remains is lifted.
+    """
+    pitch = foot_pitch(targets, plan)
+    lift = clearance_lift(plan.ankle, foot_rotation(targets.yaw, pitch), toe, ~plan.planned, plan.progress, fps)
+    p = np.deg2rad(pitch)
+    per_degree = np.deg2rad(-ANKLE_TO_BALL[1] * np.sin(p) + ANKLE_TO_BALL[2] * np.cos(p))  # ∂ ball height / ∂ pitch
+    late = TOE_UP_SHARE * smoothstep((plan.progress - 0.3) / 0.2)
+    return np.where(plan.planned, np.minimum(late * lift / np.maximum(per_degree, 0.1), MAX_TOE_UP), 0.0)
+
+
+TOE_UP_SHARE = 0.7
+"""Share of the late-swing lift that becomes dorsiflexion; the rest still lifts the ankle (a
+thigh retraction of ≲ 2°, like people's: CGM2.3's thigh peaks 2.5° above its contact angle)."""
+MAX_TOE_UP = 15.0
+"""Most dorsiflexion (°) the late-swing clearance adds to the ankle's normative curve."""
 
 
 def _spread(deficit: np.ndarray, fps: float) -> np.ndarray:
@@ -128,7 +152,7 @@ def _spread(deficit: np.ndarray, fps: float) -> np.ndarray:
     return np.maximum(1.15 * spread + 0.05 * smoothstep(spread / 0.2), deficit)
 
 
-def ensure_clearance(
+def clearance_lift(
     ankle: np.ndarray,
     rotation: np.ndarray,
     toe_extension: np.ndarray,
@@ -136,7 +160,7 @@ def ensure_clearance(
     swing_progress: np.ndarray,
     fps: float,
 ) -> np.ndarray:
-    """Raise the swing ankle so the moving foot clears the floor and the contact threshold.
+    """How far (cm) to raise the swing ankle so the moving foot clears the floor and the contact threshold.
 
     The ToeBase joint must stay above :data:`BALL_CLEARANCE` whenever it moves faster than
     0.3 m/s, and no sole point may go below 0.5 cm during swing (the heel's margin shrinks
@@ -163,7 +187,7 @@ def ensure_clearance(
     Returns
     -------
     np.ndarray
-        ``(2N, 3)``: ``ankle`` itself when nothing is too low, else a raised copy.
+        ``(2N,)`` lift, ≥ 0 (0 in stance and wherever the foot is high enough).
     """
     ball = ankle + np.einsum("fij,j->fi", rotation, ANKLE_TO_BALL)
     heel = ankle + np.einsum("fij,j->fi", rotation, ANKLE_TO_HEEL)
@@ -178,12 +202,10 @@ def ensure_clearance(
     low_sole = np.where(swinging, np.maximum(np.maximum(0.5 * landing - heel[:, 1], 0.5 - toe[:, 1]), 0.0), 0.0)
     below = np.where(swinging, np.maximum(-np.minimum(heel[:, 1], toe[:, 1]), 0.0), 0.0)  # never under the floor
     if not (np.any(low_ball > 0.0) or np.any(low_sole > 0.0) or np.any(below > 0.0)):
-        return ankle
+        return np.zeros(ankle.shape[0])
     # The ball must stay clear while it moves, up to the last frames; the sole margins fade
     # over the last quarter of swing (the foot is landing).
     deficit = np.maximum(low_ball * smoothstep((1.0 - swing_progress) / 0.06),
                          low_sole * smoothstep((1.0 - swing_progress) / 0.25))
     lift = _spread(deficit, fps) * smoothstep(swing_progress / 0.06)
-    raised = ankle.copy()
-    raised[:, 1] += np.where(in_stance, 0.0, np.maximum(lift, below))
-    return raised
+    return np.where(in_stance, 0.0, np.maximum(lift, below))

@@ -7,11 +7,14 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from actorsh.motion import gait, leg_stance, skeleton
+from actorsh.motion import gait_analysis as ga
 from actorsh.motion.leg_ik import leg_length
+from actorsh.motion.leg_swing import knee_from_length
 from actorsh.motion.leg_stance import (
     DORSIFLEXION_COMFORT,
     ankle_about_ball,
     heel_for_dorsiflexion,
+    heel_for_knee_and_ankle,
     heel_for_reach,
     stance_dorsiflexion,
 )
@@ -91,17 +94,41 @@ def test_the_ball_leaves_the_floor_slowly_and_high_enough() -> None:
         assert velocity[low].max() < 0.5, speed  # never skates by the quality measure's definition
 
 
-def test_late_stance_knee_follows_its_natural_curve() -> None:
-    """From mid-stance the heel goes where the knee's natural curve puts the ankle; only where
-    the foot is still flat (the heel cannot go lower) is the knee bent further."""
-    from actorsh.motion import leg_targets
+@settings(max_examples=40, deadline=None)
+@given(st.floats(5.0, 30.0), st.floats(3.0, 40.0), st.floats(8.0, 40.0), st.floats(-15.0, 15.0))
+def test_late_stance_heel_is_where_knee_and_ankle_miss_their_curves_least(
+    ahead: float, flat_knee: float, knee_goal: float, ankle_goal: float
+) -> None:
+    """The heel-up pitch minimises the knee's and the ankle's misses, each in units of its
+    spread: no pitch on a fine grid does noticeably better. The hip is ``ahead`` cm in front
+    of the ball, as high as puts the knee at ``flat_knee`` with the foot flat."""
+    ball = np.array([[0.0, 2.5, 0.0]])
+    flat = ankle_about_ball(ball, FORWARD, np.zeros(1))
+    along = ahead - (flat - ball)[0, 2]
+    height = np.sqrt(leg_length(np.array([flat_knee]))[0] ** 2 - along**2)
+    hip = flat + np.array([[0.0, height, along]])
+    knee_only = heel_for_reach(hip, ball, FORWARD, np.array([knee_goal]))
+    heel_up = heel_for_knee_and_ankle(hip, ball, FORWARD, np.array([knee_goal]), np.array([ankle_goal]),
+                                      np.clip(knee_only, 0.0, leg_stance.MAX_HEEL_UP))
 
-    motion = gait.generate(cycles=2, fps=120)
-    knee = motion.dof_angles()[:, skeleton.DOF_NAMES.index("LeftLeg.X")]
-    u = np.mod(motion.phase, 1.0)
-    stance = motion.timing.stance
-    late = (u > leg_targets.CARRY_UNTIL + 0.06) & (u < stance - 0.01)
-    natural = leg_targets.stance_knee(motion.params, motion.timing, u[late] / stance)
-    assert np.all(knee[late] >= natural - 1e-6)
-    pushing = u[late] > 0.5
-    assert np.abs(knee[late][pushing] - natural[pushing]).max() < 0.5
+    def cost(pitch: np.ndarray) -> np.ndarray:
+        rows = pitch.size
+        ankle = ankle_about_ball(np.repeat(ball, rows, 0), np.repeat(FORWARD, rows, 0), pitch)
+        knee = knee_from_length(np.linalg.norm(hip - ankle, axis=1))
+        dorsi = stance_dorsiflexion(np.repeat(hip, rows, 0), ankle, np.repeat(FORWARD, rows, 0), pitch)
+        return ((knee - knee_goal) / leg_stance.KNEE_SD) ** 2 + ((dorsi - ankle_goal) / leg_stance.ANKLE_SD) ** 2
+
+    grid = np.linspace(0.0, leg_stance.MAX_HEEL_UP, 751)
+    best = cost(grid).min()
+    assert cost(heel_up)[0] <= 1.02 * best + 0.05
+
+
+def test_default_walk_pushes_off_with_the_ankle() -> None:
+    """The ankle plantar-flexes through push-off (CGM2.3: +13° at 45 % → −13° at 62 %) rather
+    than staying dorsiflexed until the foot leaves: the late-stance heel follows the ankle's
+    normative curve as well as the knee's."""
+    motion = gait.generate(cycles=3, fps=120)
+    walk = ga.from_motion(motion)
+    ankle = ga.mean_cycle(ga.ankle_dorsiflexion(walk, "Left"), ga.gait_events(walk, "Left"))
+    assert ankle[:28].max() - ankle[28:36].min() > 15.0  # peak dorsiflexion to push-off (to 70 %)
+    assert ankle[29:35].min() < -3.0

@@ -59,10 +59,10 @@ def test_clearance_lifts_a_dragging_swing_foot_and_leaves_a_high_one_alone() -> 
     ankle = np.column_stack([np.zeros(rows), np.full(rows, 3.0), np.tile(forward, 2)])
     rotation = np.broadcast_to(np.eye(3), (rows, 3, 3))
     toe, in_stance, swing = np.zeros(rows), np.zeros(rows, dtype=bool), np.full(rows, 0.5)
-    raised = legs.ensure_clearance(ankle, rotation, toe, in_stance, swing, 120.0)
+    raised = ankle + legs.clearance_lift(ankle, rotation, toe, in_stance, swing, 120.0)[:, None] * [0.0, 1.0, 0.0]
     heel = raised + ANKLE_TO_HEEL
     ball = raised + ANKLE_TO_BALL
     assert heel[:, 1].min() >= 0.5 and ball[:, 1].min() >= legs.BALL_CLEARANCE
     high = ankle + [0.0, 30.0, 0.0]
-    assert legs.ensure_clearance(high, rotation, toe, in_stance, swing, 120.0) is high
-    assert legs.ensure_clearance(ankle, rotation, toe, ~in_stance, swing, 120.0) is ankle  # stance is never lifted
+    assert not np.any(legs.clearance_lift(high, rotation, toe, in_stance, swing, 120.0))
+    assert not np.any(legs.clearance_lift(ankle, rotation, toe, ~in_stance, swing, 120.0))  # stance is never lifted
