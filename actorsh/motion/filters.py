@@ -1,9 +1,10 @@
-"""Two 1-D filters over periodic signals, in NumPy.
+"""Two 1-D filters over rows of samples, in NumPy.
 
-The generator smooths curves over one gait cycle, which wraps around. SciPy's
+The generator smooths curves over one gait cycle, which wraps around (and a few over
+stance phases, whose ends are held). SciPy's
 ``scipy.ndimage`` has these filters, but importing it costs about half a second of the shell's
-start-up on a slow machine; these few lines give the same results (``mode="wrap"``, SciPy's
-centring and truncation; ``tests/motion/test_filters.py`` compares them).
+start-up on a slow machine; these few lines give the same results (``mode="wrap"`` or
+``"nearest"``, SciPy's centring and truncation; ``tests/motion/test_filters.py`` compares them).
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ TRUNCATE = 4.0
 """The Gaussian kernel reaches this many standard deviations each side (SciPy's default)."""
 
 
-def wrapped_maximum(values: np.ndarray, size: int) -> np.ndarray:
+def running_maximum(values: np.ndarray, size: int) -> np.ndarray:
     """Running maximum over ``size`` samples of each row, the rows periodic.
 
     Parameters
@@ -39,8 +40,8 @@ def wrapped_maximum(values: np.ndarray, size: int) -> np.ndarray:
     return result
 
 
-def wrapped_gaussian(values: np.ndarray, sigma: float) -> np.ndarray:
-    """Gaussian smoothing of each row, the rows periodic.
+def gaussian_smooth(values: np.ndarray, sigma: float, edges: str = "wrap") -> np.ndarray:
+    """Gaussian smoothing of each row.
 
     Parameters
     ----------
@@ -48,7 +49,9 @@ def wrapped_gaussian(values: np.ndarray, sigma: float) -> np.ndarray:
         Shape ``(R, N)``.
     sigma
         Standard deviation in samples (> 0); the kernel is cut at :data:`TRUNCATE` σ and
-        normalised to sum 1 (SciPy's ``gaussian_filter1d``, ``mode="wrap"``).
+        normalised to sum 1 (SciPy's ``gaussian_filter1d``).
+    edges
+        ``"wrap"``: each row is periodic; ``"nearest"``: a row's end samples repeat beyond it.
 
     Returns
     -------
@@ -57,12 +60,15 @@ def wrapped_gaussian(values: np.ndarray, sigma: float) -> np.ndarray:
     """
     if not sigma > 0:
         raise ValueError("sigma must be positive")
+    if edges not in ("wrap", "nearest"):
+        raise ValueError(f"unknown edges {edges!r}")
     radius = int(TRUNCATE * sigma + 0.5)
     offsets = np.arange(-radius, radius + 1)
     kernel = np.exp(-0.5 * (offsets / sigma) ** 2)
     kernel /= kernel.sum()
     samples = np.asarray(values, dtype=float)
     n = samples.shape[1]
-    # Circular convolution by index: each output sample sums its wrapped neighbours.
-    index = (np.arange(n)[:, None] + offsets[None, :]) % n
+    # Convolution by index: each output sample sums its neighbours, wrapped or held at the ends.
+    index = np.arange(n)[:, None] + offsets[None, :]
+    index = index % n if edges == "wrap" else np.clip(index, 0, n - 1)
     return samples[:, index] @ kernel

@@ -26,10 +26,10 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-from scipy.ndimage import gaussian_filter1d
 
 from actorsh.motion import skeleton
 from actorsh.motion.curves import smoothstep
+from actorsh.motion.filters import gaussian_smooth
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, leg_length
 from actorsh.motion.leg_swing import knee_from_length
 from actorsh.motion.leg_targets import CARRY_UNTIL, TOE_ROCKER_S, LegTargets
@@ -195,8 +195,8 @@ def _smooth_rows(values: np.ndarray, rows: np.ndarray, total: int, sigma: float)
     ``(len(rows),)``: a Gaussian of ``sigma`` samples normalised over the rows present."""
     full, mask = np.zeros(total), np.zeros(total)
     full[rows], mask[rows] = values, 1.0
-    smooth = gaussian_filter1d(full.reshape(2, -1), sigma, axis=1, mode="nearest").reshape(-1)
-    weight = gaussian_filter1d(mask.reshape(2, -1), sigma, axis=1, mode="nearest").reshape(-1)
+    smooth = gaussian_smooth(full.reshape(2, -1), sigma, edges="nearest").reshape(-1)
+    weight = gaussian_smooth(mask.reshape(2, -1), sigma, edges="nearest").reshape(-1)
     return smooth[rows] / np.maximum(weight[rows], 1e-9)
 
 

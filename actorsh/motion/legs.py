@@ -23,7 +23,7 @@ import numpy as np
 
 from actorsh.motion import skeleton
 from actorsh.motion.curves import smoothstep
-from actorsh.motion.filters import wrapped_gaussian, wrapped_maximum
+from actorsh.motion.filters import gaussian_smooth, running_maximum
 from actorsh.motion.kinematics import axis_rotation, matrix_to_euler_zxy
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL, foot_rotation, two_bone_ik
 from actorsh.motion.leg_stance import raise_heels
@@ -147,8 +147,8 @@ def _spread(deficit: np.ndarray, fps: float) -> np.ndarray:
     if not np.any(deficit > 0.0):
         return deficit
     width = max(3, int(round(0.08 * fps)))
-    spread = wrapped_maximum(deficit.reshape(2, -1), width)
-    spread = wrapped_gaussian(spread, max(1.0, 0.02 * fps)).reshape(-1)
+    spread = running_maximum(deficit.reshape(2, -1), width)
+    spread = gaussian_smooth(spread, max(1.0, 0.02 * fps)).reshape(-1)
     return np.maximum(1.15 * spread + 0.05 * smoothstep(spread / 0.2), deficit)
 
 
