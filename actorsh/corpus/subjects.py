@@ -5,8 +5,9 @@ Each virtual subject is a small model of a person at the walking generator (pape
 * a **personal vocabulary** — a subset of the 220 lexicon words, overlapping with the other
   subjects' (every word belongs to at least two vocabularies), with favourite words weighted up;
 * a **style bias** — a personal offset in (normalised) parameter space: a habitual speed and
-  stride, posture, arm swing, knee bend, bob, sway, looking about (:data:`HABITS` around
-  :data:`HABIT_CENTRE`) that colours every walk they dial;
+  stride, posture, arm swing, knee bend, bob, sway, looking about (:data:`HABITS`, drawn from
+  the population of :mod:`actorsh.corpus.habits`, fitted to real walks) that colours every
+  walk they dial;
 * a **noise level** — how precisely they dial; an **expressiveness** gain on the intensity;
 * a **mis-dial rate** — how often a trial is an obvious failure (a parameter turned the wrong
   way or knocked to a random value).
@@ -18,10 +19,12 @@ Each virtual subject is a small model of a person at the walking generator (pape
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from statistics import NormalDist
 from typing import Mapping
 
 import numpy as np
 
+from actorsh.corpus.habits import HABIT_AXES, HABIT_CENTRE, HABIT_RESIDUAL
 from actorsh.corpus.lexicon import BASIC_EMOTIONS, Lexicon
 from actorsh.corpus.walks import round_params
 from actorsh.motion.params import DEFAULTS, PARAM_NAMES, PARAM_SPECS
@@ -45,31 +48,13 @@ rare. Columns sum so that each emotion receives about a quarter of the trials.
 
 MISDIAL_PARAMS = 3
 """How many parameters one mis-dial spoils."""
-HABITS: dict[str, float] = {
-    "speed": 0.09, "walk_ratio": 0.055, "step_width": 1.875, "arm_swing": 0.26, "forearm_swing": 0.19,
-    "elbow_flexion": 6, "arm_out": 2.5, "trunk_lean": 3.75, "head_pitch": 5.25, "shoulder_raise": 5,
-    "shoulder_forward": 3, "knee_crouch": 3, "foot_lift": 0.19, "vertical_bounce": 0.375,
-    "lateral_sway": 0.34, "pelvis_rotation": 0.19, "path_wander": 1.875, "glance": 2,
-}
-"""How much people's habitual gaits differ (standard deviation of a subject's personal bias, in
-each parameter's own unit): a subject's habitual speed and stride, how much they swing their
-arms and how bent their elbows, how upright they hold trunk, head and shoulders, how bent their
-knees, how high they lift their feet, how much they bob, sway, wander and look about. Half the
-spread at which the protocol's walks reach the seven acted styles of the Bandai Namco sample
-(benchmarks/gait_realism.py, coverage section; docs/corpus.md, "Habitual styles"): at the full
-spread a person's habit outweighed their emotion (the 18-cluster tree's purity fell from 0.82
-to 0.60, 11 of 18 clusters mixed) for a small gain in coverage (median 0.74 → 0.67)."""
-HABIT_CENTRE: dict[str, float] = {
-    "walk_ratio": 0.02, "arm_swing": 0.29, "elbow_flexion": -0.9, "arm_out": 4.0, "trunk_lean": 7.2,
-    "head_pitch": -1.2, "shoulder_raise": -3.0, "shoulder_forward": 0.8, "knee_crouch": -1.5,
-    "foot_lift": 0.26, "path_wander": 1.0, "glance": 4.0,
-}
-"""Mean of the subjects' habitual biases (parameter units; unlisted: 0): how people's everyday
-walks differ from the generator's textbook default — a longer, slower-cadence step, a larger arm
-swing with arms further out, some forward lean, lowered shoulders, higher feet and a
-head that moves about. Fitted (least squares on the generator's local property response) to
-the mean visible properties of half the Bandai Namco takes (``*_001``, ``*_002``); the other
-half is held out when the coverage is reported."""
+HABITS: tuple[str, ...] = tuple(HABIT_RESIDUAL)
+"""The parameters a subject's habitual style moves: their habitual speed and stride, how much
+they swing their arms and how bent their elbows, how upright they hold trunk, head and
+shoulders, how bent their knees, how high they lift their feet, how much they bob, sway,
+wander and look about. How much people differ in them, and in which directions together, is
+the population of :mod:`actorsh.corpus.habits`, fitted to real walks (docs/corpus.md,
+"Habitual styles")."""
 BIAS_STD = 0.015
 """Standard deviation of the personal bias of the other parameters, in units of their range."""
 NOISE_RANGE = (0.015, 0.05)
@@ -85,8 +70,12 @@ _LOW = np.array([spec.low for spec in PARAM_SPECS])
 _SPAN = np.array([spec.high - spec.low for spec in PARAM_SPECS])
 _DEFAULT_U = (np.array([DEFAULTS[name] for name in PARAM_NAMES]) - _LOW) / _SPAN
 _HABIT_INDEX = np.array([PARAM_NAMES.index(name) for name in HABITS])
-_HABIT_STD = np.array([HABITS[name] for name in HABITS]) / _SPAN[_HABIT_INDEX]
+_HABIT_RESIDUAL = np.array([HABIT_RESIDUAL[name] for name in HABITS]) / _SPAN[_HABIT_INDEX]
 _HABIT_CENTRE = np.array([HABIT_CENTRE.get(name, 0.0) for name in HABITS]) / _SPAN[_HABIT_INDEX]
+_HABIT_AXES = np.array([[sd * direction.get(name, 0.0) for name in HABITS] for sd, direction in HABIT_AXES]
+                       ).reshape(-1, len(HABITS))
+"""Shape ``(K, H)``: each principal axis times its standard deviation, fractions of ranges."""
+_STANDARD_NORMAL = NormalDist()
 
 
 @dataclass(frozen=True)
@@ -133,6 +122,42 @@ def from_unit(units: np.ndarray) -> dict[str, float]:
 # Subjects
 
 
+def habit_scores(rng: np.random.Generator, people: int) -> np.ndarray:
+    """How far each of ``people`` lies along every habit axis: a Latin hypercube of normals.
+
+    Each axis's ``people`` scores fall one in each of ``people`` equally likely slices of the
+    standard normal (in a random order per axis), so that a handful of subjects spreads over
+    the population instead of clustering by chance (with 8 people, independent draws made the
+    corpus's coverage of real walks swing widely between protocol seeds: docs/corpus.md).
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(people, K)``, ``K`` = the number of :data:`~actorsh.corpus.habits.HABIT_AXES`.
+    """
+    axes = _HABIT_AXES.shape[0]
+    slices = np.array([rng.permutation(people) for _ in range(axes)]).T
+    quantiles = (slices + rng.random((people, axes))) / people
+    return np.vectorize(_STANDARD_NORMAL.inv_cdf)(quantiles).reshape(people, axes)
+
+
+def draw_habit(scores: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """One person's habitual style: offsets of the :data:`HABITS` parameters, fractions of ranges.
+
+    :data:`~actorsh.corpus.habits.HABIT_CENTRE` plus ``scores`` (shape ``(K,)``, from
+    :func:`habit_scores`) times every principal axis of :data:`~actorsh.corpus.habits.HABIT_AXES`
+    — people differ in whole styles (a long slow stride comes with a forward lean and large
+    arms), not parameter by parameter — plus a small independent part
+    (:data:`~actorsh.corpus.habits.HABIT_RESIDUAL`).
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(len(HABITS),)``, in :data:`HABITS` order.
+    """
+    return _HABIT_CENTRE + scores @ _HABIT_AXES + rng.normal(0.0, 1.0, len(HABITS)) * _HABIT_RESIDUAL
+
+
 def make_subjects(lexicon: Lexicon, seed_sequence: np.random.SeedSequence) -> tuple[VirtualSubject, ...]:
     """The 8 virtual subjects: vocabularies, favourites, style, noise, mis-dial rate, order.
 
@@ -152,6 +177,7 @@ def make_subjects(lexicon: Lexicon, seed_sequence: np.random.SeedSequence) -> tu
     for column in range(len(headwords)):
         owners[shared.choice(N_SUBJECTS, size=2, replace=False), column] = True
     situation_ids = [situation.id for situation in lexicon.situations]
+    scores = habit_scores(shared, N_SUBJECTS)
     subjects = []
     for number, sequence in enumerate(subject_seqs, start=1):
         rng = np.random.default_rng(sequence)
@@ -166,7 +192,7 @@ def make_subjects(lexicon: Lexicon, seed_sequence: np.random.SeedSequence) -> tu
             for basic in BASIC_EMOTIONS
         }
         bias = rng.normal(0.0, BIAS_STD, len(PARAM_NAMES))
-        bias[_HABIT_INDEX] = _HABIT_CENTRE + rng.normal(0.0, 1.0, len(_HABIT_INDEX)) * _HABIT_STD
+        bias[_HABIT_INDEX] = draw_habit(scores[number - 1], rng)
         subjects.append(VirtualSubject(
             name=f"s{number}",
             vocabulary=vocabulary,

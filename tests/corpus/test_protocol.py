@@ -18,6 +18,7 @@ from actorsh.corpus.protocol import (
     physical_check,
     run_protocol,
 )
+from actorsh.corpus.habits import HABIT_AXES, HABIT_RESIDUAL
 from actorsh.corpus.subjects import BIAS_STD, CONFUSION, HABIT_CENTRE, HABITS, choose_basic, choose_word, dial
 from actorsh.motion import gait
 from actorsh.motion.params import DEFAULTS, PARAM_NAMES, SPEC_BY_NAME
@@ -50,15 +51,34 @@ def test_subjects(collection: Collection, lexicon) -> None:  # type: ignore[no-u
         assert weights[:5].sum() > 5 * np.median(weights), "a few favourites"
 
 
-def test_habitual_styles_spread_around_their_centre(lexicon) -> None:  # type: ignore[no-untyped-def]
-    draws = np.random.SeedSequence(5).spawn(40)
-    bias = np.array([s.bias for seq in draws for s in subjects.make_subjects(lexicon, seq)])  # 320 people
-    for name, sd in HABITS.items():
-        span = SPEC_BY_NAME[name].high - SPEC_BY_NAME[name].low
-        values = bias[:, PARAM_NAMES.index(name)] * span
+def test_habitual_styles_follow_the_fitted_population(lexicon) -> None:  # type: ignore[no-untyped-def]
+    draws = np.random.SeedSequence(5).spawn(60)
+    bias = np.array([s.bias for seq in draws for s in subjects.make_subjects(lexicon, seq)])  # 480 people
+    columns = [PARAM_NAMES.index(name) for name in HABITS]
+    spans = np.array([SPEC_BY_NAME[name].high - SPEC_BY_NAME[name].low for name in HABITS])
+    values = bias[:, columns] * spans
+    axes = np.array([[sd * direction.get(name, 0.0) for name in HABITS] for sd, direction in HABIT_AXES]) * spans
+    expected_cov = axes.T @ axes + np.diag([HABIT_RESIDUAL[name] ** 2 for name in HABITS])
+    expected_sd = np.sqrt(np.diag(expected_cov))
+    for k, name in enumerate(HABITS):
         centre = HABIT_CENTRE.get(name, 0.0)
-        assert abs(values.mean() - centre) < 4 * sd / np.sqrt(len(values)), name
-        assert 0.8 * sd < values.std() < 1.2 * sd, name
+        assert abs(values[:, k].mean() - centre) < 4 * expected_sd[k] / np.sqrt(len(values)), name
+        assert 0.85 * expected_sd[k] < values[:, k].std() < 1.15 * expected_sd[k], name
+    # Styles, not independent knobs: the strongest correlation of the population is reproduced.
+    expected_corr = expected_cov / np.outer(expected_sd, expected_sd)
+    np.fill_diagonal(expected_corr, 0.0)
+    i, j = np.unravel_index(np.argmax(np.abs(expected_corr)), expected_corr.shape)
+    assert abs(expected_corr[i, j]) > 0.3
+    measured = np.corrcoef(values[:, i], values[:, j])[0, 1]
+    assert abs(measured - expected_corr[i, j]) < 0.15, (HABITS[i], HABITS[j])
+
+
+def test_habit_axes_are_unit_directions_over_habit_parameters() -> None:
+    assert HABIT_AXES, "the population has axes"
+    for sd, direction in HABIT_AXES:
+        assert sd > 0
+        assert set(direction) <= set(HABITS)
+        assert np.linalg.norm(list(direction.values())) == pytest.approx(1.0, abs=1e-3)
 
 
 def test_confusion_rows_are_distributions_mostly_on_the_diagonal() -> None:
