@@ -32,6 +32,9 @@ from actorsh.nlu.tokenize import Token
 
 _KANJI_NUMBERS = {"一": 1, "二": 2, "三": 3, "四": 4, "五": 5, "六": 6, "七": 7, "八": 8, "九": 9, "十": 10}
 _COUNTERS = frozenset({"つ", "個", "回", "手", "歩", "段", "段階", "ステップ", "分", "コ", "度", "番"})
+_FIRST = frozenset({"最初", "初め", "一番最初", "始め", "スタート", "振り出し", "出発点", "原点", "初回", "一発目",
+                    "一番目", "初期", "元々", "もともと"})
+"""Words for the first walk of the session (最初に戻して, スタート地点に戻して, 振り出しに戻す)."""
 _SCORE_WORDS = frozenset({"評価", "満足度", "満足", "星", "スコア", "点数", "採点"})
 _REQUEST_TAIL = frozenset({"下さる", "頂く", "くれる", "貰う", "欲しい", "見る", "為る", "頼む", "願う", "御", "置く",
                            "良い", "宜しい", "出来る", "頂ける", "思う", "気"})
@@ -91,7 +94,7 @@ def undo_steps(tokens: Sequence[Token]) -> int | str | None:
     if len(befores) >= 2 and all(tokens[a + 1].surface == "の" and b == a + 2 for a, b in zip(befores, befores[1:])):
         return len(befores)  # 前の前 = two back
     for i, token in enumerate(tokens):
-        if (token.lemma or token.surface) in ("最初", "初め", "一番最初", "始め"):
+        if (token.lemma or token.surface) in _FIRST:
             return "first"
         if token.pos2 == "数詞" or token.surface.isdigit():
             value = _number(token)
@@ -184,6 +187,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         if not match.rule.whole and act in _PREDICATES and not is_final(tokens, match.indices[-1]) \
                 and (act != "undo" or _verb_undo(tokens, match)):
             continue  # 「OKもらった帰り」「ロッカールームに戻るところ」: part of a scene, not a request
+        if act == "undo" and _compared_to(tokens, match.indices[0]):
+            continue  # 「前よりいい」「さっきより近い」: this walk judged against the earlier one
         if act in ("positive", "accept") and _enough(tokens, match.indices[0]):
             continue  # 「怖がるのはもういい」: enough of it — a negation (units), not praise
         if act == "positive" and _conceded(tokens, match.indices[-1]):
@@ -225,6 +230,11 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     if weak:
         return Acts(None, "fine", weak=True, positions=positions)
     return Acts(positions=positions)
+
+
+def _compared_to(tokens: Sequence[Token], index: int) -> bool:
+    """より (or よりは, よりも) follows the word at ``index``."""
+    return index + 1 < len(tokens) and tokens[index + 1].surface == "より"
 
 
 def _enough(tokens: Sequence[Token], index: int) -> bool:

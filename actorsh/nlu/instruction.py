@@ -27,6 +27,7 @@ from typing import Any
 
 from actorsh.nlu import questions
 from actorsh.nlu.acts import Acts, is_final, read_acts
+from actorsh.nlu.gait import find_gait
 from actorsh.nlu.mentions import Feeling
 from actorsh.nlu.mlask_index import MlaskIndex, default_index
 from actorsh.nlu.normalize import clean_ime, is_laugh, normalize
@@ -138,6 +139,10 @@ class Instruction:
 _SPACE_BREAK_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々]) (?=[ぁ-ゖァ-ヺ一-鿿々])")
 """A space typed between Japanese words parts them like a comma (ｲｲｶﾝｼﾞ ﾓｳﾁｮｲ); the tagger drops it."""
 
+_NOT_NEEDED_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?<![にへ])はいら(?=な|ん|ね)")
+"""「ウキウキはいらない」: UniDic reads は＋いらない as one verb 入る (enter); outside 「…にはいらない」 it is
+は＋要らない (not needed), a negation of what precedes it."""
+
 _RHETORICAL_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?:ん|の)?(?:じゃない|じゃん|ではない)(?:かな|か)?[?？]$")
 """〜んじゃない？ at the end of a line: an assertion put as a question (いいんじゃない？ = it is good)."""
 
@@ -160,7 +165,7 @@ def rewrite(text: str, tables: Tables) -> str:
                 text = stripped[: len(stripped) - len(variant)] + standard + text[len(stripped):]
     if pattern is not None:
         text = pattern.sub(lambda found: anywhere[found.group(0)], text)
-    return _SPACE_BREAK_RE.sub("、", clean_ime(text))
+    return _SPACE_BREAK_RE.sub("、", _NOT_NEEDED_RE.sub("は要ら", clean_ime(text)))
 
 
 def parse_instruction(
@@ -218,7 +223,7 @@ def parse_instruction(
     record({"step": "tokens", "tokens": [t.to_json() for t in tokens]})
     index = word_index(lexicon)
     whole = lookup_whole_text(kana.rstrip(_TRAILING), index)
-    if whole is not None and not whole.ambiguous:
+    if whole is not None and not whole.ambiguous and not _posture_line(tokens, tables):
         record({"step": "whole", "match": whole.match, "word": whole.word, "basic": whole.basic})
         if rhetorical:
             return done("explain", query=Query("walk"))
@@ -250,6 +255,14 @@ def parse_instruction(
     if result.unknown_word and result.intent == "unknown" and _addressed(tokens):
         return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「君のこと好きだよ」
     return result
+
+
+def _posture_line(tokens: Any, tables: Tables) -> bool:
+    """The whole line is a posture request (胸を張って, 肩をすくめて): a gait change, not the word's
+    feeling (a mimetic like のろのろ stays a feeling word: no verb)."""
+    sigs = significant(tokens, tables.dialect)
+    gait = find_gait(tokens, sigs, clause_ids(tokens), tables, set(), actions=False)
+    return bool(gait.changes) and gait.positions >= {s.index for s in sigs} and any(t.pos == "動詞" for t in tokens)
 
 
 _ADDRESSEE = frozenset({"君", "あなた", "貴方", "御前", "お前", "きみ", "アクター"})
@@ -345,7 +358,11 @@ def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> 
     if reading.gait.actions and not reading.gait.changes:
         return _unknown(done, reading, tokens)  # 「ちょっと踊ってみてよ」: another action, whatever its degree
     if reading.gait.changes:
-        return done("adjust", adjust=tuple(reading.gait.changes.items()), intensity=reading.degree.factor)
+        posture = reading.postures[0] if reading.postures else None  # the feeling to show when no walk is
+        return done("adjust", adjust=tuple(reading.gait.changes.items()), intensity=reading.degree.factor,
+                    word=None if posture is None else posture.word,
+                    basic=None if posture is None else posture.basics[0],
+                    match=None if posture is None else posture.match)
     if reading.degree.directed and not reading.unknown:  # 「もうちょい大げさに」: a degree, not 「もう少し」
         return done("emotion", intensity=reading.degree.factor)
     if acts.intent in ("accept", "chitchat") or (acts.intent == "feedback" and acts.weak):
@@ -370,13 +387,23 @@ _EXTENT = frozenset({"そんな", "そんなに", "そこ", "あんな", "あん
 def _toned_down(tokens: Any) -> bool:
     """An extent word (そんなに, そこまで, あまり) and 〜なくていい / 〜なくてもいい: less, not not."""
     surfaces = [t.surface for t in tokens]
-    extent = any((t.lemma or "") in _EXTENT or t.surface in _EXTENT for t in tokens)
-    for i, surface in enumerate(surfaces[:-2]):
-        if surface == "なく" and surfaces[i + 1] == "て":
+    extent = any(((t.lemma or "") in _EXTENT or t.surface in _EXTENT) and not _looks_suffix(tokens, i)
+                 for i, t in enumerate(tokens))
+    if not extent:
+        return False
+    for i, surface in enumerate(surfaces[:-1]):
+        if surface == "ない" and surfaces[i + 1] == "で" and tokens[i].pos == "助動詞":
+            return True  # 「そんなに浮かれないで」: don't be so … = less
+        if surface == "なく" and i + 2 < len(tokens) and surfaces[i + 1] == "て":
             rest = [t for t in tokens[i + 2 : i + 4] if t.surface != "も"]
-            if rest and (rest[0].lemma or "") == "良い":
-                return extent
+            if rest and (rest[0].lemma or "") in ("良い", "言う"):
+                return True
     return False
+
+
+def _looks_suffix(tokens: Any, i: int) -> bool:
+    """The そう of 嬉しそう (after a stem), not the extent word of 「そう怒らないで」."""
+    return tokens[i].surface == "そう" and i > 0 and tokens[i - 1].pos in ("形容詞", "動詞", "形状詞")
 
 
 def _topic_rejected(tokens: Any, acts: Acts) -> bool:

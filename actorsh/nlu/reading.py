@@ -56,6 +56,8 @@ class Reading:
     askable: str | None = None
     request: bool = False
     statement: bool = False
+    postures: tuple[Mention, ...] = ()
+    """Feeling words read as postures (胸を張って): their feeling, for a line with no walk shown."""
 
     @property
     def unknown(self) -> bool:
@@ -221,22 +223,30 @@ def _hopes(mentions: list[Mention], hits: list[Hit], tokens: Sequence[Token]) ->
 
 
 def _body_phrase(tokens: Sequence[Token], hit: Hit) -> bool:
-    """A noun and a verb (胸を張る, 肩をすくめる): a posture, unlike a manner word (とぼとぼ)."""
-    span = [tokens[i] for i in _covered(list(hit.units))]
-    return any(t.pos == "名詞" for t in span) and any(t.pos == "動詞" for t in span)
+    """A posture verb (胸を張る, 肩をすくめる, うつむく), unlike a manner word (とぼとぼ, どすどす:
+    the paper's mimetic feeling words stay feelings)."""
+    return any(tokens[i].pos == "動詞" for i in _covered(list(hit.units)))
 
 
 def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
               strong_hits: list[Hit], used: set[int], gait: GaitRequest,
-              skip: frozenset[int]) -> tuple[list[Hit], set[int], GaitRequest]:
-    """「胸張って、顔上げて」「肩すくめて、膝曲げて」: feeling words that are postures too, asked
-    together with another body change, describe the body — a gait request, not a feeling."""
+              skip: frozenset[int]) -> tuple[list[Hit], list[Hit], set[int], GaitRequest]:
+    """Feeling words that ``gait.tsv`` reads whole and that name a posture (胸を張って, 猫背,
+    肩をすくめて, うつむいて) describe the body: a gait request on the current feeling, not a
+    feeling. A body idiom whose dictionary sense is a feeling (肩を落とす, うなだれる: no gait row)
+    and a mimetic manner word (とぼとぼ, どすどす) stay feelings.
+
+    Returns the feeling hits left, the posture hits (their feeling is the fallback when no walk is
+    shown), the sig positions used and the gait request with the postures' changes."""
     whole = find_gait(tokens, sigs, clauses, tables, {k for k, s in enumerate(sigs) if s.index in skip},
                       actions=False)
     postures = [h for h in strong_hits if _covered(list(h.units)) <= whole.positions and _body_phrase(tokens, h)]
-    if len(whole.changes) < 2 or len(postures) != len(strong_hits):
-        return strong_hits, used, gait
-    return [], {k for k, s in enumerate(sigs) if s.index in skip}, whole
+    if not postures:
+        return strong_hits, [], used, gait
+    feelings = [h for h in strong_hits if h not in postures]
+    kept = _covered([u for h in feelings for u in h.units])
+    used = {k for k, s in enumerate(sigs) if s.index in skip or s.index in kept}
+    return feelings, postures, used, find_gait(tokens, sigs, clauses, tables, used, actions=False)
 
 
 def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
@@ -263,8 +273,10 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     used = {k for k, s in enumerate(sigs) if s.index in skip or s.index in strong_positions
             or s.index in kaomoji_positions}
     gait = find_gait(tokens, sigs, clauses, tables, used, actions=False)
-    if strong_hits and (gait.changes or len(strong_hits) >= 2):
-        strong_hits, used, gait = _postures(tokens, sigs, clauses, tables, strong_hits, used, gait, skip)
+    postures: list[Hit] = []
+    if strong_hits:
+        strong_hits, postures, used, gait = _postures(tokens, sigs, clauses, tables, strong_hits, used, gait, skip)
+        used |= {k for k, s in enumerate(sigs) if s.index in kaomoji_positions}
     if actions:
         gait = GaitRequest(gait.changes, tuple(rule for rule, _ in actions), gait.kept, gait.positions,
                            gait.words, tuple(sigs[span[-1]].index for _, span in actions))
@@ -293,4 +305,6 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     askable = next((dictionary_form(u, tokens) for u in unresolved if _askable(u, tokens)), None)
     ending = tokens[-1].surface if tokens else ""
     statement = ending in _STATEMENT_ENDINGS or text.rstrip().endswith(("?", "？", "…", "..."))
-    return Reading(feeling, degree, gait, mentions, unresolved, askable, _request(tokens, sigs), statement)
+    posture = [_mention(h, STRONG, tokens, typed) for h in postures]
+    return Reading(feeling, degree, gait, mentions, unresolved, askable, _request(tokens, sigs), statement,
+                   tuple(m for m in posture if len(m.basics) == 1))

@@ -142,8 +142,9 @@ def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
         return token.pos in ("名詞", "形状詞", "形容詞")
     if lemma == "嘘":
         return any((t.lemma or "") == "成る" for t in tokens[i + 1 : i + 4])
-    if lemma in ("良い", "結構", "十分") and i >= 2 and tokens[i - 1].surface == "もう" and tokens[i - 2].surface == "は":
-        return True  # 「怖がるのはもういい」: enough of it
+    if (lemma in ("良い", "結構", "十分") or (lemma == "言う" and token.surface == "いい")) and i >= 2 \
+            and tokens[i - 1].surface == "もう" and tokens[i - 2].surface == "は":
+        return True  # 「怖がるのはもういい」: enough of it (UniDic may read that いい as 言う)
     return False
 
 

@@ -193,6 +193,9 @@ class Session:
             return self._undo(text, ins.undo_steps or 1)
         if intent == "replay":
             return self._replay(text)
+        if intent == "adjust" and self.current is None and ins.basic is not None:
+            # 「胸を張って」 before any walk: the posture's own feeling, with the posture
+            return self._start(text, ins.word, ins.basic, ins.match, ins.intensity, adjust=dict(ins.adjust))
         if intent == "adjust":
             return self._adjust(text, dict(ins.adjust), intent="adjust")
         if intent == "explain":

@@ -198,7 +198,7 @@ CASES: list[tuple[str, dict[str, object]]] = [
     # --- emotion: verbs and phrases ---
     ("肩を落として", {"intent": E, "basic": "sad", "word": "肩を落として", "match": "exact"}),
     ("肩を落とした感じで", {"intent": E, "basic": "sad", "word": "肩を落として"}),
-    ("胸を張って", {"intent": E, "basic": "joy", "word": "胸を張って"}),
+    ("胸を張って", {"intent": "adjust", "basic": "joy", "word": "胸を張って", "adjust": {"trunk_lean": -1.0}}),
     ("胸を張って堂々と", {"intent": E, "basic": "joy"}),
     ("うなだれて", {"intent": E, "basic": "sad", "word": "うなだれて"}),
     ("泣きそうに", {"intent": E, "basic": "sad", "word": "泣きそうに"}),

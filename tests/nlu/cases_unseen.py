@@ -64,7 +64,7 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     # --- posture idioms asked together describe the body (adjust); one alone stays a feeling ---
     ("胸を張って、顎を上げて", {"intent": J}),
     ("背中を丸めて、肩をすくめて", {"intent": J, "adjust": {"trunk_lean": 1.0, "shoulder_raise": 1.0}}),
-    ("胸を張って", {"intent": E, "basic": "joy"}),
+    ("胸を張って", {"intent": J, "basic": "joy"}),  # a posture on the walk shown; joy when none is
     ("背中を丸めて、とぼとぼ", {"intent": E, "basic": "sad"}),
     # --- feedback by meaning: the direction itself wrong, a thing apart, not even grazing, slightly off ---
     ("そもそも方向が違う", {"intent": F, "feedback": "coarse"}),
