@@ -139,9 +139,13 @@ class Instruction:
 _SPACE_BREAK_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々]) (?=[ぁ-ゖァ-ヺ一-鿿々])")
 """A space typed between Japanese words parts them like a comma (ｲｲｶﾝｼﾞ ﾓｳﾁｮｲ); the tagger drops it."""
 
-_NOT_NEEDED_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?<![にへ])はいら(?=な|ん|ね)")
-"""「ウキウキはいらない」: UniDic reads は＋いらない as one verb 入る (enter); outside 「…にはいらない」 it is
-は＋要らない (not needed), a negation of what precedes it."""
+_RESPLITS: tuple[tuple[re.Pattern[str], str], ...] = (
+    (re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?<![にへ])はいら(?=な|ん|ね)"), "は要ら"),
+    (re.compile(r"(?<=[一二三1-9])段落と(?=[しすさせそ])"), "段階落と"),
+)
+"""Words UniDic joins wrongly, parted by rewriting: 「ウキウキはいらない」 is read as one verb 入る
+(enter) — outside 「…にはいらない」 it is は＋要らない, a negation of what precedes it; 「トーンを
+一段落として」 is read as 一段落 (a pause) — before と＋し/す it is 一段＋落とす."""
 
 _RHETORICAL_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?:ん|の)?(?:じゃない|じゃん|ではない)(?:かな|か)?[?？]$")
 """〜んじゃない？ at the end of a line: an assertion put as a question (いいんじゃない？ = it is good)."""
@@ -165,7 +169,10 @@ def rewrite(text: str, tables: Tables) -> str:
                 text = stripped[: len(stripped) - len(variant)] + standard + text[len(stripped):]
     if pattern is not None:
         text = pattern.sub(lambda found: anywhere[found.group(0)], text)
-    return _SPACE_BREAK_RE.sub("、", _NOT_NEEDED_RE.sub("は要ら", clean_ime(text)))
+    text = clean_ime(text)
+    for joined, parted in _RESPLITS:
+        text = joined.sub(parted, text)
+    return _SPACE_BREAK_RE.sub("、", text)
 
 
 def parse_instruction(
