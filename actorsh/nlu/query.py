@@ -28,6 +28,12 @@ _WALK_REF = frozenset({"今", "此れ", "これ", "此の", "この"})
 _WALK_ASK = frozenset({"感情", "気持ち", "言葉", "気分", "何", "どんな"})
 _TEACH = frozenset({"教える", "教示", "説明", "解説", "教わる"})
 _REQUEST = frozenset({"願う", "頂く", "頂ける", "貰う", "もらえる", "下さる", "くれる"})
+_WH = frozenset({"何処", "どこ", "何", "なに", "幾つ", "いくつ", "どれ", "どの", "どんな", "いつ", "何時", "どれ位",
+                 "どれくらい", "どのくらい", "どの位"})
+"""Question words: with a potential verb (どこまで戻れるの？) the line asks about the shell."""
+_UNDERSTOOD = frozenset({"通ずる", "通じる", "分かる", "解る", "判る", "伝わる", "理解", "認識", "読める",
+                         "対応", "反応", "効く", "受け付ける"})
+"""Verbs of being understood or accepted (顔文字でも通じる？, 方言でもわかる？): a question about input."""
 _TOPICS: tuple[tuple[str, frozenset[str]], ...] = (
     ("undo", frozenset({"戻す", "戻る", "前", "取り消す", "やり直す"})),
     ("quit", frozenset({"終わる", "終わり", "終了", "止める", "やめる", "終える"})),
@@ -84,6 +90,15 @@ def _adverbial_ability(tokens: Sequence[Token]) -> bool:
             if (before.surface == "に" and before.pos == "助動詞") or before.pos == "副詞" or (
                     before.pos == "形容詞" and before.surface.endswith("く")):
                 return True
+    return False
+
+
+def _how_should(tokens: Sequence[Token]) -> bool:
+    """〜ばいい / 〜たらいい with a question word: 「どういう指示を出せばいいの？」 asks how to use the shell."""
+    wh = any((t.lemma or t.surface) in _WH or t.surface in ("どう", "何て", "なんて") for t in tokens)
+    for i, token in enumerate(tokens[:-1]):
+        if token.surface in ("ば", "たら", "だら") and token.pos == "助詞" and (tokens[i + 1].lemma or "") == "良い":
+            return wh and i > 0 and (tokens[i - 1].lemma or "") != "為る"  # どうすればいい？ is the help command
     return False
 
 
@@ -185,6 +200,8 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
     if question and lemmas & _WALK_REF and lemmas & _WALK_ASK and ("感情" in lemmas or "気持ち" in lemmas):
         return Query("walk")
     ability = (lemmas & _ABILITY and not _adverbial_ability(tokens)) or any(t.lemma in ("られる", "れる") and t.pos == "助動詞" for t in tokens)
+    ability = ability or (bool(lemmas & _WH) and any(_potential(t) for t in tokens)) \
+        or _how_should(tokens) or bool(lemmas & _UNDERSTOOD)  # どこまで戻れるの？, 何て言えばいいの？
     if question and ability and not lemmas & _REQUEST:
         for about, cue in _TOPICS:
             if lemmas & cue:
