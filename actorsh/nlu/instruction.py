@@ -22,7 +22,8 @@ Order of reading (intent before emotion; ``docs/nlu.md`` has the tables):
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+import unicodedata
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from actorsh.nlu import questions
@@ -30,7 +31,7 @@ from actorsh.nlu.acts import Acts, is_final, read_acts
 from actorsh.nlu.gait import find_gait
 from actorsh.nlu.mentions import Feeling
 from actorsh.nlu.mlask_index import MlaskIndex, default_index
-from actorsh.nlu.normalize import clean_ime, is_laugh, normalize
+from actorsh.nlu.normalize import clean_ime, is_laugh, normalize, unswap_letters
 from actorsh.nlu.phrase_match import clause_ids, find_phrases, significant
 from actorsh.nlu.query import Query, find_query, is_marked_question, is_question, is_request
 from actorsh.nlu.reading import Reading, read_feelings
@@ -176,6 +177,27 @@ def rewrite(text: str, tables: Tables) -> str:
 
 
 def parse_instruction(
+    text: str,
+    lexicon: LexiconLike,
+    user_lexicon: UserLexicon | None = None,
+    *,
+    mlask: MlaskIndex | None = None,
+    trace: bool = True,
+) -> Instruction:
+    """Understand one line of input (:func:`_parse`); a line understood as nothing is read again
+    with a stray letter taken as two swapped keys (ゆっくいr → ゆっくり), kept when that reading
+    understands it."""
+    result = _parse(text, lexicon, user_lexicon, mlask=mlask, trace=trace)
+    if result.intent == "unknown" and isinstance(text, str) and len(text) <= MAX_INPUT_CHARS:
+        swapped = unswap_letters(unicodedata.normalize("NFKC", text))
+        if swapped != unicodedata.normalize("NFKC", text):
+            again = _parse(swapped, lexicon, user_lexicon, mlask=mlask, trace=trace)
+            if again.intent != "unknown":
+                return replace(again, text=text)
+    return result
+
+
+def _parse(
     text: str,
     lexicon: LexiconLike,
     user_lexicon: UserLexicon | None = None,

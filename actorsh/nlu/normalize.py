@@ -42,6 +42,11 @@ _CHOO_RE = re.compile(r"(?:ちょ|チョ)[ー〜~]+(?=[ぁ-ゖァ-ヺ一-鿿])")
 _LAUGH_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿ー])\s*(?:[wｗ]+|\(笑\)|（笑）|笑)$")
 _LAUGH_ONLY_RE = re.compile(r"^(?:[wWｗ]+|[笑草]+|\(笑\)|（笑）|わら|(?:[あわ]?[はハ]+[!！]?)|(?:ふふ)+|(?:へへ)+|lol)+$")
 """A line that is only a laugh (ｗｗｗ, 笑, 草, あはは): small talk, not a joy walk."""
+_SWAPPED_RE = re.compile(r"(?<=[ぁ-ゖ])([あいうえお])([bdfghjkmnprstwyz])(?=[ぁ-ゖァ-ヺ一-鿿、。!?！？]|$)")
+"""A vowel typed before its consonant (ゆっくいr = ゆっく + i r for ri): the IME left the vowel as kana."""
+_VOWEL_ROMAJI = {"あ": "a", "い": "i", "う": "u", "え": "e", "お": "o"}
+_GOOD_RUN_RE = re.compile(r"(?:(?<=[でがもはのて、。 ])|^)い{3,}")
+"""いいい after a particle is いい (good) typed long: これでいいいよ is これでいいよ, not これでいよ."""
 _STRAY_LETTER_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺ一-鿿])[A-Za-z](?=[ぁ-ゖァ-ヺ一-鿿]|$)")
 _SOKUON_RUN_RE = re.compile(r"[っッ]{2,}")
 _STRAY_SOKUON_RE = re.compile(r"(?<=し)っ(?=そう)")
@@ -90,7 +95,7 @@ def _fold_symbol_run(match: re.Match[str]) -> str:
 
 def fold_elongation(text: str) -> str:
     """Collapse repeated characters, long-vowel marks and っ/ー inside reduplications."""
-    text = _RUN_RE.sub(r"\1", text)
+    text = _RUN_RE.sub(r"\1", _GOOD_RUN_RE.sub("いい", text))
     text = _SYMBOL_RUN_RE.sub(_fold_symbol_run, text)
     text = _WAVE_RE.sub("ー", text)
     text = _LONG_RUN_RE.sub("ー", text)
@@ -160,6 +165,18 @@ def clean_ime(text: str) -> str:
     text = _SOKUON_RUN_RE.sub("っ", text)
     text = _SOO_RE.sub("そう", text)
     return _STRAY_SOKUON_RE.sub("", text)
+
+
+def unswap_letters(text: str) -> str:
+    """The other reading of a stray ASCII letter after a vowel kana: the two keys swapped
+    (ゆっくいr → ゆっくり, r + i). :func:`clean_ime` drops the letter (かなしいs → かなしい);
+    the parser tries this reading only when that one understood nothing."""
+    return _SWAPPED_RE.sub(_unswap, text)
+
+
+def _unswap(match: re.Match[str]) -> str:
+    kana = jaconv.alphabet2kana(match.group(2) + _VOWEL_ROMAJI[match.group(1)])
+    return kana if re.fullmatch(r"[ぁ-ゖ]+", kana) else match.group(1)
 
 
 def is_laugh(text: str) -> bool:

@@ -1,7 +1,8 @@
 """Read a mistyped feeling word (たのいそうに → 楽しい) when nothing else in the line was understood.
 
 Only kana runs that UniDic broke into one-kana pieces or could not read are tried (a word it
-knows is no typo). The run, without the manner ending typed after it (そうに, な感じで, して
+knows is no typo) — except near a reduplicated word (いらいいら, どきどいき): two equal halves
+are distinct enough to guess even where UniDic read the run as words. The run, without the manner ending typed after it (そうに, な感じで, して
 歩いて …), is compared with the kana spelling of every lexicon headword and alias, and with an
 adjective's stem (たのしい → たのし): one edit (a kana left out, added, swapped or changed) on a
 word of four or more kana. It is read as that word only when every nearest word has the same
@@ -61,15 +62,22 @@ def _lexicon_words(lexicon: Any) -> tuple[tuple[str, str, str], ...]:
     return tuple(rows)
 
 
+def _reduplicated(kana: str) -> bool:
+    """A mimetic reduplication (いらいら, どきどき): two equal halves of two kana or more."""
+    half = len(kana) // 2
+    return len(kana) % 2 == 0 and half >= 2 and kana[:half] == kana[half:]
+
+
 def _broken(tokens: Sequence[Token]) -> bool:
     return any(t.unknown or (len(t.surface) == 1 and t.pos not in ("助詞", "助動詞", "補助記号")) for t in tokens)
 
 
 def read_typo(kana_text: str, tokens: Sequence[Token], lexicon: Any) -> tuple[str, str, str] | None:
     """``(typed run, headword, basic)`` for a mistyped feeling word, or ``None`` (module docstring)."""
-    if not _broken(tokens):
-        return None
+    broken = _broken(tokens)
     spellings = _spellings(_lexicon_words(lexicon))
+    if not broken:  # UniDic read the run as words (いらいいら → 以来 + 等): only a reduplication is
+        spellings = {k: v for k, v in spellings.items() if _reduplicated(k)}  # distinct enough to guess
     for run in _KANA_RUN_RE.findall(to_hiragana(kana_text)):
         cores = {run} | {run[: -len(e)] for e in _ENDINGS if run.endswith(e) and len(run) - len(e) >= MIN_KANA - 1}
         near = {hit for core in cores for form, hits in spellings.items()
