@@ -93,8 +93,32 @@ def find_actions(tokens: Sequence[Token], sigs: Sequence[Sig], tables: Tables) -
     from actorsh.nlu.acts import is_final
 
     rules = _by_kind(tables).get("action", [])
-    return [(rules[n], span) for n, span in find_rules(sigs, ruleset(tables, "gait:action"))
-            if is_final(tokens, sigs[span[-1]].index, walking=True)]
+    found = []
+    for n, span in find_rules(sigs, ruleset(tables, "gait:action")):
+        end = sigs[span[-1]].index
+        if is_final(tokens, end, walking=True):
+            found.append((rules[n], span))
+            continue
+        verb = _object_of_request(tokens, end)
+        if verb is not None:  # the words of how belong to the object (照明を暗くして: not a sad walk)
+            found.append((rules[n], span + [k for k, sig in enumerate(sigs) if end < sig.index <= verb]))
+    return found
+
+
+def _object_of_request(tokens: Sequence[Token], index: int) -> int | None:
+    """Position of the line's final request verb when the word at ``index`` is its object
+    (服を赤くして, 照明を暗くして: を, at most a few words of how, the verb), else ``None``."""
+    from actorsh.nlu.acts import is_final
+
+    if index + 1 >= len(tokens) or tokens[index + 1].surface != "を":
+        return None
+    for j in range(index + 2, min(len(tokens), index + 5)):
+        token = tokens[j]
+        if token.pos == "動詞":
+            return j if is_final(tokens, j) else None
+        if token.pos not in ("形容詞", "副詞", "形状詞", "助動詞", "助詞"):
+            return None
+    return None
 
 
 def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
