@@ -143,10 +143,12 @@ _SPACE_BREAK_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々]) (?=[ぁ-ゖァ
 _RESPLITS: tuple[tuple[re.Pattern[str], str], ...] = (
     (re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?<![にへ])はいら(?=な|ん|ね)"), "は要ら"),
     (re.compile(r"(?<=[一二三1-9])段落と(?=[しすさせそ])"), "段階落と"),
+    (re.compile(r"([ぁ-ゖ]{2,}[ういよ])\1"), r"\1、\1"),
 )
 """Words UniDic joins wrongly, parted by rewriting: 「ウキウキはいらない」 is read as one verb 入る
 (enter) — outside 「…にはいらない」 it is は＋要らない, a negation of what precedes it; 「トーンを
-一段落として」 is read as 一段落 (a pause) — before と＋し/す it is 一段＋落とす."""
+一段落として」 is read as 一段落 (a pause) — before と＋し/す it is 一段＋落とす; a word said twice
+(ちがうちがう, いいよいいよ) is parted like 「ちがう、ちがう」 (not ち|が|うち|が|う)."""
 
 _RHETORICAL_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?:ん|の)?(?:じゃない|じゃん|ではない)(?:かな|か)?[?？]$")
 """〜んじゃない？ at the end of a line: an assertion put as a question (いいんじゃない？ = it is good)."""
@@ -367,6 +369,7 @@ def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> 
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
                     intensity=reading.degree.factor)
     if acts.intent == "feedback" and not acts.weak:
+        acts = _intensified(acts, reading, named)
         if feeling.kind in ("mixed", "ask", "negation") or not named:
             fields = {k: v for k, v in fields.items() if k in ("intensity", "excluded")}
             fields["negated"] = feeling.kind == "negation"
@@ -433,6 +436,16 @@ def _toned_down(tokens: Any) -> bool:
 def _looks_suffix(tokens: Any, i: int) -> bool:
     """The そう of 嬉しそう (after a stem), not the extent word of 「そう怒らないで」."""
     return tokens[i].surface == "そう" and i > 0 and tokens[i - 1].pos in ("形容詞", "動詞", "形状詞")
+
+
+def _intensified(acts: Acts, reading: Reading, named: bool) -> Acts:
+    """「かなり違う」「だいぶ異なります」: a strong degree word right before a medium feedback phrase
+    makes it coarse (the walk is far off), when no feeling is named for the degree to scale."""
+    if acts.feedback != "medium" or named or reading.degree.factor < 1.3 or not acts.positions:
+        return acts
+    if max(reading.degree.positions, default=-2) == min(acts.positions) - 1:
+        return replace(acts, feedback="coarse")
+    return acts
 
 
 def _topic_rejected(tokens: Any, acts: Acts) -> bool:

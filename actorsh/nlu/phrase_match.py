@@ -239,11 +239,14 @@ def is_derived(tokens: Sequence[Token], i: int, *, seems: bool = True) -> bool:
     return following is not None and following.pos2 in kinds
 
 
-def _covers_whole(rule: PhraseRule, sigs: Sequence[Sig], fillers: frozenset[str]) -> list[int] | None:
+def _covers_whole(rule: PhraseRule, sigs: Sequence[Sig], fillers: frozenset[str],
+                  scored: frozenset[int] = frozenset()) -> list[int] | None:
     """Sig positions of a whole-line match: the rule covers every sig that is not a filler
     (fillers may stand anywhere around it: 「うん、これ」 is 此れ though 此れ is a filler too);
-    the rule's own filler elements may be missing from the line (一度 for もう 一度)."""
-    filler = lambda sig: bool(sig.keys & fillers)  # noqa: E731
+    the rule's own filler elements may be missing from the line (一度 for もう 一度). For an
+    accepting rule a score given beside it (``scored`` token positions: 3点, 2点くらい) is a filler too."""
+    scored = scored if rule.act in ("accept", "positive") else frozenset()
+    filler = lambda sig: bool(sig.keys & fillers) or sig.index in scored  # noqa: E731
     bare = tuple(e for e in rule.pattern if not (e.keys & fillers))
     for pattern in (rule.pattern, bare):
         if not pattern:
@@ -300,14 +303,25 @@ def find_phrases(tokens: Sequence[Token], tables: Tables, sigs: Sequence[Sig] | 
         return []
     fillers = FILLER_LEMMAS | tables.fillers
     present = frozenset().union(*(s.keys for s in sigs))
+    scored = _score_positions(sigs)
     for rule in _whole_rules(tables, present, fillers):
-        span = _covers_whole(rule, sigs, fillers)
+        span = _covers_whole(rule, sigs, fillers, scored)
         if span is not None and not any(is_derived(tokens, sigs[i].index) for i in span):
             return [PhraseMatch(rule, tuple(sigs[i].index for i in span))]
     partial = [rule for rule in tables.phrases if not rule.whole]
     filler = lambda sig: bool(sig.keys & fillers)  # noqa: E731 — 全然イメージと違う is 全然違う
     return [PhraseMatch(partial[number], tuple(sigs[i].index for i in span))
             for number, span in find_rules(sigs, ruleset(tables, "phrases"), transparent=filler)]
+
+
+def _score_positions(sigs: Sequence[Sig]) -> frozenset[int]:
+    """Token positions of a score (3点, ２点くらい, 満点): a number with 点, and 点 itself."""
+    found: set[int] = set()
+    for k, sig in enumerate(sigs):
+        after = sigs[k + 1] if k + 1 < len(sigs) else None
+        if sig.token.surface.isdigit() and after is not None and after.token.surface == "点":
+            found.update((sig.index, after.index))
+    return frozenset(found)
 
 
 _BOUNDARY_SURFACES = frozenset("、。,.!?！？;；:：…・")
