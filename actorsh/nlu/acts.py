@@ -217,6 +217,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
                     judged=positions - _more_positions(sigs))
     if strong_feedback:
         level = max((m.rule.value for m in strong_feedback), key=FEEDBACK_RANK.__getitem__)
+        if any(_not_quite(tokens, m.indices[-1]) for m in strong_feedback):
+            level = _WEAKER.get(level, level)  # 「全然違うってわけじゃない」: not that far off
         return Acts("feedback", level, positions=positions)
     if "concede" in found:
         return Acts("feedback", "fine", positions=positions)
@@ -230,6 +232,20 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     if weak:
         return Acts(None, "fine", weak=True, positions=positions)
     return Acts(positions=positions)
+
+
+_WEAKER = {"coarse": "medium", "medium": "fine"}
+
+
+def _not_quite(tokens: Sequence[Token], index: int) -> bool:
+    """〜ってわけじゃない / 〜というわけではない / 〜とまでは言わない after the word at ``index``:
+    the judgement is denied in part (one level weaker), not in full."""
+    rest = [t for t in tokens[index + 1 : index + 8] if t.pos not in ("補助記号",)]
+    lemmas = [(t.lemma or t.surface) for t in rest]
+    if "訳" in lemmas:
+        after = lemmas[lemmas.index("訳") + 1:]
+        return any(is_negation(t) for t in rest[lemmas.index("訳") + 1:]) and "が" not in after[:1]
+    return bool({"迄", "まで"} & set(lemmas[:3])) and "言う" in lemmas and any(is_negation(t) for t in rest)
 
 
 def _compared_to(tokens: Sequence[Token], index: int) -> bool:

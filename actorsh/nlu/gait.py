@@ -96,6 +96,8 @@ def find_actions(tokens: Sequence[Token], sigs: Sequence[Sig], tables: Tables) -
     found = []
     for n, span in find_rules(sigs, ruleset(tables, "gait:action")):
         end = sigs[span[-1]].index
+        if _passive(tokens, end):
+            continue  # 姉に食べられた: something done to someone, not a request to do it
         if is_final(tokens, end, walking=True):
             found.append((rules[n], span))
             continue

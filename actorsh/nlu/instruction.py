@@ -290,10 +290,10 @@ def _parse(
 
 def _posture_line(tokens: Any, tables: Tables) -> bool:
     """The whole line is a posture request (胸を張って, 肩をすくめて): a gait change, not the word's
-    feeling (a mimetic like のろのろ stays a feeling word: no verb)."""
+    feeling (a mimetic adverb like のろのろ stays a feeling word)."""
     sigs = significant(tokens, tables.dialect)
     gait = find_gait(tokens, sigs, clause_ids(tokens), tables, set(), actions=False)
-    return bool(gait.changes) and gait.positions >= {s.index for s in sigs} and any(t.pos == "動詞" for t in tokens)
+    return bool(gait.changes) and gait.positions >= {s.index for s in sigs} and any(t.pos in ("動詞", "名詞") for t in tokens)
 
 
 _ADDRESSEE = frozenset({"君", "あなた", "貴方", "御前", "お前", "きみ", "アクター"})
@@ -364,6 +364,13 @@ def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> 
     named = feeling.kind == "one"
     if acts.intent in ("undo", "replay", "command") and not named:
         return _act_instruction(done, acts)
+    if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts) \
+            and _opposite(tokens, acts):  # 「嬉しいのとは逆の感じで」: a direction away from joy, not a verdict
+        others = tuple(b for b in ("joy", "sad", "angry", "fear") if b != feeling.basic)
+        return done("emotion", negated=True, excluded=(str(feeling.basic),), intensity=reading.degree.factor,
+                    choices=others, unknown_word=None,
+                    question=questions.negated("".join(t.surface for t in tokens[: max(acts.positions) + 1]),
+                                               str(feeling.basic), others))
     if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts):
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
@@ -402,6 +409,8 @@ def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> 
     if acts.weak:
         return done("feedback", feedback="fine")
     if reading.degree.factor != 1.0 and not reading.unknown:
+        if _exclaimed(tokens, reading):  # 「へー、すごいね」: praise, not 「もっと」
+            return done("unknown", reply="chitchat", question=questions.chitchat_line())
         return done("emotion", intensity=reading.degree.factor)
     if feeling.kind == "none" and acts.intent is None and not reading.gait.actions:
         found = typo()  # たのいそうに: one kana off 楽しい
@@ -446,6 +455,25 @@ def _intensified(acts: Acts, reading: Reading, named: bool) -> Acts:
     if max(reading.degree.positions, default=-2) == min(acts.positions) - 1:
         return replace(acts, feedback="coarse")
     return acts
+
+
+def _exclaimed(tokens: Any, reading: Reading) -> bool:
+    """The only degree word is an adjective said as the line's predicate (すごいね, すごーい！):
+    an exclamation about the walk, not a request for more."""
+    positions = sorted(reading.degree.positions)
+    if not positions or any(tokens[i].pos != "形容詞" or not (tokens[i].c_form or "").startswith("終止")
+                            for i in positions):
+        return False  # すごく alone (連用形) still asks for more
+    return all(t.pos in ("補助記号", "感動詞") or (t.pos == "助詞" and t.pos2 == "終助詞")
+               for t in tokens[positions[-1] + 1:])
+
+
+_OPPOSITES = frozenset({"逆", "真逆", "正反対", "正", "反対", "裏腹"})
+
+
+def _opposite(tokens: Any, acts: Acts) -> bool:
+    """The feedback phrase is "the opposite" (逆, 正反対): said of a feeling named, it is a direction."""
+    return all((tokens[i].lemma or tokens[i].surface) in _OPPOSITES for i in acts.positions)
 
 
 def _topic_rejected(tokens: Any, acts: Acts) -> bool:

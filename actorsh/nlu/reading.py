@@ -223,9 +223,9 @@ def _hopes(mentions: list[Mention], hits: list[Hit], tokens: Sequence[Token]) ->
 
 
 def _body_phrase(tokens: Sequence[Token], hit: Hit) -> bool:
-    """A posture verb (胸を張る, 肩をすくめる, うつむく), unlike a manner word (とぼとぼ, どすどす:
-    the paper's mimetic feeling words stay feelings)."""
-    return any(tokens[i].pos == "動詞" for i in _covered(list(hit.units)))
+    """A posture named by a noun or a verb (胸を張る, 猫背, うつむく), unlike a mimetic manner adverb
+    (とぼとぼ, どすどす: the paper's mimetic feeling words stay feelings)."""
+    return any(tokens[i].pos in ("動詞", "名詞") for i in _covered(list(hit.units)))
 
 
 def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
