@@ -3,8 +3,11 @@
 Run::
 
     .venv/bin/python benchmarks/nlu_directions.py [FILE.tsv ...] [--first うきうき] [--seed 1] [--json]
+    .venv/bin/python benchmarks/nlu_directions.py --all [/work/blind2/directions_dev2_levels.tsv]
 
-``FILE.tsv`` defaults to ``tests/nlu/directions_dev.tsv`` (columns
+``FILE.tsv`` defaults to ``tests/nlu/directions_dev.tsv``; ``--all`` scores every table
+``tests/nlu/directions_dev*.tsv`` (dev, dev3) and any FILE.tsv given, each on its own, and ends
+with one summary line per table (columns
 ``id kind text intent basic feedback degree adjust note``, tab-separated; its README is the
 one beside the blind set). Each line is run through a fresh shell assembled exactly as
 ``actorsh --script - --json --seed 1`` assembles it (:func:`actorsh.shell.main.build_shell`,
@@ -353,16 +356,33 @@ def report(outcomes: list[Outcome], out: Any = sys.stdout) -> dict[str, Any]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("files", nargs="*", type=Path, default=[DEFAULT_FILE])
+    parser.add_argument("files", nargs="*", type=Path, default=[])
+    parser.add_argument("--all", action="store_true",
+                        help="every development table tests/nlu/directions_dev*.tsv (and FILE.tsv given), "
+                             "each scored on its own, then a summary line per table")
     parser.add_argument("--first", default="うきうき", help="the line that shows the first walk")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--json", action="store_true", help="print the numbers as JSON at the end")
     args = parser.parse_args(argv)
-    rows = [row for path in args.files for row in read_rows(path)]
-    outcomes = run_rows(rows, args.first, args.seed)
-    numbers = report(outcomes)
+    if not args.all:
+        rows = [row for path in (args.files or [DEFAULT_FILE]) for row in read_rows(path)]
+        numbers = report(run_rows(rows, args.first, args.seed))
+        if args.json:
+            print(json.dumps(numbers, ensure_ascii=False))
+        return 0
+    tables = sorted(DEFAULT_FILE.parent.glob("directions_dev*.tsv")) + list(args.files)
+    summary: dict[str, dict[str, Any]] = {}
+    for path in tables:
+        print(f"\n=== {path.name} ===")
+        summary[path.name] = report(run_rows(read_rows(path), args.first, args.seed))
+    print("\nsummary")
+    for name, numbers in summary.items():
+        n = numbers["n"]
+        print(f"  {name:<34} n={n:>4}  understood {100 * numbers['understood'] / n:5.1f}%  "
+              f"questions {numbers['question']:>3}  partial {numbers['partial']:>3}  "
+              f"wrong {numbers['wrong']:>3} ({100 * numbers['wrong'] / n:.1f}%)")
     if args.json:
-        print(json.dumps(numbers, ensure_ascii=False))
+        print(json.dumps(summary, ensure_ascii=False))
     return 0
 
 

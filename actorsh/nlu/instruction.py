@@ -366,6 +366,9 @@ def _decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> 
         return _act_instruction(done, acts)
     if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts) \
             and _opposite(tokens, acts):  # 「嬉しいのとは逆の感じで」: a direction away from joy, not a verdict
+        if feeling.basic in _OPPOSITE_BASIC:  # joy and sadness are each other's opposite
+            return done("emotion", basic=_OPPOSITE_BASIC[feeling.basic], match="lemma",
+                        excluded=(str(feeling.basic),), intensity=reading.degree.factor)
         others = tuple(b for b in ("joy", "sad", "angry", "fear") if b != feeling.basic)
         return done("emotion", negated=True, excluded=(str(feeling.basic),), intensity=reading.degree.factor,
                     choices=others, unknown_word=None,
@@ -468,6 +471,8 @@ def _exclaimed(tokens: Any, reading: Reading) -> bool:
                for t in tokens[positions[-1] + 1:])
 
 
+_OPPOSITE_BASIC = {"joy": "sad", "sad": "joy"}
+"""The opposite of a feeling, where there is one (anger and fear have none: 「怒ってるのと逆」 only rules anger out)."""
 _OPPOSITES = frozenset({"逆", "真逆", "正反対", "正", "反対", "裏腹"})
 
 

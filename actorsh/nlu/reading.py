@@ -215,6 +215,20 @@ def _attributive(tokens: Sequence[Token], hit: Hit) -> bool:
     return False
 
 
+_CONTRAST = frozenset({"けど", "けれど", "けれども", "だけど", "が", "のに", "ものの", "でも"})
+
+
+def _contrasted_events(tokens: Sequence[Token], strong_hits: list[Hit], cues: list[tuple[Unit, Any]]) -> set[int]:
+    """Units of events (weight 2) that a concessive sets against a feeling named in another clause
+    (悲しいけど合格した, 合格したけど寂しい): the line holds both feelings — asked, not one walked."""
+    if not strong_hits or not any(t.surface in _CONTRAST and t.pos in ("助詞", "接続詞") for t in tokens):
+        return set()
+    clauses = {u.clause for h in strong_hits for u in h.units}
+    basics = {h.resolution.basic for h in strong_hits} | {b for h in strong_hits for b in h.resolution.choices}
+    return {id(unit) for unit, entry in cues if entry.weight >= 2 and unit.clause not in clauses
+            and not set(entry.basics) & basics}
+
+
 def _hopes(mentions: list[Mention], hits: list[Hit], tokens: Sequence[Token]) -> list[Mention]:
     """A line that says what happened (a cue of weight 2): a feeling word describing a noun of
     it (楽しみにしてたライブが中止になった) was the hope, not the outcome — the events decide."""
@@ -290,7 +304,9 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     weak_hits, unresolved = resolve_units(tokens, left, index, learned, mlask, "weak")
     mentions = [_mention(h, STRONG, tokens, typed) for h in strong_hits] + \
         [_mention(h, WEAK, tokens, typed) for h in weak_hits]
-    mentions += [Mention(entry.basics, None, "situation", unit.surface, CUE, negated=False, weight=entry.weight)
+    contrasted = _contrasted_events(tokens, strong_hits, cues)
+    mentions += [Mention(entry.basics, None, "situation", unit.surface, STRONG if id(unit) in contrasted else CUE,
+                         negated=False, weight=entry.weight)
                  for unit, entry in cues] + kaomoji
     if any(entry.weight >= 2 for _, entry in cues):
         mentions = _hopes(mentions, strong_hits + weak_hits, tokens)

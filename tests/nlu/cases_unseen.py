@@ -128,4 +128,67 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     # --- small talk about the person's own state ---
     ("ちょっと休憩しよう", {"intent": Q, "reply": "chitchat"}),
     ("お腹減ったなあ", {"intent": Q, "reply": "chitchat"}),
+    # === issue 15, generalisation round: lines of our own for each mechanism (in no direction set) ===
+    # --- negation scope: 〜はいらない (UniDic reads はいら as 入る), 〜はもういい (いい read as 言う),
+    #     〜そうじゃなくていい negates (そう is no extent word), そんなに/あんまり〜ないで tones down ---
+    ("イライラはいらないよ", {"intent": E, "negated": True, "excluded": ["angry"]}),
+    ("悲しそうじゃなくていいよ", {"intent": E, "negated": True, "excluded": ["sad"]}),
+    ("怯えるのはもういい、明るくして", {"intent": E, "basic": "joy", "excluded": ["fear"]}),
+    ("あんまりしょげないで", {"intent": E, "basic": "sad", "negated": False}),
+    ("そこまでイライラしないで", {"intent": E, "basic": "angry", "intensity": 0.7}),
+    ("部屋にはいらない", {"intent": Q}),
+    # --- posture phrases (a noun or verb the gait table reads whole) adjust the walk shown;
+    #     mimetic adverbs and feeling idioms stay feelings ---
+    ("うつむいて歩いて", {"intent": J, "adjust": {"head_pitch": 1.0}, "basic": "sad"}),
+    ("顎を引いて胸を張って", {"intent": J, "adjust": {"head_pitch": 1.0, "trunk_lean": -1.0}}),
+    ("嬉しそうに背中を丸めて", {"intent": E, "basic": "joy", "adjust": {"trunk_lean": 1.0}}),
+    ("猫背で", {"intent": J, "adjust": {"trunk_lean": 1.0}}),
+    ("のろのろ", {"intent": E, "basic": "sad"}),
+    ("肩を落として", {"intent": E, "basic": "sad"}),
+    # --- degree paraphrases: steps, shares, もう一声 alone, acting verbs ---
+    ("ボリュームを一段落として", {"intent": E, "basic": None, "intensity": 0.7}),
+    ("テンションを二段階上げて", {"intent": E, "basic": None, "intensity": 1.3}),
+    ("二割増しで", {"intent": E, "basic": None, "intensity": 1.3}),
+    ("一割減で", {"intent": E, "basic": None, "intensity": 0.75}),
+    ("全力でやって", {"intent": E, "basic": None, "intensity": 1.5}),
+    ("軽めにやって", {"intent": E, "basic": None, "intensity": 0.7}),
+    ("もう一声！", {"intent": E, "basic": None, "intensity": 1.25}),
+    ("悪くない、もう一声", {"intent": F, "feedback": "refine"}),
+    ("一段落したら", {"intent": Q}),
+    # --- undo to an earlier walk judged better; the first walk by other words; 前より… is no undo ---
+    ("前の前がよかった", {"intent": U, "undo_steps": 2}),
+    ("三個前のほうがマシだった", {"intent": U, "undo_steps": 3}),
+    ("振り出しに戻して", {"intent": U, "undo_steps": "first"}),
+    ("さっきより近い", {"intent": Q}),
+    # --- questions about the shell never act ---
+    ("絵文字って通じるの？", {"intent": X}),
+    ("関西弁でもわかる？", {"intent": X}),
+    ("どこまで戻せる？", {"intent": X}),
+    ("どんな単語なら使える？", {"intent": X}),
+    ("三つ前に戻せる？", {"intent": U, "undo_steps": 3}),
+    # --- keigo leave-taking, hedged accepts with a score, a verdict made stronger or weaker ---
+    ("今日はこれで失礼します", {"intent": C, "command": "quit"}),
+    ("まあこれでいいか、3点", {"intent": A, "score": 3}),
+    ("まぁ一応これで。4点", {"intent": A, "score": 4}),
+    ("だいぶ違う", {"intent": F, "feedback": "coarse"}),
+    ("ちがうちがう、もっと怒って", {"intent": F, "feedback": "coarse", "basic": "angry"}),
+    ("ちょっと違うってわけでもない", {"intent": F, "feedback": "fine"}),
+    ("全然違うとまでは言わない", {"intent": F, "feedback": "medium"}),
+    # --- out of scope: the object of a request that is not the walk; other actions ---
+    ("照明を暗くして", {"intent": Q, "reply": "scope", "choices": []}),
+    ("側転しながら歩いて", {"intent": Q, "reply": "scope", "choices": []}),
+    ("プリンを妹に食べられた", {"intent": E, "basic": "angry"}),
+    # --- situations against a feeling named: both, asked; the opposite of joy or sadness ---
+    ("嬉しいけど試験に落ちた", {"intent": Q, "choices": ["joy", "sad"]}),
+    ("合格したけど寂しい", {"intent": Q, "choices": ["joy", "sad"]}),
+    ("悲しいのとは正反対で", {"intent": E, "basic": "joy", "excluded": ["sad"]}),
+    ("怒ってるのとは逆で", {"intent": E, "negated": True, "excluded": ["angry"]}),
+    ("へえ、すごいね", {"intent": Q, "reply": "chitchat"}),
+    ("すごく", {"intent": E, "basic": None, "intensity": 1.4}),
+    # --- typing slips: a long いい, swapped keys, a reduplication one kana off ---
+    ("これでいいいね", {"intent": A}),
+    ("ゆっくいr", {"intent": J, "adjust": {"speed": -1.0}}),
+    ("かなしいs", {"intent": E, "basic": "sad"}),
+    ("おどおおど", {"intent": E, "basic": "fear", "match": "typo"}),
+    ("アンコール！", {"intent": R}),
 ]
