@@ -191,4 +191,7 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     ("かなしいs", {"intent": E, "basic": "sad"}),
     ("おどおおど", {"intent": E, "basic": "fear", "match": "typo"}),
     ("アンコール！", {"intent": R}),
+    # --- そろそろ is slow only with a walk; alone it is a time word, never asked about ---
+    ("そろそろ歩いてみて", {"intent": J, "adjust": {"speed": -1.0}}),
+    ("そろそろ", {"intent": Q, "reply": "prompt", "choices": []}),
 ]
