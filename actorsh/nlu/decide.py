@@ -1,0 +1,198 @@
+"""Decide what one line asks for, from its control phrases (:class:`~actorsh.nlu.acts.Acts`) and its
+feelings, gait and degree (:class:`~actorsh.nlu.reading.Reading`) — step 6 of
+:mod:`actorsh.nlu.instruction` (``docs/nlu.md`` has the order and the tables).
+
+Every function here builds its answer through ``done(intent, **fields)``, the parser's
+constructor of :class:`~actorsh.nlu.instruction.Instruction` (it also records the trace).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Any
+
+from actorsh.nlu import questions
+from actorsh.nlu.acts import Acts
+from actorsh.nlu.mentions import Feeling
+from actorsh.nlu.reading import Reading
+
+
+def act_instruction(done: Any, acts: Acts) -> Any:
+    if acts.intent == "feedback":
+        return done("feedback", feedback=acts.feedback)
+    if acts.intent == "command":
+        return done("command", command=acts.command)
+    if acts.intent == "undo":
+        return done("undo", command="undo", undo_steps=acts.steps or 1)
+    if acts.intent == "replay":
+        return done("replay", command="replay")
+    if acts.intent == "chitchat":
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())
+    return done("accept", score=acts.score)
+
+
+def _feeling_fields(feeling: Feeling, reading: Reading) -> dict[str, Any]:
+    intensity = reading.degree.factor
+    if feeling.factor != 1.0:
+        intensity = round(min(1.5, max(0.5, intensity * feeling.factor)), 3)
+    fields: dict[str, Any] = {"intensity": intensity, "excluded": feeling.excluded,
+                              "adjust": tuple(reading.gait.changes.items())}
+    if feeling.kind == "one":
+        fields.update(word=feeling.word, basic=feeling.basic, match=feeling.match)
+    elif feeling.kind in ("mixed", "ask"):
+        text = questions.mixed(feeling.choices) if feeling.kind == "mixed" else \
+            questions.closer_to(feeling.phrase, feeling.choices)
+        fields.update(question=text, choices=feeling.choices, reply="word",
+                      unknown_word=feeling.phrase if feeling.kind == "ask" else None)
+    return fields
+
+
+def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> Any:
+    feeling = reading.feeling
+    fields = _feeling_fields(feeling, reading)
+    named = feeling.kind == "one"
+    if acts.intent in ("undo", "replay", "command") and not named:
+        return act_instruction(done, acts)
+    if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts) \
+            and _opposite(tokens, acts):  # 「嬉しいのとは逆の感じで」: a direction away from joy, not a verdict
+        if feeling.basic in _OPPOSITE_BASIC:  # joy and sadness are each other's opposite
+            return done("emotion", basic=_OPPOSITE_BASIC[feeling.basic], match="lemma",
+                        excluded=(str(feeling.basic),), intensity=reading.degree.factor)
+        others = tuple(b for b in ("joy", "sad", "angry", "fear") if b != feeling.basic)
+        return done("emotion", negated=True, excluded=(str(feeling.basic),), intensity=reading.degree.factor,
+                    choices=others, unknown_word=None,
+                    question=questions.negated("".join(t.surface for t in tokens[: max(acts.positions) + 1]),
+                                               str(feeling.basic), others))
+    if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts):
+        # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
+        return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
+                    intensity=reading.degree.factor)
+    if acts.intent == "feedback" and not acts.weak:
+        acts = _intensified(acts, reading, named)
+        if feeling.kind in ("mixed", "ask", "negation") or not named:
+            fields = {k: v for k, v in fields.items() if k in ("intensity", "excluded")}
+            fields["negated"] = feeling.kind == "negation"
+        return done("feedback", feedback=acts.feedback, **fields)
+    if named:
+        return done("emotion", **fields)
+    if feeling.kind in ("mixed", "ask"):
+        return done("unknown", **fields)
+    if feeling.kind == "negation" and len(feeling.excluded) == 1 and _toned_down(tokens):
+        # 「そんなにはしゃがなくていい」: not "anything but joy" — the same feeling, less of it
+        return done("emotion", basic=feeling.excluded[0], match="lemma",
+                    intensity=round(max(0.5, TONE_DOWN * reading.degree.factor), 3))
+    if feeling.kind == "negation":
+        return done("emotion", negated=True, excluded=feeling.excluded, intensity=reading.degree.factor,
+                    choices=feeling.choices, unknown_word=feeling.phrase,
+                    question=questions.negated(feeling.phrase, feeling.excluded[0], feeling.choices)
+                    if feeling.excluded else None)
+    if reading.gait.actions and not reading.gait.changes:
+        return _unknown(done, reading, tokens)  # 「ちょっと踊ってみてよ」: another action, whatever its degree
+    if reading.gait.changes:
+        posture = reading.postures[0] if reading.postures else None  # the feeling to show when no walk is
+        return done("adjust", adjust=tuple(reading.gait.changes.items()), intensity=reading.degree.factor,
+                    word=None if posture is None else posture.word,
+                    basic=None if posture is None else posture.basics[0],
+                    match=None if posture is None else posture.match)
+    if reading.degree.directed and not reading.unknown:  # 「もうちょい大げさに」: a degree, not 「もう少し」
+        return done("emotion", intensity=reading.degree.factor)
+    if acts.intent in ("accept", "chitchat") or (acts.intent == "feedback" and acts.weak):
+        return act_instruction(done, acts)
+    if acts.weak:
+        return done("feedback", feedback="fine")
+    if reading.degree.factor != 1.0 and not reading.unknown:
+        if _exclaimed(tokens, reading):  # 「へー、すごいね」: praise, not 「もっと」
+            return done("unknown", reply="chitchat", question=questions.chitchat_line())
+        return done("emotion", intensity=reading.degree.factor)
+    if feeling.kind == "none" and acts.intent is None and not reading.gait.actions:
+        found = typo()  # たのいそうに: one kana off 楽しい
+        if found is not None:
+            return done("emotion", word=found[1], basic=found[2], match="typo", typo=found[0])
+    return _unknown(done, reading, tokens)
+
+
+TONE_DOWN = 0.7
+"""「そこまで落ち込まなくていい」: the feeling at 0.7 (like 少し)."""
+_EXTENT = frozenset({"そんな", "そんなに", "そこ", "あんな", "あんなに", "こんな", "こんなに", "其れ程", "それほど",
+                     "そう", "然う", "余り", "あまり", "あんまり", "其処"})
+
+
+def _toned_down(tokens: Any) -> bool:
+    """An extent word (そんなに, そこまで, あまり) and 〜なくていい / 〜なくてもいい: less, not not."""
+    surfaces = [t.surface for t in tokens]
+    extent = any(((t.lemma or "") in _EXTENT or t.surface in _EXTENT) and not _looks_suffix(tokens, i)
+                 for i, t in enumerate(tokens))
+    if not extent:
+        return False
+    for i, surface in enumerate(surfaces[:-1]):
+        if surface == "ない" and surfaces[i + 1] == "で" and tokens[i].pos == "助動詞":
+            return True  # 「そんなに浮かれないで」: don't be so … = less
+        if surface == "なく" and i + 2 < len(tokens) and surfaces[i + 1] == "て":
+            rest = [t for t in tokens[i + 2 : i + 4] if t.surface != "も"]
+            if rest and (rest[0].lemma or "") in ("良い", "言う"):
+                return True
+    return False
+
+
+def _looks_suffix(tokens: Any, i: int) -> bool:
+    """The そう of 嬉しそう (after a stem), not the extent word of 「そう怒らないで」."""
+    return tokens[i].surface == "そう" and i > 0 and tokens[i - 1].pos in ("形容詞", "動詞", "形状詞")
+
+
+def _intensified(acts: Acts, reading: Reading, named: bool) -> Acts:
+    """「かなり違う」「だいぶ異なります」: a strong degree word right before a medium feedback phrase
+    makes it coarse (the walk is far off), when no feeling is named for the degree to scale."""
+    if acts.feedback != "medium" or named or reading.degree.factor < 1.3 or not acts.positions:
+        return acts
+    if max(reading.degree.positions, default=-2) == min(acts.positions) - 1:
+        return replace(acts, feedback="coarse")
+    return acts
+
+
+def _exclaimed(tokens: Any, reading: Reading) -> bool:
+    """The only degree word is an adjective said as the line's predicate (すごいね, すごーい！):
+    an exclamation about the walk, not a request for more."""
+    positions = sorted(reading.degree.positions)
+    if not positions or any(tokens[i].pos != "形容詞" or not (tokens[i].c_form or "").startswith("終止")
+                            for i in positions):
+        return False  # すごく alone (連用形) still asks for more
+    return all(t.pos in ("補助記号", "感動詞") or (t.pos == "助詞" and t.pos2 == "終助詞")
+               for t in tokens[positions[-1] + 1:])
+
+
+_OPPOSITE_BASIC = {"joy": "sad", "sad": "joy"}
+"""The opposite of a feeling, where there is one (anger and fear have none: 「怒ってるのと逆」 only rules anger out)."""
+_OPPOSITES = frozenset({"逆", "真逆", "正反対", "正", "反対", "裏腹"})
+
+
+def _opposite(tokens: Any, acts: Acts) -> bool:
+    """The feedback phrase is "the opposite" (逆, 正反対): said of a feeling named, it is a direction."""
+    return all((tokens[i].lemma or tokens[i].surface) in _OPPOSITES for i in acts.positions)
+
+
+def _topic_rejected(tokens: Any, acts: Acts) -> bool:
+    """「Xのは違う」「Xって違う」: the feedback phrase follows a topic marker after the feeling."""
+    start = min(acts.positions, default=0)
+    before = [t.surface for t in tokens[max(0, start - 2):start]]
+    return bool(before) and before[-1] in ("は", "って")
+
+
+def _unknown(done: Any, reading: Reading, tokens: Any) -> Any:
+    actions = [a for a in reading.gait.actions]
+    if actions:
+        return done("unknown", reply="scope", question=questions.scope_line(actions[0].param))
+    if reading.askable is not None:
+        word = reading.askable
+        return done("unknown", reply="word", question=questions.unknown_word(word), unknown_word=word,
+                    choices=("joy", "sad", "angry", "fear"))
+    if reading.request:
+        return done("unknown", reply="scope", question=questions.scope_line())
+    if reading.degree.factor != 1.0:
+        return done("unknown", reply="degree", intensity=reading.degree.factor,
+                    question=questions.degree_without_feeling())
+    if reading.statement:
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())
+    return done("unknown", reply="prompt", question=questions.general_prompt())
+
+
+__all__ = ["act_instruction", "decide", "TONE_DOWN"]
