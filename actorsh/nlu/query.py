@@ -31,6 +31,8 @@ _REQUEST = frozenset({"願う", "頂く", "頂ける", "貰う", "もらえる",
 _WH = frozenset({"何処", "どこ", "何", "なに", "幾つ", "いくつ", "どれ", "どの", "どんな", "いつ", "何時", "どれ位",
                  "どれくらい", "どのくらい", "どの位"})
 """Question words: with a potential verb (どこまで戻れるの？) the line asks about the shell."""
+_HUMBLE = frozenset({"拝見", "拝聴", "拝借"})
+"""Humble verb nouns: 〜できますか after one asks for the act (もう一度拝見できますか), not about ability."""
 _UNDERSTOOD = frozenset({"通ずる", "通じる", "分かる", "解る", "判る", "伝わる", "理解", "認識", "読める",
                          "対応", "反応", "効く", "受け付ける"})
 """Verbs of being understood or accepted (顔文字でも通じる？, 方言でもわかる？): a question about input."""
@@ -89,6 +91,8 @@ def _adverbial_ability(tokens: Sequence[Token]) -> bool:
             before = tokens[i - 1]
             if (before.surface == "に" and before.pos == "助動詞") or before.pos == "副詞" or (
                     before.pos == "形容詞" and before.surface.endswith("く")):
+                return True
+            if (before.lemma or "") in _HUMBLE:  # 拝見できますか: may I see it — a polite request
                 return True
     return False
 

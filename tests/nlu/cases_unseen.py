@@ -191,6 +191,8 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     ("かなしいs", {"intent": E, "basic": "sad"}),
     ("おどおおど", {"intent": E, "basic": "fear", "match": "typo"}),
     ("アンコール！", {"intent": R}),
+    ("もう一回拝見できますでしょうか", {"intent": R}),
+    ("前に戻すことってできる？", {"intent": X}),
     # --- そろそろ is slow only with a walk; alone it is a time word, never asked about ---
     ("そろそろ歩いてみて", {"intent": J, "adjust": {"speed": -1.0}}),
     ("そろそろ", {"intent": Q, "reply": "prompt", "choices": []}),
