@@ -25,7 +25,7 @@ from actorsh.nlu.degree import Degree, find_degree
 from actorsh.nlu.gait import GaitRequest, find_actions, find_gait
 from actorsh.nlu.mentions import CUE, STRONG, WEAK, Feeling, Mention, decide
 from actorsh.nlu.mlask_index import MlaskIndex
-from actorsh.nlu.phrase_match import Sig
+from actorsh.nlu.phrase_match import Sig, ruleset
 from actorsh.nlu.resolve import Hit, LearnedIndex, WordIndex, event_votes, full_hits, resolve_units
 from actorsh.nlu.tables import Tables
 from actorsh.nlu.tokenize import Token
@@ -252,9 +252,14 @@ def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[
 
     Returns the feeling hits left, the posture hits (their feeling is the fallback when no walk is
     shown), the sig positions used and the gait request with the postures' changes."""
+    starts = ruleset(tables, "gait:phrase")
+    maybe = [h for h in strong_hits if _body_phrase(tokens, h) and any(
+        starts.starting(s.keys) for s in sigs if s.index in _covered(list(h.units)))]
+    if not maybe:  # most feeling words start no gait phrase: no second gait reading
+        return strong_hits, [], used, gait
     whole = find_gait(tokens, sigs, clauses, tables, {k for k, s in enumerate(sigs) if s.index in skip},
                       actions=False)
-    postures = [h for h in strong_hits if _covered(list(h.units)) <= whole.positions and _body_phrase(tokens, h)]
+    postures = [h for h in maybe if _covered(list(h.units)) <= whole.positions]
     if not postures:
         return strong_hits, [], used, gait
     feelings = [h for h in strong_hits if h not in postures]
