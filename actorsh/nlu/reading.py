@@ -25,7 +25,7 @@ from actorsh.nlu.degree import Degree, find_degree
 from actorsh.nlu.gait import GaitRequest, find_actions, find_gait
 from actorsh.nlu.mentions import CUE, STRONG, WEAK, Feeling, Mention, decide
 from actorsh.nlu.mlask_index import MlaskIndex
-from actorsh.nlu.phrase_match import Sig
+from actorsh.nlu.phrase_match import Sig, ruleset
 from actorsh.nlu.resolve import Hit, LearnedIndex, WordIndex, event_votes, full_hits, resolve_units
 from actorsh.nlu.tables import Tables
 from actorsh.nlu.tokenize import Token
@@ -56,6 +56,8 @@ class Reading:
     askable: str | None = None
     request: bool = False
     statement: bool = False
+    postures: tuple[Mention, ...] = ()
+    """Feeling words read as postures (胸を張って): their feeling, for a line with no walk shown."""
 
     @property
     def unknown(self) -> bool:
@@ -213,6 +215,20 @@ def _attributive(tokens: Sequence[Token], hit: Hit) -> bool:
     return False
 
 
+_CONTRAST = frozenset({"けど", "けれど", "けれども", "だけど", "が", "のに", "ものの", "でも"})
+
+
+def _contrasted_events(tokens: Sequence[Token], strong_hits: list[Hit], cues: list[tuple[Unit, Any]]) -> set[int]:
+    """Units of events (weight 2) that a concessive sets against a feeling named in another clause
+    (悲しいけど合格した, 合格したけど寂しい): the line holds both feelings — asked, not one walked."""
+    if not strong_hits or not any(t.surface in _CONTRAST and t.pos in ("助詞", "接続詞") for t in tokens):
+        return set()
+    clauses = {u.clause for h in strong_hits for u in h.units}
+    basics = {h.resolution.basic for h in strong_hits} | {b for h in strong_hits for b in h.resolution.choices}
+    return {id(unit) for unit, entry in cues if entry.weight >= 2 and unit.clause not in clauses
+            and not set(entry.basics) & basics}
+
+
 def _hopes(mentions: list[Mention], hits: list[Hit], tokens: Sequence[Token]) -> list[Mention]:
     """A line that says what happened (a cue of weight 2): a feeling word describing a noun of
     it (楽しみにしてたライブが中止になった) was the hope, not the outcome — the events decide."""
@@ -221,22 +237,35 @@ def _hopes(mentions: list[Mention], hits: list[Hit], tokens: Sequence[Token]) ->
 
 
 def _body_phrase(tokens: Sequence[Token], hit: Hit) -> bool:
-    """A noun and a verb (胸を張る, 肩をすくめる): a posture, unlike a manner word (とぼとぼ)."""
-    span = [tokens[i] for i in _covered(list(hit.units))]
-    return any(t.pos == "名詞" for t in span) and any(t.pos == "動詞" for t in span)
+    """A posture named by a noun or a verb (胸を張る, 猫背, うつむく), unlike a mimetic manner adverb
+    (とぼとぼ, どすどす: the paper's mimetic feeling words stay feelings)."""
+    return any(tokens[i].pos in ("動詞", "名詞") for i in _covered(list(hit.units)))
 
 
 def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
               strong_hits: list[Hit], used: set[int], gait: GaitRequest,
-              skip: frozenset[int]) -> tuple[list[Hit], set[int], GaitRequest]:
-    """「胸張って、顔上げて」「肩すくめて、膝曲げて」: feeling words that are postures too, asked
-    together with another body change, describe the body — a gait request, not a feeling."""
+              skip: frozenset[int]) -> tuple[list[Hit], list[Hit], set[int], GaitRequest]:
+    """Feeling words that ``gait.tsv`` reads whole and that name a posture (胸を張って, 猫背,
+    肩をすくめて, うつむいて) describe the body: a gait request on the current feeling, not a
+    feeling. A body idiom whose dictionary sense is a feeling (肩を落とす, うなだれる: no gait row)
+    and a mimetic manner word (とぼとぼ, どすどす) stay feelings.
+
+    Returns the feeling hits left, the posture hits (their feeling is the fallback when no walk is
+    shown), the sig positions used and the gait request with the postures' changes."""
+    starts = ruleset(tables, "gait:phrase")
+    maybe = [h for h in strong_hits if _body_phrase(tokens, h) and any(
+        starts.starting(s.keys) for s in sigs if s.index in _covered(list(h.units)))]
+    if not maybe:  # most feeling words start no gait phrase: no second gait reading
+        return strong_hits, [], used, gait
     whole = find_gait(tokens, sigs, clauses, tables, {k for k, s in enumerate(sigs) if s.index in skip},
                       actions=False)
-    postures = [h for h in strong_hits if _covered(list(h.units)) <= whole.positions and _body_phrase(tokens, h)]
-    if len(whole.changes) < 2 or len(postures) != len(strong_hits):
-        return strong_hits, used, gait
-    return [], {k for k, s in enumerate(sigs) if s.index in skip}, whole
+    postures = [h for h in maybe if _covered(list(h.units)) <= whole.positions]
+    if not postures:
+        return strong_hits, [], used, gait
+    feelings = [h for h in strong_hits if h not in postures]
+    kept = _covered([u for h in feelings for u in h.units])
+    used = {k for k, s in enumerate(sigs) if s.index in skip or s.index in kept}
+    return feelings, postures, used, find_gait(tokens, sigs, clauses, tables, used, actions=False)
 
 
 def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
@@ -263,8 +292,10 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     used = {k for k, s in enumerate(sigs) if s.index in skip or s.index in strong_positions
             or s.index in kaomoji_positions}
     gait = find_gait(tokens, sigs, clauses, tables, used, actions=False)
-    if strong_hits and (gait.changes or len(strong_hits) >= 2):
-        strong_hits, used, gait = _postures(tokens, sigs, clauses, tables, strong_hits, used, gait, skip)
+    postures: list[Hit] = []
+    if strong_hits:
+        strong_hits, postures, used, gait = _postures(tokens, sigs, clauses, tables, strong_hits, used, gait, skip)
+        used |= {k for k, s in enumerate(sigs) if s.index in kaomoji_positions}
     if actions:
         gait = GaitRequest(gait.changes, tuple(rule for rule, _ in actions), gait.kept, gait.positions,
                            gait.words, tuple(sigs[span[-1]].index for _, span in actions))
@@ -278,7 +309,9 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     weak_hits, unresolved = resolve_units(tokens, left, index, learned, mlask, "weak")
     mentions = [_mention(h, STRONG, tokens, typed) for h in strong_hits] + \
         [_mention(h, WEAK, tokens, typed) for h in weak_hits]
-    mentions += [Mention(entry.basics, None, "situation", unit.surface, CUE, negated=False, weight=entry.weight)
+    contrasted = _contrasted_events(tokens, strong_hits, cues)
+    mentions += [Mention(entry.basics, None, "situation", unit.surface, STRONG if id(unit) in contrasted else CUE,
+                         negated=False, weight=entry.weight)
                  for unit, entry in cues] + kaomoji
     if any(entry.weight >= 2 for _, entry in cues):
         mentions = _hopes(mentions, strong_hits + weak_hits, tokens)
@@ -293,4 +326,6 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     askable = next((dictionary_form(u, tokens) for u in unresolved if _askable(u, tokens)), None)
     ending = tokens[-1].surface if tokens else ""
     statement = ending in _STATEMENT_ENDINGS or text.rstrip().endswith(("?", "？", "…", "..."))
-    return Reading(feeling, degree, gait, mentions, unresolved, askable, _request(tokens, sigs), statement)
+    posture = [_mention(h, STRONG, tokens, typed) for h in postures]
+    return Reading(feeling, degree, gait, mentions, unresolved, askable, _request(tokens, sigs), statement,
+                   tuple(m for m in posture if len(m.basics) == 1))
