@@ -67,8 +67,19 @@ def gaussian_smooth(values: np.ndarray, sigma: float, edges: str = "wrap") -> np
     kernel = np.exp(-0.5 * (offsets / sigma) ** 2)
     kernel /= kernel.sum()
     samples = np.asarray(values, dtype=float)
+    # Pad each row by the kernel's radius (wrapped round, or its end samples held), then a
+    # "valid" convolution per row gives one output per input sample.
+    padded = _padded(samples, radius, edges)
+    return np.array([np.convolve(row, kernel, mode="valid") for row in padded]).reshape(samples.shape)
+
+
+def _padded(samples: np.ndarray, radius: int, edges: str) -> np.ndarray:
+    """Rows ``(R, N)`` extended by ``radius`` samples each side: ``(R, N + 2·radius)``."""
     n = samples.shape[1]
-    # Convolution by index: each output sample sums its neighbours, wrapped or held at the ends.
-    index = np.arange(n)[:, None] + offsets[None, :]
-    index = index % n if edges == "wrap" else np.clip(index, 0, n - 1)
-    return samples[:, index] @ kernel
+    if edges == "wrap" and radius <= n:  # the common case, without np.pad's overhead
+        return np.concatenate([samples[:, n - radius:], samples, samples[:, :radius]], axis=1)
+    if edges == "nearest":
+        first = np.repeat(samples[:, :1], radius, axis=1)
+        last = np.repeat(samples[:, -1:], radius, axis=1)
+        return np.concatenate([first, samples, last], axis=1)
+    return np.pad(samples, ((0, 0), (radius, radius)), mode="wrap")
