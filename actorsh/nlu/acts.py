@@ -26,6 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
+from actorsh.nlu.normalize import plain_digits
 from actorsh.nlu.phrase_match import PhraseMatch, Sig, is_derived, is_function, is_negation
 from actorsh.nlu.phrases import FEEDBACK_RANK
 from actorsh.nlu.tokenize import Token
@@ -83,7 +84,7 @@ class Acts:
 
 def _number(token: Token) -> int | None:
     text = token.surface
-    if text.isdigit():
+    if plain_digits(text):
         return int(text)
     return _KANJI_NUMBERS.get(token.lemma or "") or _KANJI_NUMBERS.get(text)
 
@@ -96,7 +97,7 @@ def undo_steps(tokens: Sequence[Token]) -> int | str | None:
     for i, token in enumerate(tokens):
         if (token.lemma or token.surface) in _FIRST:
             return "first"
-        if token.pos2 == "数詞" or token.surface.isdigit():
+        if token.pos2 == "数詞" or plain_digits(token.surface):
             value = _number(token)
             following = tokens[i + 1] if i + 1 < len(tokens) else None
             if value is not None and following is not None and (following.surface in _COUNTERS
@@ -118,7 +119,7 @@ def satisfaction_score(tokens: Sequence[Token]) -> int | None:
             words_seen = True
         if (token.lemma or token.surface) in _FULL_MARKS:
             return 5
-        if not token.surface.isdigit():
+        if not plain_digits(token.surface):
             continue
         value = int(token.surface)
         following = tokens[i + 1] if i + 1 < len(tokens) else None
@@ -227,7 +228,7 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     if "chitchat" in found:
         return Acts("chitchat", positions=positions)
     score = satisfaction_score(tokens)
-    if score is not None and all(s.token.surface.isdigit() or s.token.surface in ("点", "満点") for s in sigs):
+    if score is not None and all(plain_digits(s.token.surface) or s.token.surface in ("点", "満点") for s in sigs):
         return Acts("accept", positions=frozenset(s.index for s in sigs), score=score)  # 「100点！」 alone
     if weak:
         return Acts(None, "fine", weak=True, positions=positions)

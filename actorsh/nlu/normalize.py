@@ -190,3 +190,9 @@ _KATA_TO_HIRA = {code: code - 0x60 for code in range(0x30A1, 0x30F7)}
 def to_hiragana(text: str) -> str:
     """Katakana → hiragana (other characters unchanged; ヷ-ヺ and ー stay)."""
     return text.translate(_KATA_TO_HIRA)
+
+
+def plain_digits(text: str) -> bool:
+    """ASCII digits only: ``str.isdigit`` is also true of ² or 𐩀, which ``int`` refuses (the
+    line is NFKC-normalised first, so full-width digits arrive as ASCII)."""
+    return text.isascii() and text.isdigit()

@@ -19,7 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Iterable, Sequence
 
-from actorsh.nlu.normalize import to_hiragana
+from actorsh.nlu.normalize import plain_digits, to_hiragana
 from actorsh.nlu.phrases import FILLER_LEMMAS, NEGATION_LEMMAS
 from actorsh.nlu.tables import Pattern, PhraseRule, Tables
 from actorsh.nlu.tokenize import Token
@@ -319,7 +319,7 @@ def _score_positions(sigs: Sequence[Sig]) -> frozenset[int]:
     found: set[int] = set()
     for k, sig in enumerate(sigs):
         after = sigs[k + 1] if k + 1 < len(sigs) else None
-        if sig.token.surface.isdigit() and after is not None and after.token.surface == "点":
+        if plain_digits(sig.token.surface) and after is not None and after.token.surface == "点":
             found.update((sig.index, after.index))
     return frozenset(found)
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -22,6 +23,16 @@ def test_any_unicode_never_raises(text: str, lexicon) -> None:  # type: ignore[n
     instruction = parse_instruction(text, lexicon)
     assert instruction.intent in INTENTS
     json.dumps(instruction.to_json(steps=True))
+
+
+@pytest.mark.parametrize("text", ["𐩀", "𐩀点", "これで決定、²点", "評価は𐩀で", "３点で決定", "٣つ前に戻して"])
+def test_digits_int_refuses_are_no_numbers(text: str, lexicon) -> None:  # type: ignore[no-untyped-def]
+    # str.isdigit is true of these (Kharoshthi, superscript, Arabic-Indic) but a score or a
+    # count is read from ASCII digits only (full-width ones arrive as ASCII after NFKC).
+    instruction = parse_instruction(text, lexicon)
+    assert instruction.intent in INTENTS
+    if text == "３点で決定":
+        assert instruction.intent == "accept" and instruction.score == 3
 
 
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
