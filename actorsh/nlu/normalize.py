@@ -193,6 +193,6 @@ def to_hiragana(text: str) -> str:
 
 
 def plain_digits(text: str) -> bool:
-    """ASCII digits only: ``str.isdigit`` is also true of ² or 𐩀, which ``int`` refuses (the
-    line is NFKC-normalised first, so full-width digits arrive as ASCII)."""
-    return text.isascii() and text.isdigit()
+    """Decimal digits that ``int`` reads (ASCII, full-width, other scripts' decimals):
+    ``str.isdigit`` is also true of ² or 𐩀, which ``int`` refuses."""
+    return text.isdecimal()

@@ -27,8 +27,8 @@ def test_any_unicode_never_raises(text: str, lexicon) -> None:  # type: ignore[n
 
 @pytest.mark.parametrize("text", ["𐩀", "𐩀点", "これで決定、²点", "評価は𐩀で", "３点で決定", "٣つ前に戻して"])
 def test_digits_int_refuses_are_no_numbers(text: str, lexicon) -> None:  # type: ignore[no-untyped-def]
-    # str.isdigit is true of these (Kharoshthi, superscript, Arabic-Indic) but a score or a
-    # count is read from ASCII digits only (full-width ones arrive as ASCII after NFKC).
+    # str.isdigit is true of 𐩀 (Kharoshthi) and ² but int refuses them: they are no numbers;
+    # decimal digits of any script (３, ٣) are.
     instruction = parse_instruction(text, lexicon)
     assert instruction.intent in INTENTS
     if text == "３点で決定":
