@@ -69,3 +69,15 @@ def test_model_show_works_on_the_shipped_corpus(capsys: pytest.CaptureFixture[st
     from actorsh import cli
     assert cli.main(["model", "show"]) == 0
     assert "18" in capsys.readouterr().out
+
+
+def test_the_shipped_model_caches_are_current() -> None:
+    # A change to any generator source changes the cache key: the caches in data/ must then be
+    # rebuilt (`actorsh model build`) or every fresh install rebuilds them at its first start.
+    from actorsh.model.source import shipped_source
+    from actorsh.model.store import load_model
+    from actorsh.paths import DATA_DIR
+
+    source = shipped_source()
+    for weighted in (False, True):
+        load_model(DATA_DIR / model_file(weighted), source.key, weighted=weighted)  # raises if stale
