@@ -33,23 +33,22 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import least_squares
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import gait_realism  # noqa: E402
-from generator_reach import _LOW, _SPAN, FITTED, params_at  # noqa: E402
+from generator_reach import FITTED, fit_walk  # noqa: E402
 
 from actorsh.atomic import write_text_atomic  # noqa: E402
 from actorsh.bvh import read_bvh  # noqa: E402
-from actorsh.evaluate.bank import MEASURE_CYCLES, MEASURE_FPS  # noqa: E402
 from actorsh.evaluate.percept import PROPERTIES, property_scale, visible_properties  # noqa: E402
 from actorsh.evaluate.users import SALIENCE  # noqa: E402
-from actorsh.motion import gait  # noqa: E402
 from actorsh.motion.params import DEFAULTS  # noqa: E402
 
 MODULE = Path(__file__).resolve().parents[1] / "actorsh" / "corpus" / "habits.py"
 FIT_TAKES = ("_001", "_002")
+EVALUATIONS = 60
+"""Walks generated per fit, at most."""
 RIDGE = 0.1
 """Weight of the pull toward the defaults (per squared fraction of a range), against the
 squared perceptual distance."""
@@ -70,14 +69,8 @@ OLD_SPREAD = {
 
 def fit_take(target: np.ndarray, weights: np.ndarray, scale: np.ndarray) -> tuple[dict[str, float], float]:
     """Parameters of one real walk (ridge toward the defaults) and the perceptual distance left."""
-    start = (np.array([DEFAULTS[spec.name] for spec in FITTED]) - _LOW) / _SPAN
-
-    def residuals(units: np.ndarray) -> np.ndarray:
-        shown = visible_properties(gait.generate(params_at(units), cycles=MEASURE_CYCLES, fps=MEASURE_FPS))
-        return np.concatenate([np.sqrt(weights) * (shown - target) / scale, np.sqrt(RIDGE) * (units - start)])
-
-    result = least_squares(residuals, start, bounds=(0.0, 1.0), diff_step=0.02, max_nfev=60)
-    return params_at(result.x), float(np.sqrt(np.sum(result.fun[: len(weights)] ** 2)))
+    params, residual = fit_walk(target, weights, scale, EVALUATIONS, ridge=RIDGE)
+    return params, float(np.sqrt(np.sum(residual ** 2)))
 
 
 def population(fits: list[dict[str, float]]) -> tuple[dict[str, float], list[tuple[float, dict[str, float]]]]:

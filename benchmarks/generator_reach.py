@@ -53,8 +53,8 @@ def params_at(units: np.ndarray) -> dict[str, float]:
     return {spec.name: float(value) for spec, value in zip(FITTED, values)}
 
 
-def fit_walk(target: np.ndarray, weights: np.ndarray, scale: np.ndarray,
-             evaluations: int) -> tuple[dict[str, float], np.ndarray]:
+def fit_walk(target: np.ndarray, weights: np.ndarray, scale: np.ndarray, evaluations: int,
+             ridge: float = 0.0) -> tuple[dict[str, float], np.ndarray]:
     """Parameters whose walk is nearest ``target``, and the weighted residuals ``(P,)``.
 
     Parameters
@@ -62,16 +62,22 @@ def fit_walk(target: np.ndarray, weights: np.ndarray, scale: np.ndarray,
     target
         ``(P,)`` visible properties of the real walk.
     weights, scale
-        ``(P,)`` saliences (sum 1) and the corpus spread of each property.
+        ``(P,)`` saliences (sum 1) and the spread of each property (the distance's units).
+    evaluations
+        Walks generated at most.
+    ridge
+        Weight of a pull toward the defaults (per squared fraction of a range): 0 fits the walk
+        alone; above 0, parameters the properties do not see stay put (``fit_habits.py``).
     """
     start = (np.array([DEFAULTS[spec.name] for spec in FITTED]) - _LOW) / _SPAN
 
     def residuals(units: np.ndarray) -> np.ndarray:
         shown = visible_properties(gait.generate(params_at(units), cycles=MEASURE_CYCLES, fps=MEASURE_FPS))
-        return np.sqrt(weights) * (shown - target) / scale
+        fit = np.sqrt(weights) * (shown - target) / scale
+        return np.concatenate([fit, np.sqrt(ridge) * (units - start)]) if ridge > 0 else fit
 
     result = least_squares(residuals, start, bounds=(0.0, 1.0), diff_step=0.02, max_nfev=evaluations)
-    return params_at(result.x), result.fun
+    return params_at(result.x), result.fun[: len(weights)]
 
 
 def main() -> None:
