@@ -104,6 +104,7 @@ class Session:
         self.history: list[_Moment] = []
         self.shown: int | None = None
         self.offsets: dict[str, float] = {}
+        self.settled = False  # the walk shown was accepted: a posture feeling now starts the next walk
         self.quit = False
 
     # ------------------------------------------------------------------ state for views
@@ -193,8 +194,8 @@ class Session:
             return self._undo(text, ins.undo_steps or 1)
         if intent == "replay":
             return self._replay(text)
-        if intent == "adjust" and self.current is None and ins.basic is not None:
-            # 「胸を張って」 before any walk: the posture's own feeling, with the posture
+        if intent == "adjust" and (self.current is None or self.settled) and ins.basic is not None:
+            # 「胸を張って」 before any walk, or after 決定: the posture's own feeling, with the posture
             return self._start(text, ins.word, ins.basic, ins.match, ins.intensity, adjust=dict(ins.adjust))
         if intent == "adjust":
             return self._adjust(text, dict(ins.adjust), intent="adjust")
@@ -350,6 +351,7 @@ class Session:
         accepted = getattr(self.policy, "accepted", None)  # optional hook: a policy may learn from it
         if callable(accepted):
             accepted()
+        self.settled = True
         if score is None:
             self.pending = _Pending("satisfaction")
             message = tr("決定しました。満足度を 1〜5 で教えてください（5 大変満足 … 1 大変不満、省略可）。",
@@ -429,6 +431,8 @@ class Session:
 
     def _turn(self, text: str, intent: str, **fields: Any) -> Turn:
         fields.setdefault("walk", self.current)
+        if fields.get("presented"):
+            self.settled = False
         return Turn(line=self.line, text=text, intent=intent, search=self.search, **fields)
 
 
