@@ -27,7 +27,9 @@ Scoring (one outcome per line)
     * ``feedback`` — the JSON ``feedback`` level;
     * ``degree`` — ``more``: JSON ``intensity`` > 1, ``less``: < 1;
     * ``adjust`` — every ``param±`` is in the JSON ``adjust`` object with that sign
-      (``stride`` is the generator's ``walk_ratio``: longer steps at the same speed);
+      (``stride`` is the generator's ``walk_ratio``: longer steps at the same speed; the plain
+      names of :data:`PARAM_ALIASES` — ``posture`` ``head`` ``bounce`` ``sway`` ``knee_bend`` —
+      are read as the generator parameters that carry them; items comma- or space-separated);
     * ``note`` ``count=N`` (undo) — the JSON ``steps`` is N (``first``: ``"first"``);
       ``score=N`` (accept) — the JSON ``satisfaction`` is N.
 
@@ -71,7 +73,23 @@ REPO = Path(__file__).resolve().parents[1]
 DEFAULT_FILE = REPO / "tests" / "nlu" / "directions_dev.tsv"
 BASICS = ("joy", "sad", "angry", "fear")
 ACTING = frozenset({"emotion", "feedback", "accept", "undo", "replay", "adjust"})
-PARAM_ALIASES = {"stride": "walk_ratio"}
+PARAM_ALIASES: dict[str, tuple[tuple[str, int], ...]] = {
+    # a table's plain name → the generator parameters that carry it, with the sign that means "+"
+    "stride": (("walk_ratio", 1),),
+    "posture": (("trunk_lean", -1), ("shoulder_forward", -1)),  # + = upright
+    "head": (("head_pitch", -1),),  # + = up (head_pitch + is looking down)
+    "bounce": (("vertical_bounce", 1),),
+    "sway": (("lateral_sway", 1),),
+    "knee_bend": (("knee_crouch", 1),),
+}
+"""Plain parameter names a table may use (a blind writer's ``posture+``), as generator parameters."""
+
+
+def _generator_terms(name: str, sign: str) -> tuple[tuple[str, str], ...]:
+    """``(parameter, sign)`` readings of a table's ``name±`` (any one of them satisfies it)."""
+    flip = {"+": "-", "-": "+"}
+    return tuple((param, sign if direction > 0 else flip[sign])
+                 for param, direction in PARAM_ALIASES.get(name, ((name, 1),)))
 _INTENT_WORDS = {
     "accept": ("accept", None), "undo": ("undo", None), "explain": ("explain", None),
     "feedback": ("feedback", None), "adjust": ("adjust", None), "emotion": ("emotion", None),
@@ -142,9 +160,9 @@ def alternatives(note: str) -> Alternatives:
             alt.intents.add(("feedback", None))
         if bare in ("more", "less") and i > 0 and words[i - 1] == "degree":
             alt.degrees.add(bare)
-        if word.endswith(("+", "-")) and "_" in bare or bare in ("speed", "stride", "regularity", "glance"):
+        if word.endswith(("+", "-")) and "_" in bare or bare in ("speed", "regularity", "glance", *PARAM_ALIASES):
             if word.endswith(("+", "-")):
-                alt.params.add((PARAM_ALIASES.get(bare, bare), word[-1]))
+                alt.params.update(_generator_terms(bare, word[-1]))
                 alt.intents.add(("adjust", None))
     return alt
 
@@ -171,13 +189,10 @@ def _degree_ok(record: dict[str, Any], want: str) -> bool | None:
     return (value > 1.0) == (want == "more")
 
 
-def _params(spec: str) -> list[tuple[str, str]]:
-    out = []
-    for item in spec.split(","):
-        item = item.strip()
-        if item and item != "-":
-            out.append((PARAM_ALIASES.get(item[:-1], item[:-1]), item[-1]))
-    return out
+def _params(spec: str) -> list[tuple[str, tuple[tuple[str, str], ...]]]:
+    """The ``adjust`` cell (``name±`` items, comma- or space-separated) as (item, its readings)."""
+    return [(item, _generator_terms(item[:-1], item[-1]))
+            for item in re.split(r"[,\s]+", spec.strip()) if item and item != "-"]
 
 
 def score(row: Row, record: dict[str, Any], before: dict[str, Any]) -> tuple[str, str]:
@@ -267,12 +282,12 @@ def score(row: Row, record: dict[str, Any], before: dict[str, Any]) -> tuple[str
     want_params = _params(row.adjust)
     if want_params and intent == "adjust":
         changes = record.get("adjust") or {}
-        for name, sign in want_params:
-            value = changes.get(name)
-            if value is None:
-                partial.append(f"{name} unchanged")
-            elif (value > 0) != (sign == "+"):
-                problems.append(f"{name} {value:+g}")
+        for item, readings in want_params:
+            seen = [(name, sign, changes[name]) for name, sign in readings if name in changes]
+            if not seen:
+                partial.append(f"{item} unchanged")
+            elif not any((value > 0) == (sign == "+") for _, sign, value in seen):
+                problems.append(", ".join(f"{name} {value:+g}" for name, _, value in seen))
     count = note_value(row.note, "count") if expected_intent == "undo" else None
     if count is not None and intent == "undo" and str(record.get("steps")) != count:
         partial.append(f"steps {record.get('steps')} (want {count})")
