@@ -55,9 +55,9 @@ def main() -> None:
             typical = float(np.median(prior.intensities[basic]))
             units = {
                 names[0]: to_unit(lexicon.word(word).params(typical)),
-                names[1]: to_unit(lexicon.word(word).params(typical)) + subject.bias,
+                names[1]: to_unit(lexicon.word(word).params(typical)) + subject.bias + trial.style,
                 names[2]: to_unit(lexicon.word(word).params(acted)),
-                names[3]: to_unit(lexicon.word(word).params(acted)) + subject.bias,
+                names[3]: to_unit(lexicon.word(word).params(acted)) + subject.bias + trial.style,
                 names[4]: to_unit(params),
             }
             d_corpus = true_distance(user.weights, target, bank.properties, bank.scale)

@@ -6,7 +6,8 @@ The subjects themselves — vocabulary, style bias, noise, gain, mis-dials — a
 A trial (one subject, one situation) follows the paper's steps: the situation is presented;
 the subject picks a basic emotion (:data:`~actorsh.corpus.subjects.CONFUSION`: mostly the one the situation was written
 for), picks a word of that emotion from their vocabulary, and dials the generator to
-``word.params(intensity × gain)`` + bias + noise, clipped into range and rounded as the corpus
+``word.params(intensity × gain)`` + bias + the imagined character's style + noise, clipped into
+range and rounded as the corpus
 file stores it. The walk is generated (2 cycles at 30 fps) and checked by
 :func:`physical_check`. Of the 480 trials, exactly :data:`DROPPED` = 30 are dropped by
 :func:`choose_drops` (physical failures first, then the least consistent walks), leaving 450.
@@ -23,7 +24,8 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 
 from actorsh.corpus.lexicon import BASIC_EMOTIONS, MAX_INTENSITY, Lexicon, Situation, load_lexicon
-from actorsh.corpus.subjects import VirtualSubject, choose_basic, choose_word, dial, make_subjects, to_unit
+from actorsh.corpus.subjects import (VirtualSubject, choose_basic, choose_word, dial, imagined_styles, make_subjects,
+                                     to_unit)
 from actorsh.corpus.walks import Corpus, CorpusWalk
 from actorsh.motion import gait, skeleton
 from actorsh.motion.params import PARAM_NAMES
@@ -260,19 +262,20 @@ def run_protocol(seed: int = 0, lexicon: Lexicon | None = None,
     """
     lex = lexicon if lexicon is not None else load_lexicon()
     root = np.random.SeedSequence(seed)
-    profile_seq, trial_seq = root.spawn(2)
+    profile_seq, trial_seq, style_seq = root.spawn(3)
     subjects = make_subjects(lex, profile_seq)
     streams = [np.random.default_rng(s) for s in trial_seq.spawn(len(subjects))]
+    styles = [imagined_styles(np.random.default_rng(s), len(lex.situations)) for s in style_seq.spawn(len(subjects))]
     situations: dict[str, Situation] = {s.id: s for s in lex.situations}
     covered: dict[str, int] = {}
     trials: list[Trial] = []
     for step in range(len(lex.situations)):
-        for subject, rng in zip(subjects, streams):
+        for subject, rng, imagined in zip(subjects, streams, styles):
             situation = situations[subject.order[step]]
             basic = choose_basic(situation.basic, rng)
             word = choose_word(subject, basic, covered, rng)
             acted = min(MAX_INTENSITY, situation.intensity * subject.gain)
-            params, misdial = dial(subject, lex.word(word).params(acted), rng)
+            params, misdial = dial(subject, lex.word(word).params(acted), rng, imagined[step])
             walk_seed = int(rng.integers(0, 2**31 - 1))
             motion = gait.generate(params, cycles=CHECK_CYCLES, fps=CHECK_FPS, seed=walk_seed)
             check = physical_check(motion)

@@ -7,7 +7,9 @@ Each virtual subject is a small model of a person at the walking generator (pape
 * a **style bias** — a personal offset in (normalised) parameter space: a habitual speed and
   stride, posture, arm swing, knee bend, bob, sway, looking about (:data:`HABITS`, drawn from
   the population of :mod:`actorsh.corpus.habits`, fitted to real walks) that colours every
-  walk they dial;
+  walk they dial — and, trial by trial, the manner of the character they imagine for the
+  situation (:func:`imagined_styles`): half of the population's variance of style is the
+  person's, half the situation's (:data:`TRIAL_STYLE_SHARE`);
 * a **noise level** — how precisely they dial; an **expressiveness** gain on the intensity;
 * a **mis-dial rate** — how often a trial is an obvious failure (a parameter turned the wrong
   way or knocked to a random value).
@@ -55,6 +57,20 @@ shoulders, how bent their knees, how high they lift their feet, how much they bo
 wander and look about. How much people differ in them, and in which directions together, is
 the population of :mod:`actorsh.corpus.habits`, fitted to real walks (docs/corpus.md,
 "Habitual styles")."""
+TRIAL_STYLE_SHARE = 0.5
+"""Share of the habit population's variance of style that changes from trial to trial.
+
+The population (:mod:`actorsh.corpus.habits`) is fitted to walks that professional actors
+performed in seven styles — one person can walk elderly, youthful or exhausted — so a style
+is not only a trait. In the paper's protocol the subject imagines a walk for each situation
+(§2.1, step 2) and dials it; the person imagined brings a manner of their own. Half of the
+variance is the subject's habit (the same in all their walks), half the imagined character's
+(drawn afresh for every trial): an intraclass correlation of 0.5, a round value, not fitted.
+With the whole variance personal (0.0) a corpus of 8 subjects is 8 clumps: its coverage of
+real walks swings with the protocol's seed and its top clusters mix habits with emotions
+(docs/corpus.md, "Habitual styles")."""
+_PERSON_SHARE = float(np.sqrt(1.0 - TRIAL_STYLE_SHARE))
+_TRIAL_SHARE = float(np.sqrt(TRIAL_STYLE_SHARE))
 BIAS_STD = 0.015
 """Standard deviation of the personal bias of the other parameters, in units of their range."""
 NOISE_RANGE = (0.015, 0.05)
@@ -147,7 +163,8 @@ def draw_habit(scores: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     :data:`~actorsh.corpus.habits.HABIT_CENTRE` plus ``scores`` (shape ``(K,)``, from
     :func:`habit_scores`) times every principal axis of :data:`~actorsh.corpus.habits.HABIT_AXES`
     — people differ in whole styles (a long slow stride comes with a forward lean and large
-    arms), not parameter by parameter — plus a small independent part
+    arms), not parameter by parameter — scaled to the person's share of the variance
+    (:data:`TRIAL_STYLE_SHARE`), plus a small independent part
     (:data:`~actorsh.corpus.habits.HABIT_RESIDUAL`).
 
     Returns
@@ -155,7 +172,27 @@ def draw_habit(scores: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     np.ndarray
         Shape ``(len(HABITS),)``, in :data:`HABITS` order.
     """
-    return _HABIT_CENTRE + scores @ _HABIT_AXES + rng.normal(0.0, 1.0, len(HABITS)) * _HABIT_RESIDUAL
+    return _HABIT_CENTRE + _PERSON_SHARE * scores @ _HABIT_AXES + rng.normal(0.0, 1.0, len(HABITS)) * _HABIT_RESIDUAL
+
+
+def imagined_styles(rng: np.random.Generator, trials: int) -> np.ndarray:
+    """The manner of the character a subject imagines in each of ``trials`` trials.
+
+    Whole styles along the population's axes, the trials' share of its variance
+    (:data:`TRIAL_STYLE_SHARE`), around nothing (the person's habit is the centre); the
+    scores are a Latin hypercube over the trials (:func:`habit_scores`), so that one subject's
+    60 walks spread over the styles instead of clustering by chance. Added to the dial by
+    :func:`dial`.
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(trials, P)``, fractions of ranges in :data:`PARAM_NAMES` order (zero outside
+        :data:`HABITS`).
+    """
+    styles = np.zeros((trials, len(PARAM_NAMES)))
+    styles[:, _HABIT_INDEX] = _TRIAL_SHARE * habit_scores(rng, trials) @ _HABIT_AXES
+    return styles
 
 
 def make_subjects(lexicon: Lexicon, seed_sequence: np.random.SeedSequence) -> tuple[VirtualSubject, ...]:
@@ -231,12 +268,14 @@ def choose_word(subject: VirtualSubject, basic: str, covered: Mapping[str, int],
 
 
 def dial(
-    subject: VirtualSubject, target: Mapping[str, float], rng: np.random.Generator
+    subject: VirtualSubject, target: Mapping[str, float], rng: np.random.Generator,
+    style: np.ndarray | None = None,
 ) -> tuple[dict[str, float], str | None]:
     """What the subject sets on the generator for a target walk.
 
-    ``target`` (from ``Word.params``) + personal bias + Gaussian noise (``subject.noise``),
-    in units of each range, clipped and rounded. With probability ``subject.misdial_rate``
+    ``target`` (from ``Word.params``) + personal bias + the imagined character's ``style``
+    (shape ``(P,)``, a row of :func:`imagined_styles`; none by default) + Gaussian noise
+    (``subject.noise``), in units of each range, clipped and rounded. With probability ``subject.misdial_rate``
     the trial is a mis-dial: either ``"reversed"`` — the :data:`MISDIAL_PARAMS` parameters
     that the target moves most from neutral are turned the other way, 1.5× as far — or
     ``"slip"`` — that many random parameters take uniformly random values.
@@ -247,6 +286,8 @@ def dial(
         The rounded parameters and the kind of mis-dial (``None`` for an earnest dial).
     """
     units = to_unit(target) + subject.bias + rng.normal(0.0, subject.noise, len(PARAM_NAMES))
+    if style is not None:
+        units = units + style
     misdial: str | None = None
     if rng.random() < subject.misdial_rate:
         if rng.random() < 0.5:

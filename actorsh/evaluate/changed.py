@@ -82,8 +82,9 @@ def make_changed_targets(lexicon: Lexicon, n_users: int, n_targets: int, seed_se
     personal = [(float(personal_rng.uniform(*GAMMA_RANGE)), float(personal_rng.uniform(*GAIN_RANGE)))
                 for _ in range(n_users)]
     out: list[list[Target]] = [[] for _ in range(n_users)]
-    for user, index, subject, situation, basic, word, acted, rng in trial_draws(lexicon, n_users, n_targets, trials_seq):
-        units = changed_units(lexicon, word, acted, subject.bias, subject.noise, personal[user], rng)
+    for user, index, subject, situation, basic, word, acted, style, rng in trial_draws(
+            lexicon, n_users, n_targets, trials_seq):
+        units = changed_units(lexicon, word, acted, subject.bias + style, subject.noise, personal[user], rng)
         seed = int(rng.integers(0, 2**31 - 1))
         out[user].append(measured_target(
             "changed", f"changed:{tag}u{user + 1}:{index + 1}", from_unit(units), seed, basic=basic, word=word,

@@ -24,7 +24,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from actorsh.corpus.lexicon import MAX_INTENSITY, Lexicon
-from actorsh.corpus.subjects import choose_basic, choose_word, dial, make_subjects
+from actorsh.corpus.subjects import choose_basic, choose_word, dial, imagined_styles, make_subjects
 from actorsh.evaluate.defaults import TARGET_KINDS  # noqa: F401 — the kinds' names
 from actorsh.evaluate.percept import visible_properties, walk_seconds
 from actorsh.motion import gait
@@ -82,6 +82,7 @@ class Trial:
     basic: str
     word: str
     acted: float  # intensity the subject acted at (situation intensity × personal gain)
+    style: np.ndarray  # the imagined character's manner, shape (P,) (subjects.imagined_styles)
     params: dict[str, float]
     seed: int
 
@@ -95,32 +96,34 @@ def trial_draws(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: n
 
     Yields
     ------
-    user, index, subject, situation, basic, word, acted, rng
-        ``rng`` is the trial's stream, positioned for the dial.
+    user, index, subject, situation, basic, word, acted, style, rng
+        ``style`` the imagined character's manner (:func:`~actorsh.corpus.subjects.imagined_styles`,
+        shape ``(P,)``); ``rng`` is the trial's stream, positioned for the dial.
     """
-    profile_seq, trial_seq = seed_sequence.spawn(2)
+    profile_seq, trial_seq, style_seq = seed_sequence.spawn(3)
     draws = (n_users + 7) // 8
     subjects = [s for d in profile_seq.spawn(draws) for s in make_subjects(lexicon, d)]
     situations = {s.id: s for s in lexicon.situations}
-    for user, stream_seq in zip(range(n_users), trial_seq.spawn(n_users)):
+    for user, stream_seq, styles_seq in zip(range(n_users), trial_seq.spawn(n_users), style_seq.spawn(n_users)):
         subject = dataclasses.replace(subjects[user], misdial_rate=0.0)
         rng = np.random.default_rng(stream_seq)
+        styles = imagined_styles(np.random.default_rng(styles_seq), n_targets)
         for index in range(n_targets):
             situation = situations[subject.order[index % len(subject.order)]]
             basic = choose_basic(situation.basic, rng)
             word = choose_word(subject, basic, {}, rng)
             acted = min(MAX_INTENSITY, situation.intensity * subject.gain)
-            yield user, index, subject, situation, basic, word, acted, rng
+            yield user, index, subject, situation, basic, word, acted, styles[index], rng
 
 
 def protocol_trials(lexicon: Lexicon, n_users: int, n_targets: int, seed_sequence: np.random.SeedSequence
                     ) -> Iterator[Trial]:
     """The protocol's trials behind :func:`make_targets`, in ``[user][target]`` order."""
-    for user, index, subject, situation, basic, word, acted, rng in trial_draws(
+    for user, index, subject, situation, basic, word, acted, style, rng in trial_draws(
             lexicon, n_users, n_targets, seed_sequence):
-        params, _ = dial(subject, lexicon.word(word).params(acted), rng)
+        params, _ = dial(subject, lexicon.word(word).params(acted), rng, style)
         seed = int(rng.integers(0, 2**31 - 1))
-        yield Trial(user, index, subject, situation, basic, word, acted, params, seed)
+        yield Trial(user, index, subject, situation, basic, word, acted, style, params, seed)
 
 
 def measured_target(kind: str, ident: str, params: dict[str, float], seed: int, **fields: Any) -> Target:

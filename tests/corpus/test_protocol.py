@@ -54,6 +54,8 @@ def test_subjects(collection: Collection, lexicon) -> None:  # type: ignore[no-u
 def test_habitual_styles_follow_the_fitted_population(lexicon) -> None:  # type: ignore[no-untyped-def]
     draws = np.random.SeedSequence(5).spawn(60)
     bias = np.array([s.bias for seq in draws for s in subjects.make_subjects(lexicon, seq)])  # 480 people
+    # one trial of each: the habit plus the manner imagined in it is a draw of the whole population
+    bias = bias + subjects.imagined_styles(np.random.default_rng(6), len(bias))
     columns = [PARAM_NAMES.index(name) for name in HABITS]
     spans = np.array([SPEC_BY_NAME[name].high - SPEC_BY_NAME[name].low for name in HABITS])
     values = bias[:, columns] * spans
@@ -71,6 +73,40 @@ def test_habitual_styles_follow_the_fitted_population(lexicon) -> None:  # type:
     assert abs(expected_corr[i, j]) > 0.3
     measured = np.corrcoef(values[:, i], values[:, j])[0, 1]
     assert abs(measured - expected_corr[i, j]) < 0.15, (HABITS[i], HABITS[j])
+
+
+def test_half_of_a_style_is_the_person_and_half_the_trial(lexicon) -> None:  # type: ignore[no-untyped-def]
+    people = np.array([s.bias for seq in np.random.SeedSequence(7).spawn(40) for s in subjects.make_subjects(lexicon, seq)])
+    trials = np.concatenate([subjects.imagined_styles(np.random.default_rng(seed), 60) for seed in range(8)])
+    columns = [PARAM_NAMES.index(name) for name in HABITS]
+    residual = np.array([HABIT_RESIDUAL[name] for name in HABITS]) / np.array(
+        [SPEC_BY_NAME[name].high - SPEC_BY_NAME[name].low for name in HABITS])
+    between = people[:, columns].var(axis=0).sum() - (residual ** 2).sum()
+    within = trials[:, columns].var(axis=0).sum()
+    share = within / (within + between)
+    assert abs(share - subjects.TRIAL_STYLE_SHARE) < 0.08, share
+    assert np.all(trials[:, [i for i in range(len(PARAM_NAMES)) if i not in columns]] == 0.0)
+
+
+def test_imagined_styles_spread_over_a_subjects_trials() -> None:
+    styles = subjects.imagined_styles(np.random.default_rng(3), 60)
+    assert styles.shape == (60, len(PARAM_NAMES))
+    # a Latin hypercube: each subject's trials fill every slice of every axis once, so the
+    # mean style of their 60 walks is near none (independent draws wander ~1/sqrt(60))
+    axes = np.array([[sd * direction.get(name, 0.0) for name in HABITS] for sd, direction in HABIT_AXES])
+    columns = [PARAM_NAMES.index(name) for name in HABITS]
+    scores = np.linalg.lstsq(axes.T, styles[:, columns].T, rcond=None)[0].T / np.sqrt(subjects.TRIAL_STYLE_SHARE)
+    assert np.abs(scores.mean(axis=0)).max() < 0.05
+    assert np.allclose(scores.std(axis=0), 1.0, atol=0.15)
+
+
+def test_dial_adds_the_imagined_style(collection: Collection, lexicon) -> None:  # type: ignore[no-untyped-def]
+    subject = replace(collection.subjects[0], misdial_rate=0.0, noise=0.0)
+    target = lexicon.word("うきうき").params(0.6)
+    style = subjects.imagined_styles(np.random.default_rng(2), 1)[0]
+    params, _ = dial(subject, target, np.random.default_rng(1), style)
+    assert params == subjects.from_unit(subjects.to_unit(target) + subject.bias + style)
+    assert params != dial(subject, target, np.random.default_rng(1))[0]
 
 
 def test_habit_axes_are_unit_directions_over_habit_parameters() -> None:
