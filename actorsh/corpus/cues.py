@@ -27,7 +27,8 @@ CUE_UNITS: dict[str, str] = {
 _DOF = {name: index for index, name in enumerate(skeleton.DOF_NAMES)}
 
 
-def kinematic_cues(motion: gait.Motion) -> dict[str, float]:
+def kinematic_cues(motion: gait.Motion, rotations: np.ndarray | None = None,
+                   angles: np.ndarray | None = None) -> dict[str, float]:
     """Emotion cues of a walk, measured on its motion (not read from its parameters).
 
     * ``speed`` (m/s): slope of a line fitted to the root's forward (Z) position over time;
@@ -42,6 +43,9 @@ def kinematic_cues(motion: gait.Motion) -> dict[str, float]:
     ----------
     motion
         A walk of whole cycles; ``euler`` shape ``(F, J, 3)``, ``root_positions`` ``(F, 3)``.
+    rotations, angles
+        The walk's world joint rotations ``(F, J, 3, 3)`` and DOF angles ``(F, 40)``, when the
+        caller has them already (they are computed from ``motion`` otherwise).
     """
     from actorsh.motion.quality import world_positions
 
@@ -51,12 +55,14 @@ def kinematic_cues(motion: gait.Motion) -> dict[str, float]:
     speed = float(np.polyfit(time, root[:, 2], 1)[0]) / 100.0
     cycles = max(1, len(motion.cycle_starts))
     cycle_seconds = frames / motion.fps / cycles
-    _, rotations = world_positions(motion.euler, root)
+    if rotations is None:
+        _, rotations = world_positions(motion.euler, root)
     head_forward = rotations[:, skeleton.JOINT_INDEX["Head"], :, 2]  # local +Z in world, (F, 3)
     head_pitch = float(np.degrees(np.arcsin(np.clip(-head_forward[:, 1], -1.0, 1.0))).mean())
     chest_up = rotations[:, skeleton.JOINT_INDEX["Chest"], :, 1]  # local +Y in world, (F, 3)
     trunk = float(np.degrees(np.arctan2(chest_up[:, 2], chest_up[:, 1])).mean())
-    angles = motion.dof_angles()
+    if angles is None:
+        angles = motion.dof_angles()
     flexion = angles[:, [_DOF["LeftArm.Y"], _DOF["RightArm.Y"]]]
     elbows = angles[:, [_DOF["LeftForeArm.Y"], _DOF["RightForeArm.Y"]]]
     return {

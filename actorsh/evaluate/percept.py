@@ -51,13 +51,13 @@ def visible_properties(motion: gait.Motion) -> np.ndarray:
     motion
         A generated walk of whole cycles.
     """
-    cues = kinematic_cues(motion)
+    root = motion.root_positions
+    positions, rotations = world_positions(motion.euler, root)
+    angles = motion.dof_angles()
+    cues = kinematic_cues(motion, rotations, angles)  # one forward kinematics for both
     frames = motion.n_frames
     cycles = max(1, len(motion.cycle_starts))
     cycle_seconds = frames / motion.fps / cycles
-    root = motion.root_positions
-    positions, _ = world_positions(motion.euler, root)
-    angles = motion.dof_angles()
     knees = angles[:, [_DOF["LeftLeg.X"], _DOF["RightLeg.X"]]]
     toes = positions[:, [_J["LeftToeBase"], _J["RightToeBase"]], 1]
     head_yaw = angles[:, _DOF["Head.Y"]]

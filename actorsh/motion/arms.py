@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Mapping
 import numpy as np
 
 from actorsh.motion import fourier
-from actorsh.motion.curves import channels_from_anatomical, energy_sharpness, sharpen
+from actorsh.motion.curves import channels_from_anatomical, clamp, energy_sharpness, sharpen
 
 from actorsh.motion.variation import ARM_PHASE, ARM_SIDE
 
@@ -79,7 +79,7 @@ def arm_channels(
     # cycle to cycle, and a timing that is not locked to the legs (gait-facts.md §5.11).
     balance = arm_ratio * (1.0 + ARM_BALANCE * drifts[ARM_SIDE])
     lag = ARM_TIMING * drifts[ARM_PHASE]
-    arm_speed = float(np.clip(timing.speed / 1.35, 0.35, 1.5))
+    arm_speed = float(clamp(timing.speed / 1.35, 0.35, 1.5))
     lean = values["trunk_lean"]
     chest_pitch = lean + trunk.bob
     raise_ = values["shoulder_raise"]

@@ -18,15 +18,21 @@ import numpy as np
 from actorsh.motion import skeleton
 
 
+def clamp(x: np.ndarray | float, low: np.ndarray | float, high: np.ndarray | float) -> np.ndarray:
+    """``np.clip(x, low, high)`` as ``minimum(maximum(x, low), high)``: the same values (NaN
+    included), at half the call overhead — the generator clips hundreds of small arrays a walk."""
+    return np.minimum(np.maximum(x, low), high)
+
+
 def smoothstep(x: np.ndarray) -> np.ndarray:
     """Cubic ease 0→1 with zero slope at both ends; ``x`` of any shape is clipped to [0, 1]."""
-    x = np.clip(x, 0.0, 1.0)
+    x = clamp(x, 0.0, 1.0)
     return x * x * (3.0 - 2.0 * x)
 
 
 def smootherstep(x: np.ndarray) -> np.ndarray:
     """Quintic ease 0→1, zero slope and curvature at both ends (minimum jerk); same shape as ``x``."""
-    x = np.clip(x, 0.0, 1.0)
+    x = clamp(x, 0.0, 1.0)
     return x * x * x * (x * (6.0 * x - 15.0) + 10.0)
 
 

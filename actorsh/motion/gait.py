@@ -32,7 +32,7 @@ import numpy as np
 
 from actorsh.errors import UsageError
 from actorsh.motion import arms, head, leg_targets, legs, pelvis, skeleton, trunk
-from actorsh.motion.curves import smoothstep
+from actorsh.motion.curves import clamp, smoothstep
 from actorsh.motion.kinematics import euler_to_matrix, unwrap_degrees
 from actorsh.motion.params import make_params
 from actorsh.motion.variation import AMPLITUDE, LENGTH, TIME, WalkVariation, draw_variation
@@ -74,7 +74,7 @@ def gait_timing(params: Mapping[str, float]) -> GaitTiming:
         step_length=ratio_m * cadence,
         stride_time=120.0 / cadence,
         stance=stance,
-        speed_factor=float(np.clip(speed / 1.35, 0.3, 1.5)),
+        speed_factor=float(clamp(speed / 1.35, 0.3, 1.5)),
     )
 
 

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Mapping
 import numpy as np
 
 from actorsh.motion import skeleton
-from actorsh.motion.curves import channels_from_anatomical, smoothstep
+from actorsh.motion.curves import channels_from_anatomical, clamp, smoothstep
 from actorsh.motion.variation import HEAD_PITCH, HEAD_ROLL, HEAD_YAW
 
 if TYPE_CHECKING:
@@ -74,7 +74,7 @@ def head_channels(
     # Roll is not a walking-control DOF: written on the neck's Z channel (left up −, as the
     # spine's lateral bend), within ±15°.
     roll = STEP_ROLL_DEG * np.cos(2.0 * np.pi * (phase - 0.3)) + wobble * drifts[HEAD_ROLL]
-    channels["Neck"][:, skeleton.CHANNEL_AXES.index("Z")] = -np.clip(roll, -15.0, 15.0)
+    channels["Neck"][:, skeleton.CHANNEL_AXES.index("Z")] = -clamp(roll, -15.0, 15.0)
     return channels
 
 
@@ -113,4 +113,4 @@ def glance_curve(phase: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         turn = 0.4 * half  # in over the first 40 %, hold, back over the last 40 %
         shape = smoothstep((offset + half) / turn) * smoothstep((half - offset) / turn)
         curve += side * shape
-    return np.clip(curve, -1.0, 1.0)
+    return clamp(curve, -1.0, 1.0)

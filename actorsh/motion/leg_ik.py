@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from actorsh.motion import skeleton
+from actorsh.motion.curves import clamp
 
 THIGH = skeleton.THIGH_LENGTH
 SHANK = skeleton.SHANK_LENGTH
@@ -93,21 +94,21 @@ def two_bone_ik(hip: np.ndarray, ankle_target: np.ndarray, forward: np.ndarray) 
         X axis is the knee hinge and local −Y the bone direction (the rest pose's frame).
     """
     reach = ankle_target - hip
-    distance = np.linalg.norm(reach, axis=1)
+    distance = np.sqrt(np.add.reduce(reach * reach, axis=1))
     longest = leg_length(np.full_like(distance, 1.0))  # the knee never fully locks
-    clamped = np.clip(distance, abs(THIGH - SHANK) + 1.0, longest)
+    clamped = clamp(distance, abs(THIGH - SHANK) + 1.0, longest)
     along = reach / distance[:, None]
-    knee_dir = forward - np.sum(forward * along, axis=1, keepdims=True) * along
-    knee_dir /= np.linalg.norm(knee_dir, axis=1, keepdims=True)
+    knee_dir = forward - np.add.reduce(forward * along, axis=1, keepdims=True) * along
+    knee_dir /= np.sqrt(np.add.reduce(knee_dir * knee_dir, axis=1, keepdims=True))
     cos_hip = (THIGH**2 + clamped**2 - SHANK**2) / (2.0 * THIGH * clamped)
-    sin_hip = np.sqrt(np.clip(1.0 - cos_hip**2, 0.0, 1.0))
+    sin_hip = np.sqrt(clamp(1.0 - cos_hip**2, 0.0, 1.0))
     knee = hip + THIGH * (cos_hip[:, None] * along + sin_hip[:, None] * knee_dir)
     ankle = hip + clamped[:, None] * along
     hinge = _cross(knee_dir, along)
-    hinge /= np.linalg.norm(hinge, axis=1, keepdims=True)
+    hinge /= np.sqrt(np.add.reduce(hinge * hinge, axis=1, keepdims=True))
 
     def bone_frame(down: np.ndarray) -> np.ndarray:
-        up = -down / np.linalg.norm(down, axis=1, keepdims=True)
+        up = -down / np.sqrt(np.add.reduce(down * down, axis=1, keepdims=True))
         return np.stack([hinge, up, _cross(hinge, up)], axis=2)
 
     return {"thigh_rot": bone_frame(knee - hip), "shank_rot": bone_frame(ankle - knee)}

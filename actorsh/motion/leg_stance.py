@@ -28,7 +28,7 @@ from dataclasses import replace
 import numpy as np
 
 from actorsh.motion import skeleton
-from actorsh.motion.curves import smoothstep
+from actorsh.motion.curves import clamp, smoothstep
 from actorsh.motion.filters import gaussian_smooth
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, leg_length
 from actorsh.motion.leg_swing import knee_from_length
@@ -65,8 +65,12 @@ UP = np.array([0.0, 1.0, 0.0])
 
 
 def _in_plane(pivot: np.ndarray, forward: np.ndarray, length: np.ndarray | float, angle: np.ndarray) -> np.ndarray:
-    """``pivot`` + a vector of ``length`` at ``angle`` (rad) in the (forward, up) plane, ``(N, 3)``."""
-    return pivot + np.asarray(length)[..., None] * (np.cos(angle)[:, None] * forward + np.sin(angle)[:, None] * UP)
+    """``pivot`` + a vector of ``length`` at ``angle`` (rad) in the (forward, up) plane, ``(..., N, 3)``.
+
+    ``pivot`` and ``forward`` have shape ``(N, 3)``; ``angle`` ``(..., N)`` (leading axes
+    broadcast, so several pitches per row cost one pass).
+    """
+    return pivot + np.asarray(length)[..., None] * (np.cos(angle)[..., None] * forward + np.sin(angle)[..., None] * UP)
 
 
 def ankle_about_ball(ball: np.ndarray, forward: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
@@ -83,15 +87,16 @@ def heel_for_reach(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee
 
     The ankle turns on a circle about the pivot (the ball by default); its distance to the hip is
     ``|D|² + l² − 2 l ρ cos(ψ − ψ_D)`` with ``D`` = hip − pivot, so the angle has a closed
-    form. Out-of-reach targets give the nearest pitch (the cosine is clipped).
+    form. Out-of-reach targets give the nearest pitch (the cosine is clipped). ``knee_deg`` may
+    have leading axes (several knees per row: shape ``(..., N)``).
     """
     offset = hip - pivot
-    along = np.sum(offset * forward, axis=1)
+    along = np.add.reduce(offset * forward, axis=1)
     up = offset[:, 1]
     rho = np.maximum(np.hypot(along, up), 1e-9)
     reach = leg_length(knee_deg)
-    cosine = (np.sum(offset * offset, axis=1) + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
-    direction = np.arctan2(up, along) + np.arccos(np.clip(cosine, -1.0, 1.0))
+    cosine = (np.add.reduce(offset * offset, axis=1) + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
+    direction = np.arctan2(up, along) + np.arccos(np.minimum(np.maximum(cosine, -1.0), 1.0))
     return np.rad2deg(angle - direction)
 
 
@@ -103,11 +108,15 @@ def stance_dorsiflexion(hip: np.ndarray, ankle: np.ndarray, forward: np.ndarray,
     pitch is the dorsiflexion. Sideways offsets of the hip change it by well under a degree.
     """
     line = hip - ankle
-    along = np.sum(line * forward, axis=1)
-    distance = np.sqrt(np.sum(line * line, axis=1))
+    return _dorsiflexion(line, np.sqrt(np.add.reduce(line * line, axis=-1)), forward, heel_up)
+
+
+def _dorsiflexion(line: np.ndarray, distance: np.ndarray, forward: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
+    """:func:`stance_dorsiflexion` from the ankle→hip ``line`` ``(..., N, 3)`` and its length ``(..., N)``."""
+    along = np.add.reduce(line * forward, axis=-1)
     thigh, shank = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
-    cos_angle = np.clip((shank**2 + distance**2 - thigh**2) / (2.0 * shank * distance), -1.0, 1.0)
-    lean = np.arctan2(along, line[:, 1]) + np.arccos(cos_angle)
+    cos_angle = np.minimum(np.maximum((shank**2 + distance**2 - thigh**2) / (2.0 * shank * distance), -1.0), 1.0)
+    lean = np.arctan2(along, line[..., 1]) + np.arccos(cos_angle)
     return np.rad2deg(lean) - heel_up
 
 
@@ -126,32 +135,35 @@ def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndar
 
     ``hip``, ``pivot`` and ``forward`` have shape ``(N, 3)``; the others ``(N,)``.
     """
-    def pose(heel_up: np.ndarray, rows: slice | np.ndarray = slice(None)) -> tuple[np.ndarray, np.ndarray]:
-        ankle = ankle_about_ball(pivot[rows], forward[rows], heel_up)
-        knee = knee_from_length(np.linalg.norm(hip[rows] - ankle, axis=1))
-        return knee, stance_dorsiflexion(hip[rows], ankle, forward[rows], heel_up)
+    def pose(heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        # Knee and ankle at heel-up pitches of shape (..., N): one pass for every leading axis.
+        line = hip - ankle_about_ball(pivot, forward, heel_up)
+        distance = np.sqrt(np.add.reduce(line * line, axis=-1))
+        return knee_from_length(distance), _dorsiflexion(line, distance, forward, heel_up)
 
-    def cost(heel_up: np.ndarray, rows: slice | np.ndarray = slice(None)) -> np.ndarray:
-        knee, ankle = pose(heel_up, rows)
-        return ((knee - knee_goal[rows]) / KNEE_SD) ** 2 + ((ankle - ankle_goal[rows]) / ANKLE_SD) ** 2
+    def cost(knee: np.ndarray, ankle: np.ndarray) -> np.ndarray:
+        return ((knee - knee_goal) / KNEE_SD) ** 2 + ((ankle - ankle_goal) / ANKLE_SD) ** 2
 
     # The cost can be flat and have two dips where the goals cannot both be met: start each
     # row from the best of a coarse grid of pitches (and ``start``), then refine.
     count = start.shape[0]
     candidates = np.concatenate([start[None, :], np.repeat(HEEL_GRID[:, None], count, axis=1)])
-    every = np.tile(np.arange(count), candidates.shape[0])
-    costs = cost(candidates.reshape(-1), every).reshape(candidates.shape)
+    knees, ankles = pose(candidates)
+    costs = cost(knees, ankles)
     best = np.argmin(costs, axis=0)
-    heel_up, least = candidates[best, np.arange(count)], costs[best, np.arange(count)]
+    columns = np.arange(count)
+    heel_up, least = candidates[best, columns], costs[best, columns]
+    knee, ankle = knees[best, columns], ankles[best, columns]  # the pose at ``heel_up``, kept up to date
     for _ in range(GAUSS_NEWTON_STEPS):
-        knee, ankle = pose(heel_up)
         knee_step, ankle_step = pose(heel_up + 1.0)
         dk, da = (knee_step - knee) / KNEE_SD, (ankle_step - ankle) / ANKLE_SD
         rk, ra = (knee - knee_goal) / KNEE_SD, (ankle - ankle_goal) / ANKLE_SD
-        step = np.clip(heel_up - (dk * rk + da * ra) / np.maximum(dk * dk + da * da, 1e-6), 0.0, MAX_HEEL_UP)
-        lower = cost(step)
+        step = np.minimum(np.maximum(heel_up - (dk * rk + da * ra) / np.maximum(dk * dk + da * da, 1e-6), 0.0), MAX_HEEL_UP)
+        knee_new, ankle_new = pose(step)
+        lower = cost(knee_new, ankle_new)
         better = lower < least  # a Gauss–Newton step may overshoot where the cost bends
         heel_up, least = np.where(better, step, heel_up), np.where(better, lower, least)
+        knee, ankle = np.where(better, knee_new, knee), np.where(better, ankle_new, ankle)
     return heel_up
 
 
@@ -234,15 +246,16 @@ def raise_heels(targets: LegTargets, hip: np.ndarray, fps: float) -> LegTargets:
         if np.any(rocking):
             r = t[rocking]
             pivot[rocking] = _in_plane(targets.toe_tip[r], targets.forward[r], TOE_LEVER, TOE_ANGLE - np.deg2rad(roll[rocking]))
-        reach = heel_for_reach(hip[t], pivot, targets.forward[t], targets.knee_target[t])
-        goal = heel_for_knee_and_ankle(hip[t], pivot, targets.forward[t], targets.knee_target[t], targets.ankle_goal[t],
-                                       np.clip(reach, 0.0, MAX_HEEL_UP))
+        hip_t, forward_t, knee_t = hip[t], targets.forward[t], targets.knee_target[t]
+        # The heel for the knee's curve, and for the least knee the ankle may straighten it to
+        # (never toward its lock), in one pass.
+        reach, floor = heel_for_reach(hip_t, pivot, forward_t, np.stack([knee_t, np.minimum(knee_t, LEAST_STANCE_KNEE)]))
+        goal = heel_for_knee_and_ankle(hip_t, pivot, forward_t, knee_t, targets.ankle_goal[t],
+                                       np.minimum(np.maximum(reach, 0.0), MAX_HEEL_UP))
         goal = reach + _smooth_rows(goal - reach, t, targets.stance.shape[0], SMOOTH_S * fps)
-        # The ankle may straighten the knee below its curve, but never toward its lock.
-        least = np.minimum(targets.knee_target[t], LEAST_STANCE_KNEE)
-        goal = np.maximum(goal, heel_for_reach(hip[t], pivot, targets.forward[t], least))
+        goal = np.maximum(goal, floor)
         blend = smoothstep((targets.leg_phase[t] - CARRY_UNTIL) / REACH_BLEND)
-        heel_up[late] = np.clip(design[late] + blend * (goal - design[late]), np.maximum(roll + TOE_FLEXION_FLOOR, 0.0), MAX_HEEL_UP)
+        heel_up[late] = clamp(design[late] + blend * (goal - design[late]), np.maximum(roll + TOE_FLEXION_FLOOR, 0.0), MAX_HEEL_UP)
         ball[late] = pivot
         toe_roll = np.zeros(rows.size)
         toe_roll[late] = roll

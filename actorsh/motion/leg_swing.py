@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from actorsh.motion import skeleton
-from actorsh.motion.curves import smoothstep
+from actorsh.motion.curves import clamp, smoothstep
 from actorsh.motion.leg_ik import leg_length
 
 THIGH, SHANK = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
@@ -76,18 +76,22 @@ class SwingPlan:
 def knee_from_length(distance: np.ndarray) -> np.ndarray:
     """Knee flexion (°) for a hip–ankle distance (inverse of :func:`leg_length`), same shape."""
     cosine = (distance**2 - THIGH**2 - SHANK**2) / (2.0 * THIGH * SHANK)
-    return np.rad2deg(np.arccos(np.clip(cosine, -1.0, np.cos(np.deg2rad(1.0)))))
+    return np.rad2deg(np.arccos(np.minimum(np.maximum(cosine, -1.0), _COS_1_DEG)))
+
+
+_COS_1_DEG = float(np.cos(np.deg2rad(1.0)))
+"""Cosine of the knee's least flexion (1°, the IK's lock)."""
 
 
 def hip_angle(knee_deg: np.ndarray) -> np.ndarray:
     """Angle (rad) at the hip between the thigh and the hip→ankle line, same shape."""
     distance = leg_length(knee_deg)
-    return np.arccos(np.clip((THIGH**2 + distance**2 - SHANK**2) / (2.0 * THIGH * distance), -1.0, 1.0))
+    return np.arccos(clamp((THIGH**2 + distance**2 - SHANK**2) / (2.0 * THIGH * distance), -1.0, 1.0))
 
 
 def _hermite(t: np.ndarray, p0: np.ndarray, m0: np.ndarray, p1: np.ndarray, m1: np.ndarray | float = 0.0) -> np.ndarray:
     """Cubic from ``p0`` with slope ``m0`` to ``p1`` with slope ``m1`` (slopes per unit t), t in [0, 1]."""
-    t = np.clip(t, 0.0, 1.0)
+    t = clamp(t, 0.0, 1.0)
     t2, t3 = t * t, t * t * t
     return (2 * t3 - 3 * t2 + 1) * p0 + (t3 - 2 * t2 + t) * m0 + (3 * t2 - 2 * t3) * p1 + (t3 - t2) * m1
 
@@ -132,7 +136,7 @@ def swing_ankles(
     rows = stance.shape[0]
     n = rows // 2
     offset = hip - ankle  # hip relative to the ankle; its reverse is the leg's vector
-    distance = np.linalg.norm(offset, axis=1)
+    distance = np.sqrt(np.add.reduce(offset * offset, axis=1))
     knee = knee_from_length(distance)
     incline = np.arctan2(-offset[:, 2], offset[:, 1])  # hip→ankle from straight down, forward +
     thigh = incline + hip_angle(knee)
@@ -166,23 +170,23 @@ def swing_ankles(
     loading_rate = (knee[np.minimum(b + 1, rows - 1)] - knee[b]) * span
     peak = np.maximum(knee_peak, np.maximum(knee[a], knee[b]) + 8.0)
 
-    rise = _hermite(sigma / KNEE_PEAK_AT, knee[a], np.clip(knee_rate * KNEE_PEAK_AT, 0.0, 3.0 * (peak - knee[a])), peak)
+    rise = _hermite(sigma / KNEE_PEAK_AT, knee[a], clamp(knee_rate * KNEE_PEAK_AT, 0.0, 3.0 * (peak - knee[a])), peak)
     # Extension to contact: the ease from the peak to the contact angle, minus a bump that
     # lets the knee arrive flexing at the stance's loading rate A; the bump dips the knee
     # below its contact angle by ≈ A² / (12 (peak − contact)) just before contact, so A is
     # capped to keep that dip within KNEE_DIP and above KNEE_FLOOR.
-    t = np.clip((sigma - KNEE_PEAK_AT) / (1.0 - KNEE_PEAK_AT), 0.0, 1.0)
-    dip = np.clip(knee[b] - KNEE_FLOOR, 0.0, KNEE_DIP)
-    arrive = np.clip(loading_rate * (1.0 - KNEE_PEAK_AT), 0.0, np.sqrt(12.0 * (peak - knee[b]) * dip))
+    t = clamp((sigma - KNEE_PEAK_AT) / (1.0 - KNEE_PEAK_AT), 0.0, 1.0)
+    dip = clamp(knee[b] - KNEE_FLOOR, 0.0, KNEE_DIP)
+    arrive = clamp(loading_rate * (1.0 - KNEE_PEAK_AT), 0.0, np.sqrt(12.0 * (peak - knee[b]) * dip))
     extend = knee[b] + (peak - knee[b]) * (1.0 - t) ** 2 * (1.0 + 2.0 * t) - arrive * t * t * (1.0 - t)
     swing_knee = np.where(sigma < KNEE_PEAK_AT, rise, extend)
 
     top = thigh[b] + np.deg2rad(retraction)
-    t = np.clip(sigma / THIGH_PEAK_AT, 0.0, 1.0)
+    t = clamp(sigma / THIGH_PEAK_AT, 0.0, 1.0)
     # The thigh leaves at least as fast as its toe-off rate, and fast enough for the
     # normative swing's shape (most of the flexion early, then a plateau).
     gain = np.maximum(top - thigh[a], 0.0)
-    slope = np.clip(np.maximum(thigh_rate * THIGH_PEAK_AT, THIGH_EARLY * gain), 0.0, 3.0 * gain)
+    slope = clamp(np.maximum(thigh_rate * THIGH_PEAK_AT, THIGH_EARLY * gain), 0.0, 3.0 * gain)
     forward = _hermite(t, thigh[a], slope, top)
     settle = top + (thigh[b] - top) * smoothstep((sigma - THIGH_PEAK_AT) / (1.0 - THIGH_PEAK_AT))
     swing_thigh = np.where(sigma < THIGH_PEAK_AT, forward, settle)

@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, Mapping
 import numpy as np
 
 from actorsh.motion import skeleton
-from actorsh.motion.curves import smoothstep
+from actorsh.motion.curves import clamp, smoothstep
 from actorsh.motion.leg_ankle import ankle_goal
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL
 from actorsh.motion.variation import WIDTH, WalkVariation
@@ -220,8 +220,8 @@ def leg_targets(
     heaviness = values["heaviness"]
 
     # Foot pitch at heel strike (toe up) and the design's heel-up pitch at toe-off (§5.1).
-    strike_pitch = float(np.clip(6.0 + 14.0 * sf, 6.0, 24.0) * (1.0 - 0.4 * heaviness) * (0.7 + 0.3 * values["foot_lift"]))
-    toe_off_pitch = float(np.clip(40.0 + 24.0 * sf, 40.0, 72.0))
+    strike_pitch = float(clamp(6.0 + 14.0 * sf, 6.0, 24.0) * (1.0 - 0.4 * heaviness) * (0.7 + 0.3 * values["foot_lift"]))
+    toe_off_pitch = float(clamp(40.0 + 24.0 * sf, 40.0, 72.0))
     yaw = side_sign * 7.0  # toe-out (foot progression angle, §1.2)
 
     def flat_ankle(k: np.ndarray) -> np.ndarray:
@@ -242,11 +242,11 @@ def leg_targets(
     # Roll-over: heel rocker (shorter when heavy: the foot slaps down), flat, forefoot.
     q = np.where(in_stance, u / stance, 1.0)
     q_flat = 0.15 * (1.0 - 0.4 * heaviness)
-    rise = np.clip((q - HEEL_RISE_Q) / (1.0 - HEEL_RISE_Q), 0.0, 1.0)
+    rise = clamp((q - HEEL_RISE_Q) / (1.0 - HEEL_RISE_Q), 0.0, 1.0)
     heel_up = toe_off_pitch * rise**2  # slowly, then faster; still rotating at toe-off
     # Pre-swing (the last TOE_ROCKER_S): the foot and the locked toes roll about the toe tips.
     rocker_span = min(0.4, TOE_ROCKER_S / (stance * timing.stride_time))  # fraction of stance
-    rocker = np.where(in_stance, np.clip((q - 1.0 + rocker_span) / rocker_span, 0.0, 1.0), 0.0)
+    rocker = np.where(in_stance, clamp((q - 1.0 + rocker_span) / rocker_span, 0.0, 1.0), 0.0)
     pitch = np.where(q < q_flat, strike_pitch * (1.0 - smoothstep(q / q_flat)), -heel_up)
     # Pitch (toe up +) turns the foot about the pivot in its (forward, up) plane.
     turn = np.deg2rad(pitch)
@@ -288,10 +288,10 @@ def stance_knee(values: Mapping[str, float], timing: GaitTiming, q: np.ndarray) 
     contact = CONTACT_KNEE + values["knee_crouch"]
     loading = max(0.0, speed_table(timing, LOADING_FLEXION) + 12.0 * (values["heaviness"] - 0.3))
     peak, end = 0.2, 0.6
-    rising = np.sin(0.5 * np.pi * np.clip(q / peak, 0.0, 1.0))  # flexing already at contact
-    falling = np.cos(0.5 * np.pi * np.clip((q - peak) / (end - peak), 0.0, 1.0)) ** 2
+    rising = np.sin(0.5 * np.pi * clamp(q / peak, 0.0, 1.0))  # flexing already at contact
+    falling = np.cos(0.5 * np.pi * clamp((q - peak) / (end - peak), 0.0, 1.0)) ** 2
     bump = np.where(q < peak, rising, falling)
     mid = 3.0 * smoothstep(q / 0.5)
-    late = np.clip((q - 0.62) / 0.38, 0.0, 1.0) ** 2
+    late = clamp((q - 0.62) / 0.38, 0.0, 1.0) ** 2
     to_toe_off = max(0.0, speed_table(timing, TOE_OFF_KNEE) - CONTACT_KNEE - 3.0)
     return contact + loading * bump + mid + to_toe_off * late

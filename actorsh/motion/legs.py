@@ -194,7 +194,8 @@ def clearance_lift(
     toe_rot = rotation @ axis_rotation("X", np.deg2rad(-toe_extension))
     toe = ball + np.einsum("fij,j->fi", toe_rot, skeleton.TOE_OFFSET)
     per_leg = ball[:, [0, 2]].reshape(2, -1, 2)
-    speed = np.linalg.norm(np.gradient(per_leg, axis=1), axis=2).reshape(-1) * fps / 100.0  # m/s
+    velocity = np.gradient(per_leg, axis=1)
+    speed = np.sqrt(np.add.reduce(velocity * velocity, axis=2)).reshape(-1) * fps / 100.0  # m/s
     swinging = ~in_stance
     low_ball = np.where(swinging & (speed > 0.3), np.maximum(BALL_CLEARANCE - ball[:, 1], 0.0), 0.0)
     # The heel is landing in the second half of swing: its margin shrinks from 0.5 cm to 0.

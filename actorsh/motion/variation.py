@@ -44,7 +44,7 @@ def periodic_pink_noise(
     phases = rng.uniform(0.0, 2.0 * np.pi, size=(channels, n_freq))
     weights = rng.normal(1.0, 0.25, size=(channels, n_freq)).clip(0.3, None) * amplitude
     # Sum of sinusoids with amplitudes w has variance Σ w²/2: rescale to the requested std.
-    weights *= std / np.sqrt(0.5 * np.sum(weights**2, axis=1, keepdims=True))
+    weights *= std / np.sqrt(0.5 * np.add.reduce(weights**2, axis=1, keepdims=True))
     return PeriodicNoise(cycles, weights, phases)
 
 
@@ -63,7 +63,7 @@ class PeriodicNoise:
             return np.zeros_like(phase)
         frequencies = np.arange(1, self.weights.shape[1] + 1)
         angle = 2.0 * np.pi * phase[..., None] * frequencies / self.cycles + self.phases[channel]
-        return np.sum(self.weights[channel] * np.cos(angle), axis=-1)
+        return np.add.reduce(self.weights[channel] * np.cos(angle), axis=-1)
 
     def all(self, phase: np.ndarray) -> np.ndarray:
         """Every channel at ``phase`` (shape ``(F,)``), shape ``(channels, F)``: one basis, two products."""
@@ -85,7 +85,7 @@ class PeriodicNoise:
         omega = 2.0 * np.pi * frequencies / self.cycles
         start = self.phases[channel]
         angle = phase[..., None] * omega + start
-        return np.sum(self.weights[channel] / omega * (np.sin(angle) - np.sin(start)), axis=-1)
+        return np.add.reduce(self.weights[channel] / omega * (np.sin(angle) - np.sin(start)), axis=-1)
 
 
 # ---------------------------------------------------------------------------------------
