@@ -9,6 +9,8 @@ start-up on a slow machine; these few lines give the same results (``mode="wrap"
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 TRUNCATE = 4.0
@@ -33,10 +35,20 @@ def running_maximum(values: np.ndarray, size: int) -> np.ndarray:
     """
     if size < 1:
         raise ValueError("size must be at least 1")
-    result = np.array(values, dtype=float, copy=True)
-    for shift in range(-(size // 2), (size - 1) // 2 + 1):
+    samples = np.asarray(values, dtype=float)
+    result = samples.copy()
+    n = samples.shape[1]
+    before, after = size // 2, (size - 1) // 2
+    if before > n or after > n:  # a window longer than the row: roll round it
+        for shift in range(-before, after + 1):
+            if shift:
+                np.maximum(result, np.roll(samples, -shift, axis=1), out=result)
+        return result
+    # One wrapped copy of each row, then the window's samples are slices of it (no roll per shift).
+    padded = np.concatenate([samples[:, n - before:], samples, samples[:, :after]], axis=1)
+    for shift in range(-before, after + 1):
         if shift:
-            np.maximum(result, np.roll(values, -shift, axis=1), out=result)
+            np.maximum(result, padded[:, before + shift : before + shift + n], out=result)
     return result
 
 
@@ -62,15 +74,24 @@ def gaussian_smooth(values: np.ndarray, sigma: float, edges: str = "wrap") -> np
         raise ValueError("sigma must be positive")
     if edges not in ("wrap", "nearest"):
         raise ValueError(f"unknown edges {edges!r}")
-    radius = int(TRUNCATE * sigma + 0.5)
-    offsets = np.arange(-radius, radius + 1)
-    kernel = np.exp(-0.5 * (offsets / sigma) ** 2)
-    kernel /= kernel.sum()
+    radius, kernel = _gaussian_kernel(float(sigma))
     samples = np.asarray(values, dtype=float)
     # Pad each row by the kernel's radius (wrapped round, or its end samples held), then a
     # "valid" convolution per row gives one output per input sample.
     padded = _padded(samples, radius, edges)
     return np.array([np.convolve(row, kernel, mode="valid") for row in padded]).reshape(samples.shape)
+
+
+@lru_cache(maxsize=64)
+def _gaussian_kernel(sigma: float) -> tuple[int, np.ndarray]:
+    """Radius and normalised kernel ``(2·radius + 1,)`` of a Gaussian of ``sigma`` samples (a walk
+    smooths with the same few σ over and over: made once each)."""
+    radius = int(TRUNCATE * sigma + 0.5)
+    offsets = np.arange(-radius, radius + 1)
+    kernel = np.exp(-0.5 * (offsets / sigma) ** 2)
+    kernel /= kernel.sum()
+    kernel.flags.writeable = False
+    return radius, kernel
 
 
 def _padded(samples: np.ndarray, radius: int, edges: str) -> np.ndarray:
