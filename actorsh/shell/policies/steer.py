@@ -290,10 +290,15 @@ def accept_probability(candidates: np.ndarray, particles: np.ndarray, edge: floa
     each particle — ``Φ((ln edge − ln d) / BLUR)``, the 決定 band of the answer model."""
     from scipy.special import ndtr
 
-    sq = np.sum(particles * particles, axis=1)
-    d2 = np.sum(candidates * candidates, axis=1)[:, None] + sq[None, :] - 2.0 * candidates @ particles.T
-    d = np.sqrt(np.maximum(d2, 1e-12))
-    return ndtr((np.log(edge) - np.log(d)) / BLUR)
+    # in place, and ln d as ½ ln d²: this is a fifth of a steer study's time (docs/benchmarks.md)
+    z = candidates @ (-2.0 * particles.T)
+    z += np.sum(candidates * candidates, axis=1)[:, None]
+    z += np.sum(particles * particles, axis=1)[None, :]
+    np.maximum(z, 1e-12, out=z)
+    np.log(z, out=z)
+    z *= -0.5 / BLUR
+    z += np.log(edge) / BLUR
+    return ndtr(z, out=z)
 
 
 class SteerCorpusPolicy(SteerPolicy):
