@@ -44,7 +44,8 @@ from pathlib import Path
 from actorsh.nlu.normalize import normalize
 from actorsh.nlu.tokenize import tokenize_uncached
 from actorsh.nlu.tables import load_tables
-from actorsh.nlu.units import analyse, candidates, chain_key
+from actorsh.nlu.tokenize import Token
+from actorsh.nlu.units import Unit, analyse, candidates, chain_key
 
 CLASSES: tuple[str, ...] = (
     "yorokobi", "suki", "aware", "ikari", "kowa", "iya", "takaburi", "yasu", "odoroki", "haji",
@@ -132,15 +133,29 @@ def build_index(entries: dict[str, set[str]]) -> MlaskIndex:
         if not text:
             continue
         by_surface.setdefault(text, set()).update(classes)
-        units = candidates(analyse(tokenize_uncached(text), degree_words=degree_words, stop_words=tables.fillers,
+        tokens = tokenize_uncached(text)
+        units = candidates(analyse(tokens, degree_words=degree_words, stop_words=tables.fillers,
                                    aliases=tables.dialect))
-        if units:
+        if units and not _bound_noun(tokens, units):
             by_key.setdefault(chain_key(units), set()).update(classes)
     return MlaskIndex(
         by_key={k: frozenset(v) for k, v in by_key.items()},
         by_surface={k: frozenset(v) for k, v in by_surface.items()},
         entries=len(entries),
     )
+
+
+_BINDING = frozenset({"が", "に", "の"})
+
+
+def _bound_noun(tokens: tuple[Token, ...], units: list[Unit]) -> bool:
+    """A set phrase whose only feeling-word left is a plain noun bound by が/に/の to the words
+    dropped as light (頭にくる → 頭, 胸がいっぱいになる → 胸, 目がない → 目): the feeling is the
+    phrase's, not the noun's — keyed by the noun it would read 頭から流して as anger."""
+    if len(units) != 1 or units[0].pos != "名詞" or units[0].last + 1 >= len(tokens):
+        return False
+    after = tokens[units[0].last + 1]
+    return after.pos == "助詞" and after.surface in _BINDING and units[0].last + 2 < len(tokens)
 
 
 @lru_cache(maxsize=1)

@@ -68,17 +68,36 @@ def _reduplicated(kana: str) -> bool:
     return len(kana) % 2 == 0 and half >= 2 and kana[:half] == kana[half:]
 
 
-def _broken(tokens: Sequence[Token]) -> bool:
-    return any(t.unknown or (len(t.surface) == 1 and t.pos not in ("助詞", "助動詞", "補助記号")) for t in tokens)
+def _is_broken(token: Token) -> bool:
+    return token.unknown or (len(token.surface) == 1 and token.pos not in ("助詞", "助動詞", "補助記号"))
+
+
+def _broken_spans(kana_text: str, tokens: Sequence[Token]) -> list[tuple[int, int]]:
+    """Character spans of ``kana_text`` (hiragana) held by tokens UniDic broke or could not read."""
+    text = to_hiragana(kana_text)
+    spans: list[tuple[int, int]] = []
+    at = 0
+    for token in tokens:
+        start = text.find(to_hiragana(token.surface), at)
+        if start < 0:
+            continue
+        at = start + len(token.surface)
+        if _is_broken(token):
+            spans.append((start, at))
+    return spans
 
 
 def read_typo(kana_text: str, tokens: Sequence[Token], lexicon: Any) -> tuple[str, str, str] | None:
     """``(typed run, headword, basic)`` for a mistyped feeling word, or ``None`` (module docstring)."""
-    broken = _broken(tokens)
-    spellings = _spellings(_lexicon_words(lexicon))
-    if not broken:  # UniDic read the run as words (いらいいら → 以来 + 等): only a reduplication is
-        spellings = {k: v for k, v in spellings.items() if _reduplicated(k)}  # distinct enough to guess
-    for run in _KANA_RUN_RE.findall(to_hiragana(kana_text)):
+    every = _spellings(_lexicon_words(lexicon))
+    doubled = {k: v for k, v in every.items() if _reduplicated(k)}
+    broken = _broken_spans(kana_text, tokens)
+    for found in _KANA_RUN_RE.finditer(to_hiragana(kana_text)):
+        run = found.group(0)
+        # a run UniDic read as words (ちょっと, いらいいら → 以来 + 等) is no typo — except a
+        # reduplication, distinct enough to guess
+        pieces = any(found.start() < end and start < found.end() for start, end in broken)
+        spellings = every if pieces else doubled
         cores = {run} | {run[: -len(e)] for e in _ENDINGS if run.endswith(e) and len(run) - len(e) >= MIN_KANA - 1}
         near = {hit for core in cores for form, hits in spellings.items()
                 if len(form) >= MIN_KANA - 1 and len(core) >= MIN_KANA - 1 and max(len(form), len(core)) >= MIN_KANA
