@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from actorsh.nlu.normalize import plain_digits
-from actorsh.nlu.phrase_match import PhraseMatch, Sig, is_derived, is_function, is_negation
+from actorsh.nlu.phrase_match import SCORE_WORDS, PhraseMatch, Sig, is_derived, is_function, is_negation
 from actorsh.nlu.phrases import FEEDBACK_RANK
 from actorsh.nlu.tokenize import Token
 
@@ -36,7 +36,6 @@ _COUNTERS = frozenset({"つ", "個", "回", "手", "歩", "段", "段階", "ス�
 _FIRST = frozenset({"最初", "初め", "一番最初", "始め", "スタート", "振り出し", "出発点", "原点", "初回", "一発目",
                     "一番目", "初期", "元々", "もともと"})
 """Words for the first walk of the session (最初に戻して, スタート地点に戻して, 振り出しに戻す)."""
-_SCORE_WORDS = frozenset({"評価", "満足度", "満足", "星", "スコア", "点数", "採点"})
 _REQUEST_TAIL = frozenset({"下さる", "頂く", "くれる", "貰う", "欲しい", "見る", "為る", "頼む", "願う", "御", "置く",
                            "良い", "宜しい", "出来る", "頂ける", "思う", "気"})
 """What may follow the line's own request: requests, hedges (いいと思う), endings."""
@@ -108,32 +107,66 @@ def undo_steps(tokens: Sequence[Token]) -> int | str | None:
 
 
 def satisfaction_score(tokens: Sequence[Token]) -> int | None:
-    """A 1–5 score on an accepting line: 「4点」, 「評価は2で」, 「満足度5」.
+    """A 1–5 score on an accepting line: 「4点」, 「評価は2で」, 「満足度5」, 「星4」 (★★★★☆),
+    「五点満点で四点」, 「5段階で3」, 「10段階中7」.
 
     Points above 5 are read on a ten-point scale up to 10 (8点 → 4) and a hundred-point
-    scale above (100点 → 5, 60点 → 3).
+    scale above (100点 → 5, 60点 → 3), unless the line names its scale (N点満点, N段階).
     """
+    return score_span(tokens)[0]
+
+
+def score_span(tokens: Sequence[Token]) -> tuple[int | None, frozenset[int]]:
+    """:func:`satisfaction_score` and the token positions that give it (never a feeling: 満点)."""
+    scale = _named_scale(tokens)
+    if scale is not None:
+        size, used = scale
+        for i in range(max(used) + 1, len(tokens)):
+            value = _number(tokens[i])
+            if value is not None and (tokens[i].pos2 == "数詞" or plain_digits(tokens[i].surface)):
+                if 0 < value <= size:
+                    after = {i + 1} if i + 1 < len(tokens) and tokens[i + 1].surface == "点" else set()
+                    return max(1, min(5, round(value * 5 / size + 1e-9))), frozenset(used | {i} | after)
+                break
     words_seen = False
     for i, token in enumerate(tokens):
-        if (token.lemma or token.surface) in _SCORE_WORDS:
+        if (token.lemma or token.surface) in SCORE_WORDS:
             words_seen = True
         if (token.lemma or token.surface) in _FULL_MARKS:
-            return 5
+            return 5, frozenset({i})
         if not plain_digits(token.surface):
             continue
         value = int(token.surface)
         following = tokens[i + 1] if i + 1 < len(tokens) else None
         if 1 <= value <= 5 and _alone(tokens, i):
-            return value  # 「まあこれでいいや、3で」: a bare number closing its clause
+            return value, frozenset({i})  # 「まあこれでいいや、3で」: a bare number closing its clause
         if following is not None and following.surface == "点":
             if 1 <= value <= 5:
-                return value
+                return value, frozenset({i, i + 1})
             if 5 < value <= 10:
-                return max(1, min(5, round(value / 2 + 1e-9)))
+                return max(1, min(5, round(value / 2 + 1e-9))), frozenset({i, i + 1})
             if 10 < value <= 100:
-                return max(1, min(5, round(value / 20 + 1e-9)))
+                return max(1, min(5, round(value / 20 + 1e-9))), frozenset({i, i + 1})
         elif words_seen and 1 <= value <= 5:
-            return value
+            return value, frozenset({i})
+    return None, frozenset()
+
+
+
+
+def _named_scale(tokens: Sequence[Token]) -> tuple[int, set[int]] | None:
+    """「五点満点で」「5段階で」「10段階中」: the size of the scale the score is given on, and its positions."""
+    for i, token in enumerate(tokens[:-1]):
+        value = _number(token)
+        if value is None or value < 2 or not (token.pos2 == "数詞" or plain_digits(token.surface)):
+            continue
+        rest = tokens[i + 1 : i + 3]
+        if rest and rest[0].surface == "段階":
+            return value, {i, i + 1}
+        if rest and rest[0].surface == "満点":
+            return value, {i, i + 1}
+        if len(rest) == 2 and rest[0].surface == "点" and rest[1].surface == "満点":
+            return value, {i, i + 1, i + 2}
     return None
 
 
@@ -210,7 +243,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     hopeful = "positive" in found or any(m.rule.hopeful for m in strong_feedback)
     if "accept" in found and not more and not strong_feedback and all(m.rule.hopeful for m in found.get("continue", [])):
         # 「この感じ好き、採用」: decided — unless a go-on verb follows (方向性OK、あとは詰めたい)
-        return Acts("accept", positions=positions, score=satisfaction_score(tokens))
+        score, scored = score_span(tokens)
+        return Acts("accept", positions=positions | scored, score=score)
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
     if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)
@@ -224,11 +258,13 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     if "concede" in found:
         return Acts("feedback", "fine", positions=positions)
     if "positive" in found or "accept" in found:
-        return Acts("accept", positions=positions, score=satisfaction_score(tokens))
+        score, scored = score_span(tokens)
+        return Acts("accept", positions=positions | scored, score=score)
     if "chitchat" in found:
         return Acts("chitchat", positions=positions)
     score = satisfaction_score(tokens)
-    if score is not None and all(plain_digits(s.token.surface) or s.token.surface in ("点", "満点") for s in sigs):
+    if score is not None and all(plain_digits(s.token.surface) or s.token.surface in ("点", "満点", "段階")
+                                 or (s.token.lemma or "") in SCORE_WORDS for s in sigs):
         return Acts("accept", positions=frozenset(s.index for s in sigs), score=score)  # 「100点！」 alone
     if weak:
         return Acts(None, "fine", weak=True, positions=positions)

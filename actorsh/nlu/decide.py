@@ -67,6 +67,11 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
                     intensity=reading.degree.factor)
+    if acts.intent == "feedback" and not acts.weak and not named and reading.gait.changes \
+            and feeling.kind != "negation":
+        # 「近い！あとは背筋伸ばして」: the verdict and the change asked — the change is the request
+        return done("adjust", feedback=acts.feedback, adjust=tuple(reading.gait.changes.items()),
+                    intensity=reading.degree.factor)
     if acts.intent == "feedback" and not acts.weak:
         acts = _intensified(acts, reading, named)
         if feeling.kind in ("mixed", "ask", "negation") or not named:

@@ -93,8 +93,18 @@ def _fold_symbol_run(match: re.Match[str]) -> str:
     return char if unicodedata.category(char) == "So" else match.group(0)
 
 
+_STARS_RE = re.compile(r"[★☆]{2,5}")
+
+
+def _star_score(match: re.Match[str]) -> str:
+    """★★★★☆ → 星4: a star rating is a score, read before the run of symbols is folded."""
+    return f"星{match.group(0).count('★')}"
+
+
 def fold_elongation(text: str) -> str:
-    """Collapse repeated characters, long-vowel marks and っ/ー inside reduplications."""
+    """Collapse repeated characters, long-vowel marks and っ/ー inside reduplications
+    (a star rating ★★★★☆ is first written as its score, 星4)."""
+    text = _STARS_RE.sub(_star_score, text)
     text = _RUN_RE.sub(r"\1", _GOOD_RUN_RE.sub("いい", text))
     text = _SYMBOL_RUN_RE.sub(_fold_symbol_run, text)
     text = _WAVE_RE.sub("ー", text)

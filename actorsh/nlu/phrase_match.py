@@ -315,13 +315,20 @@ def find_phrases(tokens: Sequence[Token], tables: Tables, sigs: Sequence[Sig] | 
 
 
 def _score_positions(sigs: Sequence[Sig]) -> frozenset[int]:
-    """Token positions of a score (3点, ２点くらい, 満点): a number with 点, and 点 itself."""
+    """Token positions of a score (3点, ２点くらい, 評価は4): a number with 点 or after a score word."""
     found: set[int] = set()
     for k, sig in enumerate(sigs):
         after = sigs[k + 1] if k + 1 < len(sigs) else None
         if plain_digits(sig.token.surface) and after is not None and after.token.surface == "点":
             found.update((sig.index, after.index))
+        if (sig.token.lemma or sig.token.surface) in SCORE_WORDS and after is not None \
+                and plain_digits(after.token.surface):
+            found.update((sig.index, after.index))  # 評価は4, 星4 (★★★★☆)
     return frozenset(found)
+
+
+SCORE_WORDS = frozenset({"評価", "満足度", "満足", "星", "スコア", "点数", "採点"})
+"""Words that announce a score (評価は4で)."""
 
 
 _BOUNDARY_SURFACES = frozenset("、。,.!?！？;；:：…・")

@@ -198,7 +198,7 @@ class Session:
             # 「胸を張って」 before any walk, or after 決定: the posture's own feeling, with the posture
             return self._start(text, ins.word, ins.basic, ins.match, ins.intensity, adjust=dict(ins.adjust))
         if intent == "adjust":
-            return self._adjust(text, dict(ins.adjust), intent="adjust")
+            return self._adjust(text, dict(ins.adjust), intent="adjust", feedback=ins.feedback)
         if intent == "explain":
             return self._explain(text, ins)
         if intent == "command":
@@ -316,7 +316,8 @@ class Session:
                     return space.basics[order[position]]
         return next(b for b in BASICS if b not in excluded)
 
-    def _adjust(self, text: str, steps: dict[str, float], *, intent: str, remember: bool = True) -> Turn:
+    def _adjust(self, text: str, steps: dict[str, float], *, intent: str, remember: bool = True,
+                feedback: str | None = None) -> Turn:
         if self.current is None:
             return self._turn(text, intent, message=tr(
                 "まだ歩行を見せていません。まず気持ちを教えてください。歩き方の調整はその歩行に加えます。",
@@ -341,7 +342,7 @@ class Session:
 
         said = "、".join(f"{SPEC_BY_NAME[name].ja}を{'上げ' if delta > 0 else '下げ'}" for name, delta in applied.items())
         return self._turn(text, intent, **self._target_fields(), walk=walk, presented=True, adjust=applied,
-                          message=tr(f"今の歩き方の{said}ました。", "Adjusted: " + ", ".join(
+                          feedback=feedback, message=tr(f"今の歩き方の{said}ました。", "Adjusted: " + ", ".join(
                               f"{name} {delta:+g}" for name, delta in applied.items()) + "."))
 
     def _accept(self, text: str, score: int | None) -> Turn:
