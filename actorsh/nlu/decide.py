@@ -89,7 +89,7 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     if feeling.kind == "negation":
         return done("emotion", negated=True, excluded=feeling.excluded, intensity=reading.degree.factor,
                     choices=feeling.choices, unknown_word=feeling.phrase,
-                    question=questions.negated(feeling.phrase, feeling.excluded[0], feeling.choices)
+                    question=questions.negated(feeling.phrase, feeling.excluded, feeling.choices)
                     if feeling.excluded else None)
     if reading.gait.actions and not reading.gait.changes:
         return _unknown(done, reading, tokens)  # 「ちょっと踊ってみてよ」: another action, whatever its degree
@@ -100,6 +100,9 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
                     basic=None if posture is None else posture.basics[0],
                     match=None if posture is None else posture.match)
     if reading.degree.directed and not reading.unknown:  # 「もうちょい大げさに」: a degree, not 「もう少し」
+        return done("emotion", intensity=reading.degree.factor)
+    if acts.intent == "accept" and reading.degree.factor != 1.0 and not reading.unknown \
+            and _degree_is_enough(tokens, reading, acts):  # 「ほんのりでいいよ」: that much is the request
         return done("emotion", intensity=reading.degree.factor)
     if acts.intent in ("accept", "chitchat") or (acts.intent == "feedback" and acts.weak):
         return act_instruction(done, acts)
@@ -152,6 +155,20 @@ def _intensified(acts: Acts, reading: Reading, named: bool) -> Acts:
     if max(reading.degree.positions, default=-2) == min(acts.positions) - 1:
         return replace(acts, feedback="coarse")
     return acts
+
+
+_ENOUGH_GAP = frozenset({"で", "程度", "くらい", "ぐらい", "位", "の", "も", "が", "だけ"})
+
+
+def _degree_is_enough(tokens: Any, reading: Reading, acts: Acts) -> bool:
+    """「ほんのりでいい」「ちょっぴり程度でいいよ」: the degree, then only で (程度, くらい) before the
+    accepting いい — how much is wanted, not an accept of the walk shown."""
+    if not reading.degree.positions or not acts.positions:
+        return False
+    last, first = max(reading.degree.positions), min(acts.positions)
+    between = tokens[last + 1 : first]
+    return last < first and bool(between) and all(t.surface in _ENOUGH_GAP or (t.lemma or "") in _ENOUGH_GAP
+                                                  for t in between)
 
 
 def _exclaimed(tokens: Any, reading: Reading) -> bool:

@@ -15,7 +15,7 @@ The result is clamped to :data:`~actorsh.nlu.phrases.INTENSITY_RANGE`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Sequence
 
 from actorsh.nlu.phrase_match import Sig, find_rules, ruleset
@@ -53,9 +53,30 @@ def clamp(factor: float) -> float:
 
 def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None
                    ) -> list[tuple[DegreeRule, list[int]]]:
-    """Degree rules found in ``sigs`` (positions into ``sigs``), skipping ``used`` positions."""
+    """Degree rules found in ``sigs`` (positions into ``sigs``), skipping ``used`` positions.
+
+    A negated direction is the opposite change (「大げさにしなくていい」 less, 「控えめにしないで」
+    more; the light verb する after the word carries its negation): its rule comes back with
+    the factor mirrored around 1 and the する in its span. A complaint of excess (やりすぎ) stays
+    what it is when negated (やりすぎないで: still less)."""
     rules = tables.degrees
-    return [(rules[number], span) for number, span in find_rules(sigs, ruleset(tables, "degrees"), used)]
+    found: list[tuple[DegreeRule, list[int]]] = []
+    for number, span in find_rules(sigs, ruleset(tables, "degrees"), used, negatable=True):
+        rule = rules[number]
+        last = span[-1]
+        light = last + 1 < len(sigs) and (sigs[last + 1].token.lemma or "") == "為る" \
+            and sigs[last + 1].index - sigs[last].index <= 2 and (used is None or last + 1 not in used)
+        negated = sigs[last].negated or (light and sigs[last + 1].negated)
+        if negated and rule.role == "dir" and not rule.pattern[-1].keys & _EXCESS:
+            rule = replace(rule, factor=2.0 - rule.factor)
+            span = [*span, last + 1] if light and not sigs[last].negated else span
+        elif negated and not rule.pattern[-1].negated and not rule.pattern[-1].keys & _EXCESS:
+            continue  # a negated modifier (多くない) is no degree
+        found.append((rule, span))
+    return found
+
+
+_EXCESS = frozenset({"過ぎ", "過ぎる"})
 
 
 def combine(found: Sequence[DegreeRule]) -> tuple[float, bool]:

@@ -129,7 +129,8 @@ def decide(mentions: Sequence[Mention], emphatic: bool = False) -> Feeling:
     """
     if not mentions:
         return Feeling()
-    ruled_out = {b for m in mentions if not m.asserted for b in m.basics if len(m.basics) == 1}
+    ruled_out = {b for m in mentions if not m.asserted for b in m.basics
+                 if len(m.basics) == 1 or m.strength == STRONG}  # ドキドキはいらない: joy and fear both out
     asserted = [m for m in mentions if m.asserted]
     if not asserted:
         if not ruled_out:  # 嫌いじゃない: nothing clear is ruled out

@@ -62,13 +62,16 @@ def mixed(basics: tuple[str, ...]) -> str:
               f"That mixes {en}. Which one shall it be? ({numbered(basics)})")
 
 
-def negated(phrase: str, basic: str, choices: tuple[str, ...]) -> str:
-    """『嬉しくない』は喜びの打ち消しですね。… に近いですか？ (before any walk is shown)."""
+def negated(phrase: str, basic: str | tuple[str, ...], choices: tuple[str, ...]) -> str:
+    """『嬉しくない』は喜びの打ち消しですね。… に近いですか？ (before any walk is shown); a word of
+    two feelings negated names both (『ドキドキは要らない』は喜びと恐怖の打ち消し)."""
     choices = ordered(choices)
+    basics = ordered((basic,) if isinstance(basic, str) else basic)
+    ja, en = "と".join(label(b) for b in basics), " and ".join(label(b) for b in basics)
     return tr(
-        f"『{phrase}』は{label(basic)}の打ち消しですね。{_names(choices)}の{_which(choices)}に近いですか？"
+        f"『{phrase}』は{ja}の打ち消しですね。{_names(choices)}の{_which(choices)}に近いですか？"
         f"（{numbered(choices)}）",
-        f"“{phrase}” negates {label(basic)}. Which is it closest to: {_names(choices)}? ({numbered(choices)})",
+        f"“{phrase}” negates {en}. Which is it closest to: {_names(choices)}? ({numbered(choices)})",
     )
 
 

@@ -112,7 +112,11 @@ def _negated_phrase(tokens: Sequence[Token], hit: Hit) -> str:
     end = max((u.negation_end for u in hit.units if u.negation_end is not None), default=hit.units[-1].last)
     while end + 1 < len(tokens) and (tokens[end + 1].pos in ("助動詞", "接尾辞") or tokens[end + 1].pos2 == "助動詞語幹"):
         end += 1
-    return "".join(t.surface for t in tokens[hit.units[0].first : end + 1])
+    head = "".join(t.surface for t in tokens[hit.units[0].first : end])
+    last = tokens[end]
+    if last.pos == "動詞" and last.orth_base and end + 1 < len(tokens) and tokens[end + 1].surface in ("て", "で"):
+        return head + last.orth_base  # a verb of taking out: 『…は消す』, never 『…は消し』
+    return head + last.surface
 
 
 def _mention(hit: Hit, strength: int, tokens: Sequence[Token], typed: str = "") -> Mention:

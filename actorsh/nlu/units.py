@@ -134,12 +134,22 @@ def _quiet_degree(token: Token, degree_words: frozenset[str]) -> bool:
     return token.pos in _QUIET_POS and bool({token.lemma or "", token.surface} & degree_words)
 
 
+_REMOVE_VERBS = frozenset({"消す", "無くす", "失くす", "除く", "取り除く", "外す", "省く", "封印", "引っ込める", "捨てる"})
+"""Verbs of taking out what precedes them (〜は消して, 〜を取り除いて): a negation of that feeling."""
+_DISLIKED = frozenset({"嫌", "嫌い", "いや", "イヤ", "苦手"})
+"""Dislike after a topic (〜のは嫌): the feeling before it is not wanted."""
+
+
 def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
     """なし/NG/駄目 after a feeling (イライラはなしで), 〜はもういい, or 嘘 in 「…と言ったら嘘になる」."""
     token = tokens[i]
     lemma = token.lemma or token.surface
     if token.surface in SCOPE_NEGATORS or lemma in SCOPE_NEGATORS:
         return token.pos in ("名詞", "形状詞", "形容詞")
+    if lemma in _REMOVE_VERBS and token.pos == "動詞" and i >= 1 and tokens[i - 1].surface in ("は", "を", "も"):
+        return True  # 「喜んでる感じは消して」「怒りを取り除いて」: take it out
+    if lemma in _DISLIKED and i >= 1 and tokens[i - 1].surface in ("は", "も") and token.pos in ("形状詞", "形容詞"):
+        return True  # 「湿っぽいのは嫌だな」: not wanted (嫌 alone is still a feeling word)
     if lemma == "嘘":
         return any((t.lemma or "") == "成る" for t in tokens[i + 1 : i + 4])
     if (lemma in ("良い", "結構", "十分") or (lemma == "言う" and token.surface == "いい")) and i >= 2 \
