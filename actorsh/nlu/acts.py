@@ -41,6 +41,8 @@ _REQUEST_TAIL = frozenset({"下さる", "頂く", "くれる", "貰う", "欲し
 """What may follow the line's own request: requests, hedges (いいと思う), endings."""
 _MORE = frozenset({"もっと", "更に", "さらに", "少し", "一寸", "ちょい", "一声"})
 """A go-on part (もう少し, もうちょい); もう alone is not one (もういい: enough)."""
+_SHORT = frozenset({"足りる", "物足りない", "物足りる", "薄い", "弱い", "浅い", "甘い", "控えめ"})
+"""Not enough of it (足りない, 物足りない, まだ薄い): beside a right-direction judgement, a go-on part."""
 _PREDICATES = frozenset({"undo", "accept", "positive", "chitchat"})
 """Acts that count only as the line's own predicate (is_final)."""
 _CONCESSIVE = frozenset({"けど", "けれど", "けれども", "が", "のに", "ものの", "だけど"})
@@ -238,7 +240,9 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     for command in ("quit", "help"):
         if command in found:
             return Acts("command", command=command, positions=positions)
-    more = weak or any(s.keys & _MORE for s in sigs if s.index not in positions)
+    more = weak or any(s.keys & _MORE for s in sigs if s.index not in positions) or any(
+        s.keys & _SHORT for m in strong_feedback for s in sigs if s.index in m.indices)
+    # 「合ってる、でも足りない」: right, and not enough of it — go on (with a judgement only)
     # ほとんどそれ、あとちょっと is fine; いいね / いい線 / 方向は合ってる + もう少し is refine
     hopeful = "positive" in found or any(m.rule.hopeful for m in strong_feedback)
     if "accept" in found and not more and not strong_feedback and all(m.rule.hopeful for m in found.get("continue", [])):

@@ -48,6 +48,8 @@ def _feeling_fields(feeling: Feeling, reading: Reading) -> dict[str, Any]:
 
 
 def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> Any:
+    if acts.intent is not None and set(reading.gait.action_positions) & acts.positions:
+        acts = Acts()  # 「カメラをもっと寄せて」: the verb of another object's request, not a verdict
     feeling = reading.feeling
     fields = _feeling_fields(feeling, reading)
     named = feeling.kind == "one"
@@ -67,6 +69,9 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
                     intensity=reading.degree.factor)
+    if acts.feedback == "refine" and not named and reading.degree.directed and not reading.gait.changes \
+            and feeling.kind == "none":  # 「その感じをもっと強く」: go on — by this much
+        return done("emotion", intensity=reading.degree.factor)
     if acts.intent == "feedback" and not acts.weak and not named and reading.gait.changes \
             and feeling.kind != "negation":
         # 「近い！あとは背筋伸ばして」: the verdict and the change asked — the change is the request

@@ -66,7 +66,7 @@ def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = 
         last = span[-1]
         light = last + 1 < len(sigs) and (sigs[last + 1].token.lemma or "") == "為る" \
             and sigs[last + 1].index - sigs[last].index <= 2 and (used is None or last + 1 not in used)
-        negated = sigs[last].negated or (light and sigs[last + 1].negated)
+        negated = sigs[last].negated or (light and sigs[last + 1].negated) or _still(sigs, span)
         if negated and rule.role == "dir" and not rule.pattern[-1].keys & _EXCESS:
             rule = replace(rule, factor=2.0 - rule.factor)
             span = [*span, last + 1] if light and not sigs[last].negated else span
@@ -77,6 +77,16 @@ def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = 
 
 
 _EXCESS = frozenset({"過ぎ", "過ぎる"})
+_STILL = frozenset({"まだ", "未だ"})
+
+
+def _still(sigs: Sequence[Sig], span: list[int]) -> bool:
+    """「まだ怖さが弱い」: まだ before a direction said as the predicate judges the walk shown (still
+    too weak: more), it asks for the opposite of the word."""
+    token = sigs[span[-1]].token
+    if token.pos != "形容詞" or not (token.c_form or "").startswith(("終止", "連体")):
+        return False
+    return any(sigs[k].keys & _STILL for k in range(max(0, span[0] - 3), span[0]))
 
 
 def combine(found: Sequence[DegreeRule]) -> tuple[float, bool]:

@@ -114,13 +114,25 @@ def _object_of_request(tokens: Sequence[Token], index: int) -> int | None:
 
     if index + 1 >= len(tokens) or tokens[index + 1].surface != "を":
         return None
-    for j in range(index + 2, min(len(tokens), index + 5)):
+    for j in range(index + 2, min(len(tokens), index + 8)):
         token = tokens[j]
         if token.pos == "動詞":
             return j if is_final(tokens, j) else None
-        if token.pos not in ("形容詞", "副詞", "形状詞", "助動詞", "助詞"):
+        if token.pos == "名詞" and not _made_into(tokens, j):
+            return None  # 背景を夜の街にして: nouns only as what the object is made into (…に + the verb)
+        if token.pos not in ("形容詞", "副詞", "形状詞", "助動詞", "助詞", "名詞"):
             return None
     return None
+
+
+def _made_into(tokens: Sequence[Token], j: int) -> bool:
+    """The noun at ``j`` is in a 〜(の〜)に before the verb (夜の街に, 赤色に): what the object becomes."""
+    for k in range(j + 1, min(len(tokens), j + 4)):
+        if tokens[k].surface == "に":
+            return k + 1 < len(tokens) and tokens[k + 1].pos == "動詞"
+        if not (tokens[k].pos == "名詞" or tokens[k].surface == "の"):
+            return False
+    return False
 
 
 def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,

@@ -37,7 +37,7 @@ STOP_LEMMAS: frozenset[str] = frozenset(
     "もう 又 まだ 一緒 ゆっくり 速い 早い 遅い 普通 ちょっと 少し 気持ち 心情 感情 訳 言う 思う "
     "見る 見える 演技 演じる 表現 出す 具合 調子 程 位 くらい ぐらい 奴 やつ 今 此の 其の 彼の さっき 先程 前回 "
     "出来る 今回 最初 最後 バージョン パターン 要る 駄目 だめ ダメ ずっと いつも 時々 段々 だんだん どんどん 少しずつ "
-    "そんな こんな あんな 其んな 要素 部分 成分 色 気配 匂い 要因 面 成分".split()
+    "未だ 言い切る 断言 そんな こんな あんな 其んな 要素 部分 成分 色 気配 匂い 要因 面 成分".split()
 )
 """Content lemmas that are never feeling candidates (walking, "feeling", light verbs …).
 

@@ -134,6 +134,10 @@ def _quiet_degree(token: Token, degree_words: frozenset[str]) -> bool:
     return token.pos in _QUIET_POS and bool({token.lemma or "", token.surface} & degree_words)
 
 
+_SET_ASIDE = frozenset({"後回し", "二の次", "お預け", "脇役"})
+"""A feeling put off (〜は後回しにして): compared, the line means another one."""
+_FOREGROUND = frozenset({"前面", "メイン", "主役", "中心", "主体", "全面"})
+"""A feeling put forward (〜を前面に, 〜をメインで): the one meant."""
 _REMOVE_VERBS = frozenset({"消す", "無くす", "失くす", "除く", "取り除く", "外す", "省く", "封印", "引っ込める", "捨てる"})
 """Verbs of taking out what precedes them (〜は消して, 〜を取り除いて): a negation of that feeling."""
 _DISLIKED = frozenset({"嫌", "嫌い", "いや", "イヤ", "苦手"})
@@ -214,7 +218,8 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             i = end
             continue
         if is_negation(token) or (result.units and _scope_negator(tokens, i)):
-            _negate_last(result.units, clause, i)
+            lie = (token.lemma or "") == "嘘" and not any(u.clause == clause and not u.stop for u in result.units)
+            _negate_last(result.units, clause - 1 if lie else clause, i)  # 「…と言えば嘘になる」: past the ば
             i += 1
             continue
         if _quiet_degree(token, degree_words):
@@ -230,6 +235,14 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
         if (token.lemma or "") in _EXCESS and result.units and result.units[-1].clause == clause \
                 and result.units[-1].last >= i - 1 and not result.units[-1].stop:
             result.units[-1].excess, result.units[-1].excess_at = 1, i  # 悲しすぎる, 落ち込みすぎ
+            i += 1
+            continue
+        if (token.lemma or token.surface) in _SET_ASIDE and token.pos == "名詞" and result.units:
+            _mark_last(result.units, clause, "compared")  # 「怒りっぽさは後回しにして」: not now
+            i += 1
+            continue
+        if (token.lemma or token.surface) in _FOREGROUND and token.pos == "名詞" and result.units:
+            _mark_last(result.units, clause, "preferred")  # 「まず怖さを前面に」: the one meant
             i += 1
             continue
         if (token.lemma or token.surface) in ("寧ろ", "むしろ"):
