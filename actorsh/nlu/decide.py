@@ -53,8 +53,8 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     feeling = reading.feeling
     fields = _feeling_fields(feeling, reading)
     named = feeling.kind == "one"
-    if acts.intent in ("undo", "replay", "command") and not named:
-        return act_instruction(done, acts)
+    if acts.intent in ("undo", "replay", "command") and (not named or _describes_target(tokens, acts, feeling)):
+        return act_instruction(done, acts)  # 「うきうきしたやつに戻して」: the feeling names the walk to go back to
     if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts) \
             and _opposite(tokens, acts):  # 「嬉しいのとは逆の感じで」: a direction away from joy, not a verdict
         if feeling.basic in _OPPOSITE_BASIC:  # joy and sadness are each other's opposite
@@ -174,6 +174,28 @@ def _degree_is_enough(tokens: Any, reading: Reading, acts: Acts) -> bool:
     between = tokens[last + 1 : first]
     return last < first and bool(between) and all(t.surface in _ENOUGH_GAP or (t.lemma or "") in _ENOUGH_GAP
                                                   for t in between)
+
+
+_TARGETS = frozenset({"奴", "やつ", "バージョン", "歩き方", "パターン", "時", "版"})
+
+
+def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
+    """The feeling named describes the earlier walk an undo goes back to: it stands before the
+    noun of that walk (やつ, バージョン, の) which comes right before the undo phrase."""
+    if acts.intent != "undo" or not acts.positions or not feeling.phrase:
+        return False
+    start = min(acts.positions)
+    inside = "".join(t.surface for t in tokens[start : max(acts.positions) + 1])
+    if len(acts.positions) > 1 and feeling.phrase in inside:
+        return True  # 「前の怒ってるやつがよかった」: inside the phrase that names the earlier walk
+    for k in range(start - 1, 0, -1):
+        token = tokens[k]
+        if (token.lemma or token.surface) in _TARGETS or (token.surface == "の" and token.pos2 == "準体助詞"):
+            return feeling.phrase in "".join(t.surface for t in tokens[:k]) or \
+                any(feeling.phrase.startswith(t.surface) for t in tokens[:k] if len(t.surface) > 1)
+        if token.pos not in ("助詞", "補助記号", "助動詞") and k not in acts.positions:
+            return False
+    return False
 
 
 def _exclaimed(tokens: Any, reading: Reading) -> bool:

@@ -18,9 +18,11 @@ import math
 from dataclasses import dataclass, replace
 from typing import Sequence
 
+from actorsh.nlu.normalize import plain_digits
 from actorsh.nlu.phrase_match import Sig, find_rules, ruleset
 from actorsh.nlu.phrases import INTENSITY_RANGE
 from actorsh.nlu.tables import DegreeRule, Tables
+from actorsh.nlu.tokenize import Token
 
 
 @dataclass(frozen=True)
@@ -77,6 +79,25 @@ def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = 
 
 
 _EXCESS = frozenset({"過ぎ", "過ぎる"})
+_SHARE_UNITS = {"割": 10.0, "%": 100.0, "％": 100.0, "パーセント": 100.0}
+
+
+def _shares(sigs: Sequence[Sig], tokens: Sequence[Token], taken: set[int]) -> list[tuple[DegreeRule, list[int]]]:
+    """「7割くらいで」「感情120%で」: a number with 割 or % not claimed by a rule (三割増し) is the
+    share of the feeling wanted — a direction to that factor."""
+    found: list[tuple[DegreeRule, list[int]]] = []
+    for k, sig in enumerate(sigs):
+        if k in taken or not plain_digits(sig.token.surface) or sig.index + 1 >= len(tokens):
+            continue
+        unit = tokens[sig.index + 1]
+        size = _SHARE_UNITS.get(unit.surface)
+        if size is None:
+            continue
+        span = [k] + ([k + 1] if k + 1 < len(sigs) and sigs[k + 1].index == sig.index + 1 else [])
+        if any(i in taken for i in span):
+            continue
+        found.append((DegreeRule("dir", (), int(sig.token.surface) / size, 1.0), span))
+    return found
 _STILL = frozenset({"まだ", "未だ"})
 
 
@@ -99,9 +120,13 @@ def combine(found: Sequence[DegreeRule]) -> tuple[float, bool]:
     return math.prod(rule.factor for rule in mods), False
 
 
-def find_degree(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None) -> Degree:
-    """The degree of the significant tokens ``sigs`` (those at ``used`` positions excluded)."""
+def find_degree(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None,
+                tokens: Sequence[Token] = ()) -> Degree:
+    """The degree of the significant tokens ``sigs`` (those at ``used`` positions excluded);
+    with ``tokens``, a share of the feeling (7割, 120%) is a direction too."""
     matches = degree_matches(sigs, tables, used)
+    taken = set(used or ()) | {i for _, span in matches for i in span}
+    matches += _shares(sigs, tokens, taken)
     if not matches:
         return Degree()
     factor, directed = combine([rule for rule, _ in matches])

@@ -144,11 +144,13 @@ _RESPLITS: tuple[tuple[re.Pattern[str], str], ...] = (
     (re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?<![にへ])はいら(?=な|ん|ね)"), "は要ら"),
     (re.compile(r"(?<=[一二三1-9])段落と(?=[しすさせそ])"), "段階落と"),
     (re.compile(r"([ぁ-ゖ]{2,}[ういよ])\1"), r"\1、\1"),
+    (re.compile(r"(?<=[ぁ-ゖァ-ヺ])とこな(?=[いくかけ])"), "と来な"),
 )
 """Words UniDic joins wrongly, parted by rewriting: 「ウキウキはいらない」 is read as one verb 入る
 (enter) — outside 「…にはいらない」 it is は＋要らない, a negation of what precedes it; 「トーンを
 一段落として」 is read as 一段落 (a pause) — before と＋し/す it is 一段＋落とす; a word said twice
-(ちがうちがう, いいよいいよ) is parted like 「ちがう、ちがう」 (not ち|が|うち|が|う)."""
+(ちがうちがう, いいよいいよ) is parted like 「ちがう、ちがう」 (not ち|が|うち|が|う); 「ピンとこない」 is
+read as ピン|とこ(所)|ない — it is と＋来ない."""
 
 _RHETORICAL_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?:ん|の)?(?:じゃない|じゃん|ではない)(?:かな|か)?[?？]$")
 """〜んじゃない？ at the end of a line: an assertion put as a question (いいんじゃない？ = it is good)."""

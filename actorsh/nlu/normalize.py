@@ -94,6 +94,8 @@ def _fold_symbol_run(match: re.Match[str]) -> str:
 
 
 _STARS_RE = re.compile(r"[★☆]{2,5}")
+_FINAL_SMALL_RE = re.compile(r"(?<=[なかよわ])[ぁぉ]+(?=[、。,.!?！？…~〜]*$)|(?<=[なよわ])[ぁぉ]+(?=[、。,.!?！？…])")
+"""A sentence-final particle drawn out (なぁ, よぉ, かぁ, わぁ): the particle; ねぇ is kept (おっかねぇ = ない)."""
 
 
 def _star_score(match: re.Match[str]) -> str:
@@ -105,6 +107,7 @@ def fold_elongation(text: str) -> str:
     """Collapse repeated characters, long-vowel marks and っ/ー inside reduplications
     (a star rating ★★★★☆ is first written as its score, 星4)."""
     text = _STARS_RE.sub(_star_score, text)
+    text = _FINAL_SMALL_RE.sub("", text)
     text = _RUN_RE.sub(r"\1", _GOOD_RUN_RE.sub("いい", text))
     text = _SYMBOL_RUN_RE.sub(_fold_symbol_run, text)
     text = _WAVE_RE.sub("ー", text)

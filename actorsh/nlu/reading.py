@@ -304,7 +304,7 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
         gait = GaitRequest(gait.changes, tuple(rule for rule, _ in actions), gait.kept, gait.positions,
                            gait.words, tuple(sigs[span[-1]].index for _, span in actions))
     used |= {k for k, s in enumerate(sigs) if s.index in gait.positions}
-    degree = find_degree(sigs, tables, used)
+    degree = find_degree(sigs, tables, used, tokens)
     claimed = gait.positions | degree.positions
     remaining = [u for u in rest if not _covered([u]) & claimed]
     votes, cues = event_votes(remaining, tables)

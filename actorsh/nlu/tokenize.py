@@ -133,7 +133,8 @@ def _rejoin_katakana(tokens: list[Token]) -> list[Token]:
             odd = any(t.pos in ("接頭辞", "記号", "補助記号") or t.unknown for t in run)
             grammar = any(t.pos in _GRAMMAR for t in retry) and not any(t.pos in _GRAMMAR for t in run)
             single = len(retry) == 1 and retry[0].pos in ("形容詞", "動詞", "形状詞", "副詞")  # カナ|シイ → 悲しい
-            if retry and not any(t.unknown for t in retry) and ((odd and len(retry) < len(run)) or grammar or single):
+            if retry and not any(t.unknown for t in retry) and not any(t.pos == "感動詞" for t in retry) \
+                    and ((odd and len(retry) < len(run)) or grammar or single):
                 result.extend(retry)
                 i = j
                 continue
@@ -144,6 +145,12 @@ def _rejoin_katakana(tokens: list[Token]) -> list[Token]:
             result.append(tokens[i])
             i += 1
     return result
+
+
+def _shredded(retry: list[Token]) -> bool:
+    """A hiragana re-reading that cut a loanword into fillers and pieces (ニアピン → に|あ|ぴん,
+    マシマシ → ま|し|まし): the katakana word is kept whole, unknown."""
+    return any(t.pos == "感動詞" for t in retry) or len(retry) >= 3
 
 
 def tokenize_uncached(text: str) -> tuple[Token, ...]:
@@ -162,7 +169,7 @@ def tokenize_uncached(text: str) -> tuple[Token, ...]:
     for token in raw:
         if (token.unknown or token.pos in ("補助記号", "記号")) and _KATAKANA_RE.match(token.surface):
             retry = _raw_tokens(jaconv.kata2hira(token.surface))
-            if retry and not any(t.unknown for t in retry):
+            if retry and not any(t.unknown for t in retry) and not _shredded(retry):
                 tokens.extend(retry)
                 continue
         tokens.append(token)

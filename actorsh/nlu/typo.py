@@ -69,7 +69,10 @@ def _reduplicated(kana: str) -> bool:
 
 
 def _is_broken(token: Token) -> bool:
-    return token.unknown or (len(token.surface) == 1 and token.pos not in ("助詞", "助動詞", "補助記号"))
+    """UniDic could not read the token, or it is a one-kana piece (not a particle, an ending or
+    the light verb し of 〜として)."""
+    return token.unknown or (len(token.surface) == 1 and token.pos not in ("助詞", "助動詞", "補助記号")
+                             and token.lemma != "為る")
 
 
 def _broken_spans(kana_text: str, tokens: Sequence[Token]) -> list[tuple[int, int]]:
