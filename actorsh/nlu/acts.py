@@ -267,7 +267,7 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     if "chitchat" in found:
         return Acts("chitchat", positions=positions)
     score = satisfaction_score(tokens)
-    if score is not None and all(plain_digits(s.token.surface) or s.token.surface in ("点", "満点", "段階")
+    if score is not None and all(plain_digits(s.token.surface) or s.token.surface in ("点", "満点", "段階", "度")
                                  or (s.token.lemma or "") in SCORE_WORDS for s in sigs):
         return Acts("accept", positions=frozenset(s.index for s in sigs), score=score)  # 「100点！」 alone
     if weak:

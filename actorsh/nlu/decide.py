@@ -106,7 +106,8 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
                     match=None if posture is None else posture.match)
     if reading.degree.directed and not reading.unknown:  # 「もうちょい大げさに」: a degree, not 「もう少し」
         return done("emotion", intensity=reading.degree.factor)
-    if acts.intent == "accept" and reading.degree.factor != 1.0 and not reading.unknown \
+    if (acts.intent == "accept" or (acts.feedback == "refine" and acts.weak)) and reading.degree.factor != 1.0 \
+            and not reading.unknown \
             and _degree_is_enough(tokens, reading, acts):  # 「ほんのりでいいよ」: that much is the request
         return done("emotion", intensity=reading.degree.factor)
     if acts.intent in ("accept", "chitchat") or (acts.intent == "feedback" and acts.weak):
@@ -168,9 +169,10 @@ _ENOUGH_GAP = frozenset({"で", "程度", "くらい", "ぐらい", "位", "の"
 def _degree_is_enough(tokens: Any, reading: Reading, acts: Acts) -> bool:
     """「ほんのりでいい」「ちょっぴり程度でいいよ」: the degree, then only で (程度, くらい) before the
     accepting いい — how much is wanted, not an accept of the walk shown."""
-    if not reading.degree.positions or not acts.positions:
+    judgement = acts.judged if acts.weak else acts.positions
+    if not reading.degree.positions or not judgement:
         return False
-    last, first = max(reading.degree.positions), min(acts.positions)
+    last, first = max(reading.degree.positions), min(judgement)
     between = tokens[last + 1 : first]
     return last < first and bool(between) and all(t.surface in _ENOUGH_GAP or (t.lemma or "") in _ENOUGH_GAP
                                                   for t in between)
@@ -190,9 +192,10 @@ def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
         return True  # 「前の怒ってるやつがよかった」: inside the phrase that names the earlier walk
     for k in range(start - 1, 0, -1):
         token = tokens[k]
-        if (token.lemma or token.surface) in _TARGETS or (token.surface == "の" and token.pos2 == "準体助詞"):
-            return feeling.phrase in "".join(t.surface for t in tokens[:k]) or \
-                any(feeling.phrase.startswith(t.surface) for t in tokens[:k] if len(t.surface) > 1)
+        if (token.lemma or token.surface) in _TARGETS or (token.surface == "の" and token.pos2 == "準体助詞") \
+                or (token.surface == "のに" and k == start - 1):  # 怒ってたのに戻して: の + に read as one
+            before = "".join(t.surface for t in tokens[:k])
+            return feeling.phrase in before or feeling.phrase[:1] in before  # 怒って for 怒る
         if token.pos not in ("助詞", "補助記号", "助動詞") and k not in acts.positions:
             return False
     return False

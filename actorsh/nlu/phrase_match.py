@@ -319,8 +319,11 @@ def _score_positions(sigs: Sequence[Sig]) -> frozenset[int]:
     found: set[int] = set()
     for k, sig in enumerate(sigs):
         after = sigs[k + 1] if k + 1 < len(sigs) else None
-        if plain_digits(sig.token.surface) and after is not None and after.token.surface == "点":
-            found.update((sig.index, after.index))
+        numeral = plain_digits(sig.token.surface) or sig.token.pos2 == "数詞"
+        if numeral and after is not None and after.token.surface in ("点", "満点", "段階"):
+            found.update((sig.index, after.index))  # 3点, 十点, 5段階
+        if sig.token.surface == "満点" and k > 0 and sigs[k - 1].token.surface == "点":
+            found.add(sig.index)  # 十点満点
         if (sig.token.lemma or sig.token.surface) in SCORE_WORDS and after is not None \
                 and plain_digits(after.token.surface):
             found.update((sig.index, after.index))  # 評価は4, 星4 (★★★★☆)

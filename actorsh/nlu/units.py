@@ -144,6 +144,26 @@ _DISLIKED = frozenset({"嫌", "嫌い", "いや", "イヤ", "苦手"})
 """Dislike after a topic (〜のは嫌): the feeling before it is not wanted."""
 
 
+_WANTING = frozenset({"思う", "欲しい", "求める", "考える", "望む", "狙う", "期待", "想像", "イメージ", "狙い", "理想"})
+
+
+def _wanted_topic(tokens: tuple[Token, ...], i: int) -> bool:
+    """``tokens[i]`` is the は of 「思ってたのは」「欲しいのは」「イメージは」: the rest names what is wanted."""
+    if tokens[i].surface != "は" or tokens[i].pos != "助詞" or i < 1:
+        return False
+    before = tokens[i - 1]
+    if (before.lemma or before.surface) in _WANTING and before.pos == "名詞":
+        return True
+    if before.surface != "の" or i < 2:
+        return False
+    for k in range(i - 2, max(-1, i - 5), -1):
+        if (tokens[k].lemma or "") in _WANTING:
+            return True
+        if tokens[k].pos not in ("助動詞",):
+            return False
+    return False
+
+
 def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
     """なし/NG/駄目 after a feeling (イライラはなしで), 〜はもういい, or 嘘 in 「…と言ったら嘘になる」."""
     token = tokens[i]
@@ -200,7 +220,7 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
     """
     result = Analysis()
     clause = 0
-    prefer_next = False
+    prefer_next = prefer_rest = False
     i = 0
     while i < len(tokens):
         token = tokens[i]
@@ -249,6 +269,10 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             prefer_next = True
             i += 1
             continue
+        if _wanted_topic(tokens, i):
+            prefer_rest = True  # 「私が思ってたのは…寂しい感じ」: what is wanted, not the walk described before
+        if prefer_rest and not is_function(token):
+            prefer_next = True
         emoji_like = token.unknown and token.pos == "補助記号" and not _is_noise(token)
         if (is_function(token) and not emoji_like) or _is_noise(token):
             if result.units and result.units[-1].clause == clause and result.units[-1].last == i - 1:

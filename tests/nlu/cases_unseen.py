@@ -196,4 +196,95 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     # --- そろそろ is slow only with a walk; alone it is a time word, never asked about ---
     ("そろそろ歩いてみて", {"intent": J, "adjust": {"speed": -1.0}}),
     ("そろそろ", {"intent": Q, "reply": "prompt", "choices": []}),
+    # --- round 4: a typo is read only in the pieces UniDic broke (ちょっと is no ぎょっと) ---
+    ("ちょっと速めに歩いて", {"intent": J, "adjust": {"speed": 0.6}}),
+    ("ちょっとだけ控えめで", {"intent": E, "basic": None, "match": None}),
+    # --- an ML-Ask set phrase never keys its bound noun alone (頭にくる is not 頭) ---
+    ("頭を使って", {"intent": Q, "basic": None}),
+    ("頭から見せて", {"intent": R}),
+    # --- a verdict beside a gait change: adjust, with the verdict's level ---
+    ("惜しい、歩幅をもう少し狭く", {"intent": J, "feedback": "fine", "adjust": {"walk_ratio": -0.7}}),
+    ("全然ちがう、もっと背中を丸めて", {"intent": J, "feedback": "coarse", "adjust": {"trunk_lean": 1.3}}),
+    ("ちょっとずれてる、腕はあまり振らないで", {"intent": J, "feedback": "medium"}),
+    # --- a score on a named scale, stars, a score word ---
+    ("十点満点で八点、これで", {"intent": A, "score": 4}),
+    ("3段階で2かな、決定", {"intent": A, "score": 3}),
+    ("★★★☆☆で決まり", {"intent": A, "score": 3}),
+    ("満足度は5です", {"intent": A, "score": 5}),
+    # --- replay nouns and 頭から ---
+    ("リプレイして", {"intent": R}),
+    ("見逃した。アンコール頼む", {"intent": R}),
+    # --- an approximate OK is almost there (fine), not an accept ---
+    ("八割がた正解", {"intent": F, "feedback": "fine"}),
+    ("大方イメージ通り", {"intent": F, "feedback": "fine"}),
+    # --- a degree then でいい is how much is wanted ---
+    ("ちょっぴりでいいよ", {"intent": E, "basic": None, "intensity": 0.6}),
+    ("少し程度でいいかな", {"intent": E, "basic": None, "intensity": 0.7}),
+    ("ちょっとくらいでいい", {"intent": E, "basic": None, "intensity": 0.7}),
+    # --- a negated direction is the opposite degree ---
+    ("派手にしなくていいよ", {"intent": E, "basic": None, "intensity": 0.65}),
+    ("抑えなくていい", {"intent": E, "basic": None, "intensity": 1.3}),
+    ("強めにしないで", {"intent": E, "basic": None, "intensity": 0.65}),
+    # --- verbs of taking out and 〜のは嫌 negate the feeling before them ---
+    ("イライラした感じは取り除いて", {"intent": E, "negated": True, "excluded": ["angry"]}),
+    ("しょんぼりしてるのは嫌", {"intent": E, "negated": True, "excluded": ["sad"]}),
+    ("びくびくした部分は省いて", {"intent": E, "negated": True, "excluded": ["fear"]}),
+    # --- a word of two feelings negated rules out both ---
+    ("膝が笑うのはなしで", {"intent": E, "negated": True, "excluded": ["sad", "fear"]}),
+    ("泣き笑いはいらない", {"intent": E, "negated": True, "excluded": ["joy", "sad"]}),
+    # --- idioms and words with their dictionary sources ---
+    ("へそを曲げたみたいに", {"intent": E, "basic": "angry"}),
+    ("気を揉んでる感じ", {"intent": E, "basic": "fear"}),
+    ("センチメンタルな感じで", {"intent": E, "basic": "sad"}),
+    # --- double negation past ば and 言い切る ---
+    ("楽しくないと言えば嘘になる", {"intent": E, "basic": "joy", "intensity": 0.85}),
+    ("寂しくないとは言い切れない", {"intent": E, "basic": "sad", "intensity": 0.85}),
+    # --- put off (後回し, 二の次) and put forward (前面, メイン) ---
+    ("喜びは後回しで、悲しみをメインに", {"intent": E, "basic": "sad", "excluded": ["joy"]}),
+    ("怒りは二の次にして、怖さを中心に", {"intent": E, "basic": "fear", "excluded": ["angry"]}),
+    # --- right direction + not enough is refine ---
+    ("方向は合ってる、でも物足りない", {"intent": F, "feedback": "refine"}),
+    ("狙いはいい、まだ甘い", {"intent": F, "feedback": "refine"}),
+    # --- まだ + a weak/strong predicate asks the opposite ---
+    ("まだ悲しさが弱い", {"intent": E, "basic": "sad", "intensity": 1.3}),
+    ("まだ怒りが強い", {"intent": E, "basic": "angry", "intensity": 0.65}),
+    # --- a go-on phrase with a direction is a degree ---
+    ("この調子でもっと派手に", {"intent": E, "basic": None}),
+    ("その感じでちょっと控えめに", {"intent": E, "basic": None}),
+    # --- objects, props and companions are out of scope ---
+    ("靴を白にして", {"intent": Q, "reply": "scope", "choices": []}),
+    ("画面をもっと明るくして", {"intent": Q, "reply": "scope", "choices": []}),
+    ("猫を抱っこして歩いて", {"intent": Q, "reply": "scope", "choices": []}),
+    # --- clipped ぜんぜ; 180度 ---
+    ("ぜんぜだめ", {"intent": F, "feedback": "coarse"}),
+    ("180度ずれてる", {"intent": F, "feedback": "coarse"}),
+    # --- a katakana loanword is never shredded into fillers ---
+    ("マシマシで", {"intent": E, "basic": None, "intensity": 1.5}),
+    ("ニアピンって感じ", {"intent": F, "feedback": "fine"}),
+    # --- a share of the feeling ---
+    ("6割くらいの感じで", {"intent": E, "basic": None, "intensity": 0.6}),
+    ("150%で", {"intent": E, "basic": None, "intensity": 1.5}),
+    ("テンション半分で", {"intent": E, "basic": None, "intensity": 0.6}),
+    # --- a drawn-out final particle; ピンとこない ---
+    ("ちょっと違うかなぁ", {"intent": F, "feedback": "medium"}),
+    ("惜しいなぁ", {"intent": F, "feedback": "fine"}),
+    ("なんかピンとこない", {"intent": F, "feedback": "medium"}),
+    ("グッとこないんだよね", {"intent": F, "feedback": "medium"}),
+    # --- gait parts and postures ---
+    ("手振りを小さく", {"intent": J, "adjust": {"arm_swing": -1.0}}),
+    ("目線を地面に落として", {"intent": J, "adjust": {"head_pitch": 1.0}}),
+    ("しゃきっと歩いて", {"intent": J, "adjust": {"trunk_lean": -1.0}}),
+    ("腰を丸めて歩いて", {"intent": J, "adjust": {"trunk_lean": 1.0}}),
+    # --- undo to a walk the feeling describes ---
+    ("さっきのしょんぼりしたやつに戻して", {"intent": U}),
+    ("最初の怒ってたのに戻せる？", {"intent": U, "undo_steps": "first"}),
+    # --- what is wanted (思ってたのは, 欲しいのは) wins over the walk described ---
+    ("今のは嬉しそうだけど、欲しいのは寂しい感じ", {"intent": E, "basic": "sad"}),
+    ("イメージしてたのは怖がってる感じ", {"intent": E, "basic": "fear"}),
+    # --- lines the lead noticed (not from any table) ---
+    ("ぜんぜちがう", {"intent": F, "feedback": "coarse"}),
+    ("帽子を青くして", {"intent": Q, "reply": "scope", "choices": []}),
+    ("背筋を丸めて", {"intent": J, "adjust": {"trunk_lean": 1.0}}),
+    ("ほんのりでいいよ", {"intent": E, "basic": None, "intensity": 0.6}),
+    ("ドキドキはいらないかな", {"intent": E, "negated": True, "excluded": ["joy", "fear"]}),
 ]
