@@ -35,7 +35,7 @@ from typing import Any, Callable, Iterable, Protocol, Sequence
 from actorsh.nlu.mlask_index import CLASS_JA, MlaskIndex, basic_of_classes
 from actorsh.nlu.normalize import normalize, to_hiragana
 from actorsh.nlu.phrase_match import is_function, is_negation
-from actorsh.nlu.phrases import BASIC_NAMES
+from actorsh.nlu.phrases import BASIC_NAMES, PASSIVE
 from actorsh.nlu.entries import (  # re-exported (__all__): the resolver's public names
     LearnedIndex,
     TextIndex,
@@ -296,7 +296,8 @@ def lookup(
         if hira in index.kana:
             return _from_words(index.kana[hira], "variant", "words", detail=hira)
     reading = "".join(unit.reading for unit in units)
-    conjugating = all(unit.pos in ("動詞", "形容詞") or tokens[unit.first].unknown for unit in units)
+    conjugating = all(unit.pos in ("動詞", "形容詞") or tokens[unit.first].unknown for unit in units) \
+        and not any(unit.key.endswith(PASSIVE) for unit in units)  # 怒られた is no 怒って: the passive has its own key
     if conjugating and len(reading) >= MIN_READING_CHARS and reading in index.reading:
         return _from_words(index.reading[reading], "reading", "words", detail=reading)
     if base in learned.by_key:

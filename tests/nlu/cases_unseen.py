@@ -287,4 +287,13 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     ("背筋を丸めて", {"intent": J, "adjust": {"trunk_lean": 1.0}}),
     ("ほんのりでいいよ", {"intent": E, "basic": None, "intensity": 0.6}),
     ("ドキドキはいらないかな", {"intent": E, "negated": True, "excluded": ["joy", "fear"]}),
+    # --- dialect verbs UniDic shreds, rewritten before tokenizing (dialect.tsv text rows) ---
+    ("腹かいた感じで", {"intent": E, "basic": "angry"}),
+    ("ごしゃいだ顔で歩いて", {"intent": E, "basic": "angry"}),
+    ("おそがい夜道みたいに", {"intent": E, "basic": "fear"}),
+    ("はぶてたみたいに", {"intent": E, "basic": "angry"}),
+    ("ちむどんどんで", {"intent": E, "basic": "joy"}),
+    # --- a passive verb is never read by the active word's reading (怒られた is no 怒って) ---
+    ("先生に怒られた", {"intent": E, "basic": "sad"}),
+    ("母に怒られたあとで", {"intent": E, "basic": "sad"}),
 ]
