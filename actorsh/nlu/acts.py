@@ -78,6 +78,8 @@ class Acts:
     positions: frozenset[int] = frozenset()
     steps: int | str | None = None
     score: int | None = None
+    conceded: bool = False
+    """The verdict is a concession (「このままでいいんだけど」): what follows is the request."""
     judged: frozenset[int] = frozenset()
     """Positions of the judgement (いい, 合ってる, その調子): never a feeling, even when the line
     is weak (「方向は合ってる、もう少し」: 合う is not ML-Ask's joy)."""
@@ -260,7 +262,7 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
             level = _WEAKER.get(level, level)  # 「全然違うってわけじゃない」: not that far off
         return Acts("feedback", level, positions=positions)
     if "concede" in found:
-        return Acts("feedback", "fine", positions=positions)
+        return Acts("feedback", "fine", positions=positions, conceded=True)
     if "positive" in found or "accept" in found:
         score, scored = score_span(tokens)
         return Acts("accept", positions=positions | scored, score=score)

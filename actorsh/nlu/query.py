@@ -83,13 +83,18 @@ def _potential(token: Token) -> bool:
             and base.endswith("る") and base[:-2] == lemma[:-1] and lemma[-1] in "うくすつぬぶむるぐ")
 
 
+_MANNER_NOUNS = frozenset({"感じ", "様", "風", "雰囲気", "具合", "調子"})
+"""「堂々と歩く感じにできる？」: できる after a manner noun + に asks for that walk."""
+
+
 def _adverbial_ability(tokens: Sequence[Token]) -> bool:
     """できる right after how the walk should be (強めにできる, 速くできる, ゆっくりできる):
     a request put as a question, unlike 「戻すことってできる？」「歩き方以外もできるの？」."""
     for i, token in enumerate(tokens[1:], start=1):
         if (token.lemma or "") == "出来る":
             before = tokens[i - 1]
-            if (before.surface == "に" and before.pos == "助動詞") or before.pos == "副詞" or (
+            manner = i >= 2 and before.surface == "に" and (tokens[i - 2].lemma or "") in _MANNER_NOUNS
+            if (before.surface == "に" and before.pos == "助動詞") or manner or before.pos == "副詞" or (
                     before.pos == "形容詞" and before.surface.endswith("く")):
                 return True
             if (before.lemma or "") in _HUMBLE:  # 拝見できますか: may I see it — a polite request

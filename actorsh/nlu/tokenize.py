@@ -150,7 +150,7 @@ def _rejoin_katakana(tokens: list[Token]) -> list[Token]:
 def _shredded(retry: list[Token]) -> bool:
     """A hiragana re-reading that cut a loanword into fillers and pieces (ニアピン → に|あ|ぴん,
     マシマシ → ま|し|まし): the katakana word is kept whole, unknown."""
-    return any(t.pos == "感動詞" for t in retry) or len(retry) >= 3
+    return any(t.pos == "感動詞" for t in retry)
 
 
 def tokenize_uncached(text: str) -> tuple[Token, ...]:

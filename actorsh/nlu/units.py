@@ -147,6 +147,14 @@ _DISLIKED = frozenset({"嫌", "嫌い", "いや", "イヤ", "苦手"})
 _WANTING = frozenset({"思う", "欲しい", "求める", "考える", "望む", "狙う", "期待", "想像", "イメージ", "狙い", "理想"})
 
 
+def _rather(tokens: tuple[Token, ...], i: int) -> bool:
+    """The ば of 「どちらかといえば」「どっちかっていうと」: rather — the next feeling is the one meant."""
+    if tokens[i].surface not in ("ば", "と") or i < 2 or (tokens[i - 1].lemma or "") != "言う":
+        return False
+    return any((t.lemma or t.surface) in ("何方", "どちら", "どっち", "何方か") or t.surface in ("どちらか", "どっちか")
+               for t in tokens[max(0, i - 5) : i - 1])
+
+
 def _wanted_topic(tokens: tuple[Token, ...], i: int) -> bool:
     """``tokens[i]`` is the は of 「思ってたのは」「欲しいのは」「イメージは」: the rest names what is wanted."""
     if tokens[i].surface != "は" or tokens[i].pos != "助詞" or i < 1:
@@ -221,12 +229,14 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
     result = Analysis()
     clause = 0
     prefer_next = prefer_rest = False
+    clause_start = 0
     i = 0
     while i < len(tokens):
         token = tokens[i]
         if i in skip or is_boundary(token):
             clause += 1
             i += 1
+            clause_start = i
             continue
         if i in quiet:
             i += 1
@@ -238,8 +248,11 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             i = end
             continue
         if is_negation(token) or (result.units and _scope_negator(tokens, i)):
-            lie = (token.lemma or "") == "嘘" and not any(u.clause == clause and not u.stop for u in result.units)
-            _negate_last(result.units, clause - 1 if lie else clause, i)  # 「…と言えば嘘になる」: past the ば
+            alone = not any(u.clause == clause and not u.stop for u in result.units)
+            lie = (token.lemma or "") == "嘘" and alone
+            bare = alone and is_negation(token) and all(is_function(t) for t in tokens[clause_start:i])
+            # 「…と言えば嘘になる」: past the ば; 「楽しげ、ではなく、…」: a clause of only では＋ない
+            _negate_last(result.units, clause - 1 if lie or bare else clause, i)
             i += 1
             continue
         if _quiet_degree(token, degree_words):
@@ -265,7 +278,7 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             _mark_last(result.units, clause, "preferred")  # 「まず怖さを前面に」: the one meant
             i += 1
             continue
-        if (token.lemma or token.surface) in ("寧ろ", "むしろ"):
+        if (token.lemma or token.surface) in ("寧ろ", "むしろ") or _rather(tokens, i):
             prefer_next = True
             i += 1
             continue

@@ -296,4 +296,22 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     # --- a passive verb is never read by the active word's reading (怒られた is no 怒って) ---
     ("先生に怒られた", {"intent": E, "basic": "sad"}),
     ("母に怒られたあとで", {"intent": E, "basic": "sad"}),
+    # --- a half-width katakana verb is re-read (a loanword with fillers is not) ---
+    ("ｶﾅｼｶﾞｯﾃﾙ感じで", {"intent": E, "basic": "sad"}),
+    # --- a step before テンション; 引き算/足し算; 全身で; a gait part with 半分 ---
+    ("もう一段階トーン上げて", {"intent": E, "basic": None}),
+    ("少し引き算して", {"intent": E, "basic": None}),
+    ("歩くペースは半分くらいで", {"intent": J, "adjust": {"speed": -1.0}}),
+    ("天井を見上げながら歩いて", {"intent": J, "adjust": {"head_pitch": -1.0}}),
+    # --- a sigh is a filler; できる after a manner noun is a request ---
+    ("はあ、眠い", {"intent": Q, "reply": "chitchat"}),
+    ("悲しげな感じにできる？", {"intent": E, "basic": "sad"}),
+    # --- a concession, then the change asked: adjust ---
+    ("表情はこのままでいいけど、歩幅は狭く", {"intent": J, "feedback": "fine", "adjust": {"walk_ratio": -1.0}}),
+    # --- では＋ない in its own clause negates the word before the comma; どちらかといえば prefers ---
+    ("怒り、ではなくて、悲しさ", {"intent": E, "basic": "sad", "excluded": ["angry"]}),
+    ("どっちかっていうと怖い感じ", {"intent": E, "basic": "fear"}),
+    # --- unfairness decides a situation (angry) ---
+    ("不公平な扱いを受けた帰り", {"intent": E, "basic": "angry"}),
+    ("先輩に理不尽に叱られたあと", {"intent": E, "basic": "angry"}),
 ]
