@@ -149,13 +149,18 @@ _BINDING = frozenset({"が", "に", "の"})
 
 
 def _bound_noun(tokens: tuple[Token, ...], units: list[Unit]) -> bool:
-    """A set phrase whose only feeling-word left is a plain noun bound by が/に/の to the words
-    dropped as light (頭にくる → 頭, 胸がいっぱいになる → 胸, 目がない → 目): the feeling is the
-    phrase's, not the noun's — keyed by the noun it would read 頭から流して as anger."""
+    """A set phrase whose only feeling-word left is a plain noun bound by が/に/の/を to the words
+    dropped as light (頭にくる → 頭, 胸がいっぱいになる → 胸, 目がない → 目, 心を遣る → 心 once
+    遣る is a filler): the feeling is the phrase's, not the noun's — keyed by the noun it would
+    read 頭から流して as anger. 〜を言う keeps its noun (文句を言う: the 文句 is the feeling)."""
     if len(units) != 1 or units[0].pos != "名詞" or units[0].last + 1 >= len(tokens):
         return False
     after = tokens[units[0].last + 1]
-    return after.pos == "助詞" and after.surface in _BINDING and units[0].last + 2 < len(tokens)
+    if after.pos != "助詞" or units[0].last + 2 >= len(tokens):
+        return False
+    if after.surface == "を":  # 心を遣る (遣る a filler) → 心; but 文句を言う is about the 文句
+        return (tokens[units[0].last + 2].lemma or "") != "言う"
+    return after.surface in _BINDING
 
 
 @lru_cache(maxsize=1)
