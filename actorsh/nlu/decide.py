@@ -48,11 +48,13 @@ def _feeling_fields(feeling: Feeling, reading: Reading) -> dict[str, Any]:
 
 
 def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> Any:
+    if acts.intent is not None and set(reading.gait.action_positions) & acts.positions:
+        acts = Acts()  # 「カメラをもっと寄せて」: the verb of another object's request, not a verdict
     feeling = reading.feeling
     fields = _feeling_fields(feeling, reading)
     named = feeling.kind == "one"
-    if acts.intent in ("undo", "replay", "command") and not named:
-        return act_instruction(done, acts)
+    if acts.intent in ("undo", "replay", "command") and (not named or _describes_target(tokens, acts, feeling)):
+        return act_instruction(done, acts)  # 「うきうきしたやつに戻して」: the feeling names the walk to go back to
     if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts) \
             and _opposite(tokens, acts):  # 「嬉しいのとは逆の感じで」: a direction away from joy, not a verdict
         if feeling.basic in _OPPOSITE_BASIC:  # joy and sadness are each other's opposite
@@ -66,6 +68,14 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts):
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
+                    intensity=reading.degree.factor)
+    if acts.feedback == "refine" and not named and reading.degree.directed and not reading.gait.changes \
+            and feeling.kind == "none":  # 「その感じをもっと強く」: go on — by this much
+        return done("emotion", intensity=reading.degree.factor)
+    if acts.intent == "feedback" and not acts.weak and (not named or acts.conceded) and reading.gait.changes \
+            and feeling.kind != "negation":
+        # 「近い！あとは背筋伸ばして」: the verdict and the change asked — the change is the request
+        return done("adjust", feedback=acts.feedback, adjust=tuple(reading.gait.changes.items()),
                     intensity=reading.degree.factor)
     if acts.intent == "feedback" and not acts.weak:
         acts = _intensified(acts, reading, named)
@@ -84,7 +94,7 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     if feeling.kind == "negation":
         return done("emotion", negated=True, excluded=feeling.excluded, intensity=reading.degree.factor,
                     choices=feeling.choices, unknown_word=feeling.phrase,
-                    question=questions.negated(feeling.phrase, feeling.excluded[0], feeling.choices)
+                    question=questions.negated(feeling.phrase, feeling.excluded, feeling.choices)
                     if feeling.excluded else None)
     if reading.gait.actions and not reading.gait.changes:
         return _unknown(done, reading, tokens)  # 「ちょっと踊ってみてよ」: another action, whatever its degree
@@ -95,6 +105,10 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
                     basic=None if posture is None else posture.basics[0],
                     match=None if posture is None else posture.match)
     if reading.degree.directed and not reading.unknown:  # 「もうちょい大げさに」: a degree, not 「もう少し」
+        return done("emotion", intensity=reading.degree.factor)
+    if (acts.intent == "accept" or (acts.feedback == "refine" and acts.weak)) and reading.degree.factor != 1.0 \
+            and not reading.unknown \
+            and _degree_is_enough(tokens, reading, acts):  # 「ほんのりでいいよ」: that much is the request
         return done("emotion", intensity=reading.degree.factor)
     if acts.intent in ("accept", "chitchat") or (acts.intent == "feedback" and acts.weak):
         return act_instruction(done, acts)
@@ -147,6 +161,44 @@ def _intensified(acts: Acts, reading: Reading, named: bool) -> Acts:
     if max(reading.degree.positions, default=-2) == min(acts.positions) - 1:
         return replace(acts, feedback="coarse")
     return acts
+
+
+_ENOUGH_GAP = frozenset({"で", "程度", "くらい", "ぐらい", "位", "の", "も", "が", "だけ"})
+
+
+def _degree_is_enough(tokens: Any, reading: Reading, acts: Acts) -> bool:
+    """「ほんのりでいい」「ちょっぴり程度でいいよ」: the degree, then only で (程度, くらい) before the
+    accepting いい — how much is wanted, not an accept of the walk shown."""
+    judgement = acts.judged if acts.weak else acts.positions
+    if not reading.degree.positions or not judgement:
+        return False
+    last, first = max(reading.degree.positions), min(judgement)
+    between = tokens[last + 1 : first]
+    return last < first and bool(between) and all(t.surface in _ENOUGH_GAP or (t.lemma or "") in _ENOUGH_GAP
+                                                  for t in between)
+
+
+_TARGETS = frozenset({"奴", "やつ", "バージョン", "歩き方", "パターン", "時", "版"})
+
+
+def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
+    """The feeling named describes the earlier walk an undo goes back to: it stands before the
+    noun of that walk (やつ, バージョン, の) which comes right before the undo phrase."""
+    if acts.intent != "undo" or not acts.positions or not feeling.phrase:
+        return False
+    start = min(acts.positions)
+    inside = "".join(t.surface for t in tokens[start : max(acts.positions) + 1])
+    if len(acts.positions) > 1 and feeling.phrase in inside:
+        return True  # 「前の怒ってるやつがよかった」: inside the phrase that names the earlier walk
+    for k in range(start - 1, 0, -1):
+        token = tokens[k]
+        if (token.lemma or token.surface) in _TARGETS or (token.surface == "の" and token.pos2 == "準体助詞") \
+                or (token.surface == "のに" and k == start - 1):  # 怒ってたのに戻して: の + に read as one
+            before = "".join(t.surface for t in tokens[:k])
+            return feeling.phrase in before or feeling.phrase[:1] in before  # 怒って for 怒る
+        if token.pos not in ("助詞", "補助記号", "助動詞") and k not in acts.positions:
+            return False
+    return False
 
 
 def _exclaimed(tokens: Any, reading: Reading) -> bool:

@@ -15,12 +15,14 @@ The result is clamped to :data:`~actorsh.nlu.phrases.INTENSITY_RANGE`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Sequence
 
+from actorsh.nlu.normalize import plain_digits
 from actorsh.nlu.phrase_match import Sig, find_rules, ruleset
 from actorsh.nlu.phrases import INTENSITY_RANGE
 from actorsh.nlu.tables import DegreeRule, Tables
+from actorsh.nlu.tokenize import Token
 
 
 @dataclass(frozen=True)
@@ -53,9 +55,59 @@ def clamp(factor: float) -> float:
 
 def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None
                    ) -> list[tuple[DegreeRule, list[int]]]:
-    """Degree rules found in ``sigs`` (positions into ``sigs``), skipping ``used`` positions."""
+    """Degree rules found in ``sigs`` (positions into ``sigs``), skipping ``used`` positions.
+
+    A negated direction is the opposite change (「大げさにしなくていい」 less, 「控えめにしないで」
+    more; the light verb する after the word carries its negation): its rule comes back with
+    the factor mirrored around 1 and the する in its span. A complaint of excess (やりすぎ) stays
+    what it is when negated (やりすぎないで: still less)."""
     rules = tables.degrees
-    return [(rules[number], span) for number, span in find_rules(sigs, ruleset(tables, "degrees"), used)]
+    found: list[tuple[DegreeRule, list[int]]] = []
+    for number, span in find_rules(sigs, ruleset(tables, "degrees"), used, negatable=True):
+        rule = rules[number]
+        last = span[-1]
+        light = last + 1 < len(sigs) and (sigs[last + 1].token.lemma or "") == "為る" \
+            and sigs[last + 1].index - sigs[last].index <= 2 and (used is None or last + 1 not in used)
+        negated = sigs[last].negated or (light and sigs[last + 1].negated) or _still(sigs, span)
+        if negated and rule.role == "dir" and not rule.pattern[-1].keys & _EXCESS:
+            rule = replace(rule, factor=2.0 - rule.factor)
+            span = [*span, last + 1] if light and not sigs[last].negated else span
+        elif negated and not rule.pattern[-1].negated and not rule.pattern[-1].keys & _EXCESS:
+            continue  # a negated modifier (多くない) is no degree
+        found.append((rule, span))
+    return found
+
+
+_EXCESS = frozenset({"過ぎ", "過ぎる"})
+_SHARE_UNITS = {"割": 10.0, "%": 100.0, "％": 100.0, "パーセント": 100.0}
+
+
+def _shares(sigs: Sequence[Sig], tokens: Sequence[Token], taken: set[int]) -> list[tuple[DegreeRule, list[int]]]:
+    """「7割くらいで」「感情120%で」: a number with 割 or % not claimed by a rule (三割増し) is the
+    share of the feeling wanted — a direction to that factor."""
+    found: list[tuple[DegreeRule, list[int]]] = []
+    for k, sig in enumerate(sigs):
+        if k in taken or not plain_digits(sig.token.surface) or sig.index + 1 >= len(tokens):
+            continue
+        unit = tokens[sig.index + 1]
+        size = _SHARE_UNITS.get(unit.surface)
+        if size is None:
+            continue
+        span = [k] + ([k + 1] if k + 1 < len(sigs) and sigs[k + 1].index == sig.index + 1 else [])
+        if any(i in taken for i in span):
+            continue
+        found.append((DegreeRule("dir", (), int(sig.token.surface) / size, 1.0), span))
+    return found
+_STILL = frozenset({"まだ", "未だ"})
+
+
+def _still(sigs: Sequence[Sig], span: list[int]) -> bool:
+    """「まだ怖さが弱い」: まだ before a direction said as the predicate judges the walk shown (still
+    too weak: more), it asks for the opposite of the word."""
+    token = sigs[span[-1]].token
+    if token.pos != "形容詞" or not (token.c_form or "").startswith(("終止", "連体")):
+        return False
+    return any(sigs[k].keys & _STILL for k in range(max(0, span[0] - 3), span[0]))
 
 
 def combine(found: Sequence[DegreeRule]) -> tuple[float, bool]:
@@ -68,9 +120,13 @@ def combine(found: Sequence[DegreeRule]) -> tuple[float, bool]:
     return math.prod(rule.factor for rule in mods), False
 
 
-def find_degree(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None) -> Degree:
-    """The degree of the significant tokens ``sigs`` (those at ``used`` positions excluded)."""
+def find_degree(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None,
+                tokens: Sequence[Token] = ()) -> Degree:
+    """The degree of the significant tokens ``sigs`` (those at ``used`` positions excluded);
+    with ``tokens``, a share of the feeling (7割, 120%) is a direction too."""
     matches = degree_matches(sigs, tables, used)
+    taken = set(used or ()) | {i for _, span in matches for i in span}
+    matches += _shares(sigs, tokens, taken)
     if not matches:
         return Degree()
     factor, directed = combine([rule for rule, _ in matches])

@@ -112,7 +112,11 @@ def _negated_phrase(tokens: Sequence[Token], hit: Hit) -> str:
     end = max((u.negation_end for u in hit.units if u.negation_end is not None), default=hit.units[-1].last)
     while end + 1 < len(tokens) and (tokens[end + 1].pos in ("助動詞", "接尾辞") or tokens[end + 1].pos2 == "助動詞語幹"):
         end += 1
-    return "".join(t.surface for t in tokens[hit.units[0].first : end + 1])
+    head = "".join(t.surface for t in tokens[hit.units[0].first : end])
+    last = tokens[end]
+    if last.pos == "動詞" and last.orth_base and end + 1 < len(tokens) and tokens[end + 1].surface in ("て", "で"):
+        return head + last.orth_base  # a verb of taking out: 『…は消す』, never 『…は消し』
+    return head + last.surface
 
 
 def _mention(hit: Hit, strength: int, tokens: Sequence[Token], typed: str = "") -> Mention:
@@ -300,7 +304,7 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
         gait = GaitRequest(gait.changes, tuple(rule for rule, _ in actions), gait.kept, gait.positions,
                            gait.words, tuple(sigs[span[-1]].index for _, span in actions))
     used |= {k for k, s in enumerate(sigs) if s.index in gait.positions}
-    degree = find_degree(sigs, tables, used)
+    degree = find_degree(sigs, tables, used, tokens)
     claimed = gait.positions | degree.positions
     remaining = [u for u in rest if not _covered([u]) & claimed]
     votes, cues = event_votes(remaining, tables)

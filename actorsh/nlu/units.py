@@ -134,12 +134,54 @@ def _quiet_degree(token: Token, degree_words: frozenset[str]) -> bool:
     return token.pos in _QUIET_POS and bool({token.lemma or "", token.surface} & degree_words)
 
 
+_SET_ASIDE = frozenset({"後回し", "二の次", "お預け", "脇役"})
+"""A feeling put off (〜は後回しにして): compared, the line means another one."""
+_FOREGROUND = frozenset({"前面", "メイン", "主役", "中心", "主体", "全面"})
+"""A feeling put forward (〜を前面に, 〜をメインで): the one meant."""
+_REMOVE_VERBS = frozenset({"消す", "無くす", "失くす", "除く", "取り除く", "外す", "省く", "封印", "引っ込める", "捨てる"})
+"""Verbs of taking out what precedes them (〜は消して, 〜を取り除いて): a negation of that feeling."""
+_DISLIKED = frozenset({"嫌", "嫌い", "いや", "イヤ", "苦手"})
+"""Dislike after a topic (〜のは嫌): the feeling before it is not wanted."""
+
+
+_WANTING = frozenset({"思う", "欲しい", "求める", "考える", "望む", "狙う", "期待", "想像", "イメージ", "狙い", "理想"})
+
+
+def _rather(tokens: tuple[Token, ...], i: int) -> bool:
+    """The ば of 「どちらかといえば」「どっちかっていうと」: rather — the next feeling is the one meant."""
+    if tokens[i].surface not in ("ば", "と") or i < 2 or (tokens[i - 1].lemma or "") != "言う":
+        return False
+    return any((t.lemma or t.surface) in ("何方", "どちら", "どっち", "何方か") or t.surface in ("どちらか", "どっちか")
+               for t in tokens[max(0, i - 5) : i - 1])
+
+
+def _wanted_topic(tokens: tuple[Token, ...], i: int) -> bool:
+    """``tokens[i]`` is the は of 「思ってたのは」「欲しいのは」「イメージは」: the rest names what is wanted."""
+    if tokens[i].surface != "は" or tokens[i].pos != "助詞" or i < 1:
+        return False
+    before = tokens[i - 1]
+    if (before.lemma or before.surface) in _WANTING and before.pos == "名詞":
+        return True
+    if before.surface != "の" or i < 2:
+        return False
+    for k in range(i - 2, max(-1, i - 5), -1):
+        if (tokens[k].lemma or "") in _WANTING:
+            return True
+        if tokens[k].pos not in ("助動詞",):
+            return False
+    return False
+
+
 def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
     """なし/NG/駄目 after a feeling (イライラはなしで), 〜はもういい, or 嘘 in 「…と言ったら嘘になる」."""
     token = tokens[i]
     lemma = token.lemma or token.surface
     if token.surface in SCOPE_NEGATORS or lemma in SCOPE_NEGATORS:
         return token.pos in ("名詞", "形状詞", "形容詞")
+    if lemma in _REMOVE_VERBS and token.pos == "動詞" and i >= 1 and tokens[i - 1].surface in ("は", "を", "も"):
+        return True  # 「喜んでる感じは消して」「怒りを取り除いて」: take it out
+    if lemma in _DISLIKED and i >= 1 and tokens[i - 1].surface in ("は", "も") and token.pos in ("形状詞", "形容詞"):
+        return True  # 「湿っぽいのは嫌だな」: not wanted (嫌 alone is still a feeling word)
     if lemma == "嘘":
         return any((t.lemma or "") == "成る" for t in tokens[i + 1 : i + 4])
     if (lemma in ("良い", "結構", "十分") or (lemma == "言う" and token.surface == "いい")) and i >= 2 \
@@ -186,13 +228,15 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
     """
     result = Analysis()
     clause = 0
-    prefer_next = False
+    prefer_next = prefer_rest = False
+    clause_start = 0
     i = 0
     while i < len(tokens):
         token = tokens[i]
         if i in skip or is_boundary(token):
             clause += 1
             i += 1
+            clause_start = i
             continue
         if i in quiet:
             i += 1
@@ -204,7 +248,11 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             i = end
             continue
         if is_negation(token) or (result.units and _scope_negator(tokens, i)):
-            _negate_last(result.units, clause, i)
+            alone = not any(u.clause == clause and not u.stop for u in result.units)
+            lie = (token.lemma or "") == "嘘" and alone
+            bare = alone and is_negation(token) and all(is_function(t) for t in tokens[clause_start:i])
+            # 「…と言えば嘘になる」: past the ば; 「楽しげ、ではなく、…」: a clause of only では＋ない
+            _negate_last(result.units, clause - 1 if lie or bare else clause, i)
             i += 1
             continue
         if _quiet_degree(token, degree_words):
@@ -222,10 +270,22 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             result.units[-1].excess, result.units[-1].excess_at = 1, i  # 悲しすぎる, 落ち込みすぎ
             i += 1
             continue
-        if (token.lemma or token.surface) in ("寧ろ", "むしろ"):
+        if (token.lemma or token.surface) in _SET_ASIDE and token.pos == "名詞" and result.units:
+            _mark_last(result.units, clause, "compared")  # 「怒りっぽさは後回しにして」: not now
+            i += 1
+            continue
+        if (token.lemma or token.surface) in _FOREGROUND and token.pos == "名詞" and result.units:
+            _mark_last(result.units, clause, "preferred")  # 「まず怖さを前面に」: the one meant
+            i += 1
+            continue
+        if (token.lemma or token.surface) in ("寧ろ", "むしろ") or _rather(tokens, i):
             prefer_next = True
             i += 1
             continue
+        if _wanted_topic(tokens, i):
+            prefer_rest = True  # 「私が思ってたのは…寂しい感じ」: what is wanted, not the walk described before
+        if prefer_rest and not is_function(token):
+            prefer_next = True
         emoji_like = token.unknown and token.pos == "補助記号" and not _is_noise(token)
         if (is_function(token) and not emoji_like) or _is_noise(token):
             if result.units and result.units[-1].clause == clause and result.units[-1].last == i - 1:
