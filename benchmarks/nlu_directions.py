@@ -52,7 +52,11 @@ Scoring (one outcome per line)
 Ambiguous lines (note ``ambiguous: …``) also accept every alternative their note names:
 basic emotions (``joy`` ``sad`` ``angry`` ``fear``), intents (``accept`` ``undo`` ``explain``
 ``feedback`` ``adjust`` ``emotion``, ``help``/``quit`` as commands, ``chitchat``/``unknown``),
-feedback levels, ``degree more|less``, ``param±``; a name after "must not" is excluded.
+feedback levels, ``degree more|less`` (also as an ``emotion`` line keeping the current feeling with
+that degree), ``param±``, ``count=N``. The note is read from the word ``ambiguous`` on, so it may
+follow another item (``count=1; ambiguous: feedback medium``). Every ``must not X`` item (several
+allowed) forbids a reading and makes the line wrong when shown: a walk of that basic, that intent,
+that feedback level or that ``param±`` change.
 """
 
 from __future__ import annotations
@@ -114,7 +118,8 @@ class Row:
 
     @property
     def ambiguous(self) -> bool:
-        return self.note.strip().lower().startswith("ambiguous")
+        # also after another note item: 「count=1; ambiguous: feedback medium」
+        return re.search(r"(^|[;,]\s*)ambiguous", self.note.strip().lower()) is not None
 
 
 @dataclass
@@ -134,6 +139,7 @@ class Alternatives:
     feedback: set[str] = field(default_factory=set)
     degrees: set[str] = field(default_factory=set)
     params: set[tuple[str, str]] = field(default_factory=set)
+    counts: set[str] = field(default_factory=set)
 
 
 def read_rows(path: Path) -> list[Row]:
@@ -147,7 +153,10 @@ def read_rows(path: Path) -> list[Row]:
 def alternatives(note: str) -> Alternatives:
     """Alternatives named in an ``ambiguous:`` note (see the module docstring)."""
     alt = Alternatives()
-    text = re.sub(r"must\s+not\s+\w+", " ", note, flags=re.IGNORECASE).lower()
+    # only what follows "ambiguous" (a count=/score= item before it is the reading wanted)
+    note = note[note.lower().find("ambiguous"):] if "ambiguous" in note.lower() else note
+    alt.counts.update(re.findall(r"\bcount=(\w+)", note))
+    text = re.sub(r"must\s+not\s+[^;,]*", " ", note, flags=re.IGNORECASE).lower()
     words = re.findall(r"[a-z_]+[+-]?", text)
     for i, word in enumerate(words):
         bare = word.rstrip("+-")
@@ -165,6 +174,32 @@ def alternatives(note: str) -> Alternatives:
                 alt.params.update(_generator_terms(bare, word[-1]))
                 alt.intents.add(("adjust", None))
     return alt
+
+
+def forbidden(note: str) -> list[str]:
+    """The readings a note forbids (``must not X``; several items allowed), lower-cased."""
+    return [item.strip().lower() for item in
+            re.findall(r"must\s+not\s+([^;,]+)", note, flags=re.IGNORECASE)]
+
+
+def _breaks(item: str, record: dict[str, Any], presented: bool) -> bool:
+    """Whether the record shows the reading ``item`` (one ``must not`` item) forbids."""
+    words = re.findall(r"[a-z_:]+[+-]?", item)
+    basics = [w for w in words if w in BASICS]
+    if basics:  # 「must not sad」「must not emotion joy」: no walk of that feeling
+        return presented and record.get("basic") in basics
+    for word in words:
+        bare = word.rstrip("+-")
+        if word.endswith(("+", "-")) and bare not in ("not",):
+            changes = record.get("adjust") or {}
+            return any(name in changes and (changes[name] > 0) == (sign == "+")
+                       for name, sign in _generator_terms(bare, word[-1]))
+        if bare in ("coarse", "medium", "fine", "refine"):
+            return record.get("feedback") == bare
+        if bare in _INTENT_WORDS:
+            intent, command = _INTENT_WORDS[bare]
+            return record.get("intent") == intent and (command is None or record.get("command") == command)
+    return False  # a form this reader does not know (not:joy) forbids nothing it can check
 
 
 def note_value(note: str, key: str) -> str | None:
@@ -215,6 +250,9 @@ def score(row: Row, record: dict[str, Any], before: dict[str, Any]) -> tuple[str
             return True
         if intent == "emotion" and alt.basics and record.get("basic") in alt.basics:
             return True  # the note names this feeling as the other reading (胸を張って: pride/joy)
+        if intent == "emotion" and record.get("basic") in (current, None) and \
+                any(_degree_ok(record, d) for d in alt.degrees):
+            return True  # 「ambiguous: degree more」: the current feeling, more, is the other reading
         return expected_intent == "emotion" and intent == "feedback" and row.basic in BASICS and \
             record.get("basic") == row.basic
 
@@ -232,6 +270,10 @@ def score(row: Row, record: dict[str, Any], before: dict[str, Any]) -> tuple[str
         if presented:
             return "partial", "one of the mixed feelings, without asking"
         return "question", "asked" if asked else "no action"
+
+    broken = [item for item in forbidden(row.note) if _breaks(item, record, presented)]
+    if broken:
+        return "wrong", "must not " + ", ".join(broken)
 
     if not intent_ok():
         if asked or nothing_done():
@@ -289,7 +331,8 @@ def score(row: Row, record: dict[str, Any], before: dict[str, Any]) -> tuple[str
             elif not any((value > 0) == (sign == "+") for _, sign, value in seen):
                 problems.append(", ".join(f"{name} {value:+g}" for name, _, value in seen))
     count = note_value(row.note, "count") if expected_intent == "undo" else None
-    if count is not None and intent == "undo" and str(record.get("steps")) != count:
+    if count is not None and intent == "undo" and str(record.get("steps")) != count \
+            and str(record.get("steps")) not in alt.counts:
         partial.append(f"steps {record.get('steps')} (want {count})")
     wanted_score = note_value(row.note, "score") if expected_intent == "accept" else None
     if wanted_score is not None and intent == "accept" and str(record.get("satisfaction")) != wanted_score:
