@@ -21,7 +21,7 @@ NEGATION_LEMMAS: frozenset[str] = frozenset({"無い", "ない", "ぬ", "ず", "
 """Tokens that negate the word before them (嬉しくない, 怖がらずに, 怒るのやめて)."""
 
 SCOPE_NEGATORS: frozenset[str] = frozenset({"無し", "なし", "ナシ", "ng", "NG", "駄目", "だめ", "ダメ", "禁止",
-                                            "要らない", "いらない", "無用", "抜き", "勘弁", "無しで", "お預け"})
+                                            "要らない", "いらない", "無用", "抜き", "勘弁", "却下", "無しで", "お預け"})
 """Nouns that negate the feeling before them in its clause (イライラはなしで, 不機嫌なのはNG,
 喜びは抜きで, 泣きそうなのは勘弁して)."""
 
@@ -37,7 +37,8 @@ STOP_LEMMAS: frozenset[str] = frozenset(
     "もう 又 まだ 一緒 ゆっくり 速い 早い 遅い 普通 ちょっと 少し 気持ち 心情 感情 訳 言う 思う "
     "見る 見える 演技 演じる 表現 出す 具合 調子 程 位 くらい ぐらい 奴 やつ 今 此の 其の 彼の さっき 先程 前回 "
     "出来る 今回 最初 最後 バージョン パターン 要る 駄目 だめ ダメ ずっと いつも 時々 段々 だんだん どんどん 少しずつ "
-    "未だ 言い切る 断言 そんな こんな あんな 其んな 要素 部分 成分 色 気配 匂い 要因 面 成分".split()
+    "未だ 言い切る 断言 そんな こんな あんな 其んな 要素 部分 成分 色 気配 匂い 要因 面 成分 "
+    "一切 全部 全て".split()
 )
 """Content lemmas that are never feeling candidates (walking, "feeling", light verbs …).
 

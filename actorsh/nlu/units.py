@@ -138,7 +138,7 @@ _SET_ASIDE = frozenset({"後回し", "二の次", "お預け", "脇役"})
 """A feeling put off (〜は後回しにして): compared, the line means another one."""
 _FOREGROUND = frozenset({"前面", "メイン", "主役", "中心", "主体", "全面"})
 """A feeling put forward (〜を前面に, 〜をメインで): the one meant."""
-_REMOVE_VERBS = frozenset({"消す", "無くす", "失くす", "除く", "取り除く", "外す", "省く", "封印", "引っ込める", "捨てる"})
+_REMOVE_VERBS = frozenset({"消す", "無くす", "失くす", "除く", "取り除く", "外す", "省く", "抜く", "封印", "引っ込める", "捨てる"})
 """Verbs of taking out what precedes them (〜は消して, 〜を取り除いて): a negation of that feeling."""
 _DISLIKED = frozenset({"嫌", "嫌い", "いや", "イヤ", "苦手"})
 """Dislike after a topic (〜のは嫌): the feeling before it is not wanted."""
@@ -178,8 +178,11 @@ def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
     lemma = token.lemma or token.surface
     if token.surface in SCOPE_NEGATORS or lemma in SCOPE_NEGATORS:
         return token.pos in ("名詞", "形状詞", "形容詞")
-    if lemma in _REMOVE_VERBS and token.pos == "動詞" and i >= 1 and tokens[i - 1].surface in ("は", "を", "も"):
-        return True  # 「喜んでる感じは消して」「怒りを取り除いて」: take it out
+    if lemma == "放し" and token.surface == "はなし" and i >= 1 and tokens[i - 1].pos == "名詞":
+        return True  # 「感じはなしで」: UniDic reads は＋なし as the suffix 放し (開けっ放し is after a verb)
+    if lemma in _REMOVE_VERBS and token.pos == "動詞" and i >= 1 and \
+            (tokens[i - 1].surface in ("は", "を", "も") or is_boundary(tokens[i - 1])):
+        return True  # 「喜んでる感じは消して」「怒りを取り除いて」「ウキウキ感、消して」: take it out
     if lemma in _DISLIKED and i >= 1 and tokens[i - 1].surface in ("は", "も") and token.pos in ("形状詞", "形容詞"):
         return True  # 「湿っぽいのは嫌だな」: not wanted (嫌 alone is still a feeling word)
     if lemma == "嘘":
@@ -250,7 +253,8 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
         if is_negation(token) or (result.units and _scope_negator(tokens, i)):
             alone = not any(u.clause == clause and not u.stop for u in result.units)
             lie = (token.lemma or "") == "嘘" and alone
-            bare = alone and is_negation(token) and all(is_function(t) for t in tokens[clause_start:i])
+            bare = alone and (is_negation(token) or (tokens[i].lemma or "") in _REMOVE_VERBS) \
+                and all(is_function(t) for t in tokens[clause_start:i])
             # 「…と言えば嘘になる」: past the ば; 「楽しげ、ではなく、…」: a clause of only では＋ない
             _negate_last(result.units, clause - 1 if lie or bare else clause, i)
             i += 1
