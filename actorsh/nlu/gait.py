@@ -61,6 +61,10 @@ class GaitRequest:
     action_positions: tuple[int, ...] = ()
 
 
+_MANNER_NOUNS = frozenset({"感じ", "感", "動き", "様子", "所", "部分"})
+"""Light nouns that name the phrase before them for a verb of change (跳ねる感じを抑えて)."""
+
+
 def _passive(tokens: Sequence[Token], index: int) -> bool:
     following = tokens[index + 1] if index + 1 < len(tokens) else None
     return following is not None and following.pos == "助動詞" and following.lemma in ("れる", "られる")
@@ -173,6 +177,8 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
             after = span[-1] + 1
             end = view[span[-1]].index
             named = end + 1 < len(tokens) and tokens[end + 1].surface == "の"  # 弾むのを控えめに
+            if after < len(view) and after not in size_at and (view[after].token.lemma or "") in _MANNER_NOUNS:
+                after, named = after + 1, True  # 跳ねる感じを抑えて: the phrase named by a light noun
             if after in size_at and (view[after].token.pos == "動詞" or named) and after not in taken:
                 sign *= size_at[after]  # 跳ねるのを抑えて, 腕を振るのを減らして: a verb of change on the phrase
                 taken.add(after)
