@@ -246,7 +246,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         s.keys & _SHORT for m in strong_feedback for s in sigs if s.index in m.indices)
     # 「合ってる、でも足りない」: right, and not enough of it — go on (with a judgement only)
     # ほとんどそれ、あとちょっと is fine; いいね / いい線 / 方向は合ってる + もう少し is refine
-    hopeful = "positive" in found or any(m.rule.hopeful for m in strong_feedback)
+    # 「方向は合ってるけど足りない」「ええ感じやけど、もうちょい」: a conceded judgement is still right-direction
+    hopeful = "positive" in found or "concede" in found or any(m.rule.hopeful for m in strong_feedback)
     if "accept" in found and not more and not strong_feedback and all(m.rule.hopeful for m in found.get("continue", [])):
         # 「この感じ好き、採用」: decided — unless a go-on verb follows (方向性OK、あとは詰めたい)
         score, scored = score_span(tokens)
@@ -255,7 +256,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
     if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)
         return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs),
-                    judged=positions - _more_positions(sigs))
+                    judged=positions - _more_positions(sigs),
+                    conceded="concede" in found and "positive" not in found)
     if strong_feedback:
         level = max((m.rule.value for m in strong_feedback), key=FEEDBACK_RANK.__getitem__)
         if any(_not_quite(tokens, m.indices[-1]) for m in strong_feedback):

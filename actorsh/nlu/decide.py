@@ -72,10 +72,12 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     if acts.feedback == "refine" and not named and reading.degree.directed and not reading.gait.changes \
             and feeling.kind == "none":  # 「その感じをもっと強く」: go on — by this much
         return done("emotion", intensity=reading.degree.factor)
-    if acts.intent == "feedback" and not acts.weak and (not named or acts.conceded) and reading.gait.changes \
-            and feeling.kind != "negation":
+    if acts.intent == "feedback" and (not acts.weak or acts.conceded) and (not named or acts.conceded) \
+            and reading.gait.changes and feeling.kind != "negation":
         # 「近い！あとは背筋伸ばして」: the verdict and the change asked — the change is the request
-        return done("adjust", feedback=acts.feedback, adjust=tuple(reading.gait.changes.items()),
+        # (「…でいいんだけど、もうちょっと歩幅を」: the concession's level, fine)
+        return done("adjust", feedback="fine" if acts.weak else acts.feedback,
+                    adjust=tuple(reading.gait.changes.items()),
                     intensity=reading.degree.factor)
     if acts.intent == "feedback" and not acts.weak:
         acts = _intensified(acts, reading, named)
