@@ -216,6 +216,7 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
               question: bool) -> Acts:
     """Combine the phrase matches of one input (module docstring)."""
     found: dict[str, list[PhraseMatch]] = {}
+    praise: list[PhraseMatch] = []  # accept/positive phrases inside the line (文句なしの…): no feeling words
     for match in matches:
         if match.rule.ask and not question:
             continue
@@ -224,6 +225,9 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         act = match.rule.act
         if not match.rule.whole and act in _PREDICATES and not is_final(tokens, match.indices[-1]) \
                 and (act != "undo" or _verb_undo(tokens, match)):
+            if act in ("accept", "positive") and match.indices[-1] + 1 < len(tokens) \
+                    and tokens[match.indices[-1] + 1].surface == "の":
+                praise.append(match)  # 「文句なしの出来」: praise said of a noun
             continue  # 「OKもらった帰り」「ロッカールームに戻るところ」: part of a scene, not a request
         if act == "undo" and _compared_to(tokens, match.indices[0]):
             continue  # 「前よりいい」「さっきより近い」: this walk judged against the earlier one
@@ -235,6 +239,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     strong_feedback = [m for m in found.get("feedback", []) if not m.rule.weak]
     weak = [m for m in found.get("feedback", []) if m.rule.weak]
     positions = frozenset(i for group in found.values() for m in group for i in m.indices if not m.rule.weak)
+    if "accept" in found:  # 「文句なしの5つ星、確定」: the praise before the accept is no negated anger
+        positions |= frozenset(i for m in praise for i in m.indices)
     if "undo" in found:
         return Acts("undo", positions=positions, steps=undo_steps(tokens) or 1)
     if "replay" in found:
@@ -248,6 +254,13 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
     # ほとんどそれ、あとちょっと is fine; いいね / いい線 / 方向は合ってる + もう少し is refine
     # 「方向は合ってるけど足りない」「ええ感じやけど、もうちょい」: a conceded judgement is still right-direction
     hopeful = "positive" in found or "concede" in found or any(m.rule.hopeful for m in strong_feedback)
+    taken = found.get("accept", []) + found.get("positive", [])
+    if taken and strong_feedback and not more and "continue" not in found \
+            and all(_conceded(tokens, m.indices[-1]) for m in strong_feedback) \
+            and max(m.indices[0] for m in taken) > max(m.indices[-1] for m in strong_feedback):
+        # 「ちょっと違うけど、もういいや、これで」: the verdict conceded, the walk taken all the same
+        score, scored = score_span(tokens)
+        return Acts("accept", positions=positions | scored, score=score)
     if "accept" in found and not more and not strong_feedback and all(m.rule.hopeful for m in found.get("continue", [])):
         # 「この感じ好き、採用」: decided — unless a go-on verb follows (方向性OK、あとは詰めたい)
         score, scored = score_span(tokens)
