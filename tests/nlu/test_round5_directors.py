@@ -1,0 +1,51 @@
+"""Round 5a (issue 15, a director's notes): each mechanism on lines of our own (pinned to unidic-lite).
+
+Rows are ``(text, expected)`` like :mod:`tests.nlu.cases_unseen`; only the keys given are checked.
+None of them is a line of ``directions_dev5.tsv``: they use other words for the same mechanism.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from actorsh.nlu.instruction import parse_instruction
+
+E, F, A, U, Q, J = "emotion", "feedback", "accept", "undo", "unknown", "adjust"
+
+ROUND5: list[tuple[str, dict[str, object]]] = [
+    # --- negation words: 却下, 抜く, 「感じはなし」 (UniDic's 放し), a verb of taking out after a comma, 一切 ---
+    ("悲しげなのは却下で", {"intent": E, "negated": True, "excluded": ["sad"]}),
+    ("怖がる要素は抜いてほしい", {"intent": E, "negated": True, "excluded": ["fear"]}),
+    ("怒ってる感じはなしでお願い", {"intent": E, "negated": True, "excluded": ["angry"]}),
+    ("はしゃぐ感じ、抜いてくれる?", {"intent": E, "negated": True, "excluded": ["joy"]}),
+    ("しょんぼり感は一切いらない", {"intent": E, "negated": True, "excluded": ["sad"]}),
+    # --- a verb of change on a gait phrase named by a light noun (〜する感じを減らして) ---
+    ("キョロキョロする感じを減らして", {"intent": J, "adjust": {"glance": -1.0}}),
+    ("腕を振る動きを抑えめに", {"intent": J, "adjust": {"arm_swing": -1.0}}),
+    ("弾む感じを強めて", {"intent": J, "adjust": {"vertical_bounce": 1.0}}),
+    # --- a conceded right-direction judgement with a go-on part: refine (alone it stays fine) ---
+    ("いいんだけど、もう少し", {"intent": F, "feedback": "refine"}),
+    ("雰囲気は合ってるけど", {"intent": F, "feedback": "fine"}),
+    ("いいんだけど、もう少しゆっくり", {"intent": J, "feedback": "fine", "adjust": {"speed": -0.7}}),
+    # --- the direction judged right in other words ---
+    ("方針は合ってる、あと一押し", {"intent": F, "feedback": "refine"}),
+    ("正解の路線、もう少し", {"intent": F, "feedback": "refine"}),
+    # --- degree words of going further than the walk shown ---
+    ("そのまま突き進んで", {"intent": E, "basic": None, "intensity": 1.4}),
+    ("リミッター解除で", {"intent": E, "basic": None, "intensity": 1.5}),
+    ("ほんの少しだけ膨らませて", {"intent": E, "basic": None, "intensity": 1.09}),
+    # --- accepting in a director's words; a conceded verdict, then the walk taken; praise of a noun ---
+    ("今日はこれで締めよう", {"intent": A}),
+    ("そのバージョンで決定", {"intent": A}),
+    ("少し違うけど、まあこれでOK", {"intent": A}),
+    ("文句なしの出来、決定", {"intent": A}),
+    ("ボールを手で打つ", {"intent": Q}),
+]
+
+
+@pytest.mark.parametrize(("text", "expected"), ROUND5, ids=[f"{i:03d}-{t[:12]!r}" for i, (t, _) in enumerate(ROUND5)])
+def test_round5(text: str, expected: dict[str, object], lexicon) -> None:  # type: ignore[no-untyped-def]
+    body = parse_instruction(text, lexicon).to_json()
+    assert {k: body[k] for k in expected} == expected
+    if body["intent"] == "unknown":
+        assert body["question"]
