@@ -194,8 +194,9 @@ def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
         return True  # 「前の怒ってるやつがよかった」: inside the phrase that names the earlier walk
     for k in range(start - 1, 0, -1):
         token = tokens[k]
-        if (token.lemma or token.surface) in _TARGETS or (token.surface == "の" and token.pos2 == "準体助詞") \
-                or (token.surface == "のに" and k == start - 1):  # 怒ってたのに戻して: の + に read as one
+        pronoun = token.surface == "の" and (token.pos2 == "準体助詞" or tokens[k + 1].surface == "に")
+        if (token.lemma or token.surface) in _TARGETS or pronoun \
+                or (token.surface == "のに" and k == start - 1):  # 怒ってたのに戻して: の + に (UniDic: 格助詞 の)
             before = "".join(t.surface for t in tokens[:k])
             return feeling.phrase in before or feeling.phrase[:1] in before  # 怒って for 怒る
         if token.pos not in ("助詞", "補助記号", "助動詞") and k not in acts.positions:

@@ -40,6 +40,14 @@ ROUND5: list[tuple[str, dict[str, object]]] = [
     ("少し違うけど、まあこれでOK", {"intent": A}),
     ("文句なしの出来、決定", {"intent": A}),
     ("ボールを手で打つ", {"intent": Q}),
+    # --- the earlier walk named or judged best: an undo (一番 before the judgement; の＋に read as 格助詞) ---
+    ("最初のバージョンでお願い", {"intent": U, "undo_steps": "first"}),
+    ("さっきのやつにして", {"intent": U, "undo_steps": 1}),
+    ("前のやつが一番好き", {"intent": U, "undo_steps": 1}),
+    ("はじめのしょんぼりのに戻して", {"intent": U, "undo_steps": "first"}),
+    # --- not a bit (微塵も, かすりも + a negated verdict): completely off ---
+    ("微塵も伝わってこない", {"intent": F, "feedback": "coarse"}),
+    ("かすりもしない", {"intent": F, "feedback": "coarse"}),
 ]
 
 
