@@ -48,6 +48,13 @@ ROUND5: list[tuple[str, dict[str, object]]] = [
     # --- not a bit (微塵も, かすりも + a negated verdict): completely off ---
     ("微塵も伝わってこない", {"intent": F, "feedback": "coarse"}),
     ("かすりもしない", {"intent": F, "feedback": "coarse"}),
+    # --- outcomes in scene notes (events.tsv, round 5a block) ---
+    ("プロジェクトが成功した夜", {"intent": E, "basic": "joy"}),
+    ("接客でしくじった帰り", {"intent": E, "basic": "sad"}),
+    ("部長に呼び出された", {"intent": E, "basic": "fear"}),
+    ("企画がボツになった", {"intent": E, "basic": "sad"}),
+    ("友達に借金を踏み倒された", {"intent": E, "basic": "angry"}),
+    ("ずっと探してた鍵がやっと見つかった", {"intent": E, "basic": "joy"}),
 ]
 
 
