@@ -84,6 +84,8 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         if feeling.kind in ("mixed", "ask", "negation") or not named:
             fields = {k: v for k, v in fields.items() if k in ("intensity", "excluded")}
             fields["negated"] = feeling.kind == "negation"
+            if reading.degree.factor < 1.0 and _on_verdict(reading, acts):
+                fields["intensity"] = 1.0  # 「ちょっと物足りない」「ちょいズレ」: a little off, not "less"
         return done("feedback", feedback=acts.feedback, **fields)
     if named:
         return done("emotion", **fields)
@@ -165,7 +167,15 @@ def _intensified(acts: Acts, reading: Reading, named: bool) -> Acts:
     return acts
 
 
-_ENOUGH_GAP = frozenset({"で", "程度", "くらい", "ぐらい", "位", "の", "も", "が", "だけ"})
+def _on_verdict(reading: Reading, acts: Acts) -> bool:
+    """Every degree word stands right before the verdict's words: it says how far off the walk
+    is (ちょっと物足りない), not how much of the feeling."""
+    positions = sorted(reading.degree.positions)
+    return bool(positions) and bool(acts.positions) and all(
+        any(q in acts.positions for q in range(p + 1, p + 3)) for p in positions)
+
+
+_ENOUGH_GAP = frozenset({"で", "程度", "くらい", "ぐらい", "位", "の", "も", "が", "だけ", "、", ","})
 
 
 def _degree_is_enough(tokens: Any, reading: Reading, acts: Acts) -> bool:

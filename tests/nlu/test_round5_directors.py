@@ -48,6 +48,9 @@ ROUND5: list[tuple[str, dict[str, object]]] = [
     # --- not a bit (微塵も, かすりも + a negated verdict): completely off ---
     ("微塵も伝わってこない", {"intent": F, "feedback": "coarse"}),
     ("かすりもしない", {"intent": F, "feedback": "coarse"}),
+    # --- a degree word on the verdict says how far off, not "less"; a pause before 〜くらいでいい ---
+    ("なんかちょっと物足りないね", {"intent": F, "feedback": "fine", "intensity": 1.0}),
+    ("うっすら、程度でいいよ", {"intent": E, "basic": None, "intensity": 0.6}),
     # --- outcomes in scene notes (events.tsv, round 5a block) ---
     ("プロジェクトが成功した夜", {"intent": E, "basic": "joy"}),
     ("接客でしくじった帰り", {"intent": E, "basic": "sad"}),
