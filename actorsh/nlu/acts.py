@@ -233,6 +233,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
             continue  # 「前よりいい」「さっきより近い」: this walk judged against the earlier one
         if act in ("positive", "accept") and _enough(tokens, match.indices[0]):
             continue  # 「怖がるのはもういい」: enough of it — a negation (units), not praise
+        if act == "positive" and _permitted(tokens, match.indices[0]):
+            continue  # 「もっとはしゃいでいいよ」: 〜ていい lets the actor do it — no judgement of the walk
         if act == "positive" and _conceded(tokens, match.indices[-1]):
             act = "concede"  # 「雰囲気は合ってるけど」: right direction, not there yet
         found.setdefault(act, []).append(match)
@@ -304,6 +306,13 @@ def _not_quite(tokens: Sequence[Token], index: int) -> bool:
         after = lemmas[lemmas.index("訳") + 1:]
         return any(is_negation(t) for t in rest[lemmas.index("訳") + 1:]) and "が" not in after[:1]
     return bool({"迄", "まで"} & set(lemmas[:3])) and "言う" in lemmas and any(is_negation(t) for t in rest)
+
+
+def _permitted(tokens: Sequence[Token], index: int) -> bool:
+    """The word at ``index`` (いい, ええ) follows a verb's て/で (〜ていい, 〜てもいい): permission."""
+    before = [t for t in tokens[max(0, index - 2) : index] if t.surface != "も"]
+    return bool(before) and before[-1].surface in ("て", "で") and before[-1].pos2 == "接続助詞" \
+        and tokens[index].surface in ("いい", "ええ", "よい", "良い", "ええよ")
 
 
 def _compared_to(tokens: Sequence[Token], index: int) -> bool:

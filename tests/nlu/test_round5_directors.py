@@ -51,6 +51,10 @@ ROUND5: list[tuple[str, dict[str, object]]] = [
     # --- a degree word on the verdict says how far off, not "less"; a pause before 〜くらいでいい ---
     ("なんかちょっと物足りないね", {"intent": F, "feedback": "fine", "intensity": 1.0}),
     ("うっすら、程度でいいよ", {"intent": E, "basic": None, "intensity": 0.6}),
+    # --- 〜ていい / 〜てもええ is permission, not a judgement of the walk (no refine, no accept) ---
+    ("もっとはしゃいでいいよ", {"intent": E, "basic": "joy", "intensity": 1.3}),
+    ("泣いてもええよ", {"intent": E, "basic": "sad"}),
+    ("まあ妥協してこれで。2点", {"intent": A, "satisfaction": 2}),
     # --- outcomes in scene notes (events.tsv, round 5a block) ---
     ("プロジェクトが成功した夜", {"intent": E, "basic": "joy"}),
     ("接客でしくじった帰り", {"intent": E, "basic": "sad"}),
