@@ -54,7 +54,7 @@ ROUND5: list[tuple[str, dict[str, object]]] = [
     # --- 〜ていい / 〜てもええ is permission, not a judgement of the walk (no refine, no accept) ---
     ("もっとはしゃいでいいよ", {"intent": E, "basic": "joy", "intensity": 1.3}),
     ("泣いてもええよ", {"intent": E, "basic": "sad"}),
-    ("まあ妥協してこれで。2点", {"intent": A, "satisfaction": 2}),
+    ("もう妥協してこれでいこう", {"intent": A}),  # て before これ: no permission
     # --- outcomes in scene notes (events.tsv, round 5a block) ---
     ("プロジェクトが成功した夜", {"intent": E, "basic": "joy"}),
     ("接客でしくじった帰り", {"intent": E, "basic": "sad"}),
