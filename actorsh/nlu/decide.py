@@ -33,7 +33,9 @@ def act_instruction(done: Any, acts: Acts) -> Any:
 
 def _feeling_fields(feeling: Feeling, reading: Reading) -> dict[str, Any]:
     intensity = reading.degree.factor
-    if feeling.factor != 1.0:
+    if feeling.factor > 1.0 and intensity < 1.0:
+        pass  # 「はしゃぎすぎかも、ちょっと抑えて」: the excess is the complaint the direction answers
+    elif feeling.factor != 1.0:
         intensity = round(min(1.5, max(0.5, intensity * feeling.factor)), 3)
     fields: dict[str, Any] = {"intensity": intensity, "excluded": feeling.excluded,
                               "adjust": tuple(reading.gait.changes.items())}
@@ -224,9 +226,19 @@ def _opposite(tokens: Any, acts: Acts) -> bool:
 
 def _topic_rejected(tokens: Any, acts: Acts) -> bool:
     """「Xのは違う」「Xって違う」: the feedback phrase follows a topic marker after the feeling."""
-    start = min(acts.positions, default=0)
-    before = [t.surface for t in tokens[max(0, start - 2):start]]
-    return bool(before) and before[-1] in ("は", "って")
+    for start in sorted(acts.positions):
+        if start - 1 in acts.positions or start < 1 or tokens[start - 1].surface not in ("は", "って"):
+            continue
+        end = start
+        while end + 1 in acts.positions:
+            end += 1
+        k = end + 1
+        while k < len(tokens) and tokens[k].surface in ("ん", "の", "だ", "です", "んだ"):
+            k += 1
+        after = tokens[k].surface if k < len(tokens) else ""
+        if after not in ("けど", "けれど", "けども", "が"):  # 「楽しそうなのはいいけど、…」 concedes, rejects nothing
+            return True
+    return False
 
 
 def _unknown(done: Any, reading: Reading, tokens: Any) -> Any:

@@ -87,9 +87,58 @@ _MANNER_NOUNS = frozenset({"感じ", "様", "風", "雰囲気", "具合", "調�
 """「堂々と歩く感じにできる？」: できる after a manner noun + に asks for that walk."""
 
 
+_WALK_NOUNS = _MANNER_NOUNS | {"歩き方", "歩き", "動き", "表情"}
+_TOPIC_LINKS = frozenset({"って", "も", "は", "とか", "なんか", "なんて", "と", "か"})
+_SHOWING = frozenset({"表現", "再現", "演技"})
+
+
+def _walk_topic(tokens: Sequence[Token], i: int) -> bool:
+    """``tokens[:i]`` ends with a walk described as the topic (怒ってる感じって, 怖がってる歩き方も,
+    もっと嬉しそうにって, 怯えながら歩くのって): what 〜できる？/〜可能？/〜どう？ asks for."""
+    k = i - 1
+    while k >= 0 and (tokens[k].lemma or "") in _SHOWING | {"為る"}:
+        k -= 1  # 「…って表現できる？」
+    if k < 1 or tokens[k].surface not in _TOPIC_LINKS - {"と", "か"}:
+        return False
+    while k >= 2 and tokens[k - 1].surface in _TOPIC_LINKS:
+        k -= 1  # 「…歩き方とかって」
+    head = tokens[k - 1]
+    if (head.lemma or head.surface) in _WALK_NOUNS and head.pos == "名詞":
+        return True
+    if head.surface == "方" and head.pos == "接尾辞" and k >= 2 and (tokens[k - 2].lemma or "") == "歩く":
+        return True  # 歩き|方
+    if head.surface == "に" and head.pos == "助動詞" and k >= 2 and tokens[k - 2].pos2 == "助動詞語幹":
+        return True  # 嬉しそうにって
+    return head.surface == "の" and k >= 2 and (tokens[k - 2].lemma or "") == "歩く"
+
+
+def _walking_before(tokens: Sequence[Token], i: int) -> bool:
+    """A walk described with a verb before the topic (…ながら歩くの, 泣いてる歩き方), not この歩き方."""
+    for k in range(i - 1, 0, -1):
+        if (tokens[k].lemma or "") == "歩く":
+            return tokens[k - 1].pos in ("動詞", "助詞", "助動詞", "形容詞", "副詞") and \
+                (tokens[k - 1].lemma or tokens[k - 1].surface) not in _WALK_REF
+    return False
+
+
+def _walk_asked_for(tokens: Sequence[Token]) -> bool:
+    """「怒ってる感じってできる？」「泣いてるみたいな歩き方って可能？」「怯えながら歩くのってどう？」:
+    a walk asked for, put as a question of ability or a proposal (not with a question word: どんな歩き方ができる？)."""
+    if any((t.lemma or t.surface) in _WH for t in tokens):
+        return False
+    for i, token in enumerate(tokens):
+        if (token.lemma or "") in ("出来る", "可能") and _walk_topic(tokens, i):
+            return True
+        if token.surface in ("どう", "いかが") and _walk_topic(tokens, i) and _walking_before(tokens, i):
+            return True  # 「怯えながら歩くのってどう？」 proposes a walk (not 「今日の調子はどう？」)
+    return False
+
+
 def _adverbial_ability(tokens: Sequence[Token]) -> bool:
     """できる right after how the walk should be (強めにできる, 速くできる, ゆっくりできる):
     a request put as a question, unlike 「戻すことってできる？」「歩き方以外もできるの？」."""
+    if _walk_asked_for(tokens):
+        return True
     for i, token in enumerate(tokens[1:], start=1):
         if (token.lemma or "") == "出来る":
             before = tokens[i - 1]
@@ -198,6 +247,8 @@ def find_query(text: str, tokens: Sequence[Token]) -> Query | None:
         words = _compared_words(tokens)
         if len(words) >= 2:
             return Query("word", words=words)
+    if _walk_asked_for(tokens):
+        return None  # 「怒ってる感じってできる？」 asks for that walk
     meaning = bool(lemmas & _MEANING) or "ってこと" in text or "とは" in text
     teach = bool(lemmas & _TEACH)  # 「『恐怖』の表現とは…ご教示いただけますか」: a request to explain
     if marked and (question or "意味" in lemmas or teach) and (meaning or teach):

@@ -246,6 +246,12 @@ def _body_phrase(tokens: Sequence[Token], hit: Hit) -> bool:
     return any(tokens[i].pos in ("動詞", "名詞") for i in _covered(list(hit.units)))
 
 
+def _content(tokens: Sequence[Token], hit: Hit) -> set[int]:
+    """A hit's positions but its manner endings (猫背|っぽく, 猫背|みたい|に): what a gait row must cover."""
+    return {i for i in _covered(list(hit.units))
+            if tokens[i].pos not in ("接尾辞", "助動詞", "助詞") and tokens[i].pos2 != "助動詞語幹"}
+
+
 def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
               strong_hits: list[Hit], used: set[int], gait: GaitRequest,
               skip: frozenset[int]) -> tuple[list[Hit], list[Hit], set[int], GaitRequest]:
@@ -263,7 +269,7 @@ def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[
         return strong_hits, [], used, gait
     whole = find_gait(tokens, sigs, clauses, tables, {k for k, s in enumerate(sigs) if s.index in skip},
                       actions=False)
-    postures = [h for h in maybe if _covered(list(h.units)) <= whole.positions]
+    postures = [h for h in maybe if _content(tokens, h) <= whole.positions]
     if not postures:
         return strong_hits, [], used, gait
     feelings = [h for h in strong_hits if h not in postures]

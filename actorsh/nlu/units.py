@@ -172,6 +172,20 @@ def _wanted_topic(tokens: tuple[Token, ...], i: int) -> bool:
     return False
 
 
+_REQUEST_VERBS = frozenset({"下さる", "頂く", "頂ける", "くれる", "呉れる", "貰う", "貰える", "もらえる", "いただける"})
+
+
+def _request_negation(tokens: tuple[Token, ...], i: int) -> bool:
+    """The ない/ん of a request put as a negative question: 〜てくださいませんか, 〜てもらえない？."""
+    k = i - 1
+    if k >= 0 and (tokens[k].lemma or "") == "ます":
+        k -= 1
+    if k < 0 or (tokens[k].lemma or tokens[k].surface) not in _REQUEST_VERBS and tokens[k].surface not in _REQUEST_VERBS:
+        return False
+    rest = [t for t in tokens[i + 1 :] if t.pos != "補助記号"]
+    return all(t.pos == "助詞" and t.surface in ("か", "かな", "の", "よ", "ね", "かしら") for t in rest)
+
+
 def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
     """なし/NG/駄目 after a feeling (イライラはなしで), 〜はもういい, or 嘘 in 「…と言ったら嘘になる」."""
     token = tokens[i]
@@ -246,6 +260,9 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             surface = "".join(t.surface for t in tokens[i:end])
             result.units.append(Unit(to_hiragana(surface), surface, to_hiragana(surface), "副詞", i, end - 1, clause))
             i = end
+            continue
+        if is_negation(token) and _request_negation(tokens, i):
+            i += 1  # 「歩いてくださいませんか」「やってもらえない？」: a polite request, nothing negated
             continue
         if is_negation(token) or (result.units and _scope_negator(tokens, i)):
             alone = not any(u.clause == clause and not u.stop for u in result.units)
