@@ -85,6 +85,8 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
             fields = {k: v for k, v in fields.items() if k in ("intensity", "excluded")}
             fields["negated"] = feeling.kind == "negation"
         return done("feedback", feedback=acts.feedback, **fields)
+    if named and _object_feeling(tokens, reading):
+        return _unknown(done, reading, tokens)  # 「怖い話して」「悲しい歌を歌って」: the feeling is the object's
     if named:
         return done("emotion", **fields)
     if feeling.kind in ("mixed", "ask"):
@@ -217,6 +219,20 @@ def _exclaimed(tokens: Any, reading: Reading) -> bool:
 _OPPOSITE_BASIC = {"joy": "sad", "sad": "joy"}
 """The opposite of a feeling, where there is one (anger and fear have none: 「怒ってるのと逆」 only rules anger out)."""
 _OPPOSITES = frozenset({"逆", "真逆", "正反対", "正", "反対", "裏腹"})
+
+
+def _object_feeling(tokens: Any, reading: Reading) -> bool:
+    """Another action is the request and the feeling word describes what is acted on: an adjective
+    before the action (怖い|話して) or before its object (悲しい|歌|を|歌って), not a manner (楽しく踊って)."""
+    for end in reading.gait.action_positions:
+        heads = [end]
+        if end >= 2 and tokens[end - 1].surface == "を" and tokens[end - 2].pos == "名詞":
+            heads.append(end - 2)
+        for head in heads:
+            before = tokens[head - 1] if head >= 1 else None
+            if before is not None and before.pos == "形容詞" and (before.c_form or "").startswith(("連体形", "終止形")):
+                return True
+    return False
 
 
 def _opposite(tokens: Any, acts: Acts) -> bool:

@@ -278,9 +278,33 @@ def _parse(text: str, lexicon: LexiconLike, user_lexicon: UserLexicon | None, ml
         return done("explain", query=Query("walk"))  # 「嬉しいんじゃない？」: about the walk shown
     if not rhetorical and is_marked_question(norm.text, tokens) and not is_request(tokens):
         return _asked(done, result, tokens)
+    if result.intent == "emotion" and result.basic is not None and _told_story(tokens):
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「昨日…嬉しかったんだよね」
     if result.unknown_word and result.intent == "unknown" and _addressed(tokens):
         return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「君のこと好きだよ」
     return result
+
+
+_DAYS = frozenset({"昨日", "今日", "今朝", "昨夜", "昨晩", "一昨日", "先週", "先日", "先月", "今週", "さっき", "この間"})
+_MANNER = frozenset({"歩く", "感じ", "様", "みたい", "風", "様子", "雰囲気", "気分", "気持ち", "つもり", "演じる"})
+
+
+def _told_story(tokens: Any) -> bool:
+    """The person tells what happened to them on a day (「昨日さ、宝くじ当たって嬉しかったんだよね」
+    「今日仕事でつらいことがあって…」): small talk, not a direction — no walk or manner is asked
+    for, a day is named and the line ends in the past (…たんだよね) or trails off after 〜があって."""
+    lemmas = {t.lemma or t.surface for t in tokens}
+    if not lemmas & _DAYS or lemmas & _MANNER:
+        return False
+    content = [t for t in tokens if t.pos not in ("補助記号", "空白") and not (t.pos == "助詞" and t.pos2 == "終助詞")]
+    while content and (content[-1].surface in ("ん", "の", "だ", "です") or (content[-1].lemma or "") == "だ"):
+        content.pop()
+    if not content:
+        return False
+    last = content[-1]
+    if (last.lemma or "") == "た" and last.pos == "助動詞":
+        return True
+    return last.surface in ("て", "で") and len(content) >= 2 and (content[-2].lemma or "") in ("有る", "居る")
 
 
 def _posture_line(tokens: Any, tables: Tables) -> bool:
