@@ -118,6 +118,20 @@ def _vote(chosen: Sequence[Mention], ruled_out: set[str], factor: float) -> Feel
     return Feeling("mixed", choices=winners, phrase="・".join(m.surface for m in chosen))
 
 
+def _narrowed(strong: Sequence[Mention], others: Sequence[Mention], ruled_out: set[str]) -> Feeling:
+    """Words of two feelings (ドキドキ, 心臓がバクバク: joy or fear): the line's other words and
+    situation cues choose between those two only (…プレゼンの前で → fear; 地下室 is no sadness
+    that outvotes them); none, or a tie, asks."""
+    allowed = set.intersection(*(set(m.basics) for m in strong)) - ruled_out
+    votes = {b: v for b, v in _votes([m for m in others if set(m.basics) & allowed]).items() if b in allowed}
+    best = max(votes.values(), default=0.0)
+    winners = [b for b, v in votes.items() if v == best and v > 0]
+    if len(winners) == 1:
+        lead = strong[0]
+        return Feeling("one", basic=winners[0], match=lead.match, excluded=ordered(ruled_out), phrase=lead.surface)
+    return _one_or_mixed(list(strong), ruled_out, 1.0)
+
+
 def decide(mentions: Sequence[Mention], emphatic: bool = False) -> Feeling:
     """The feeling ``mentions`` mean; ``emphatic``: 〜ないわけがない was said.
 
@@ -142,6 +156,8 @@ def decide(mentions: Sequence[Mention], emphatic: bool = False) -> Feeling:
     strong = [m for m in asserted if m.strength == STRONG]
     weak = [m for m in asserted if m.strength == WEAK]
     cues = [m for m in asserted if m.strength == CUE]
+    if strong and all(len(m.basics) > 1 for m in strong) and not any(m.preferred for m in asserted):
+        return _narrowed(strong, weak + cues, ruled_out)
     if strong:
         chosen = strong + ([m for m in weak if len(m.basics) == 1] if not cues else [])
     elif cues:

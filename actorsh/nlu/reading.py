@@ -96,7 +96,7 @@ def _kaomoji(tokens: Sequence[Token], text: str, tables: Tables) -> tuple[list[M
         return [], set()
     found: list[Mention] = []
     chars: set[int] = set()
-    for entry in tables.kaomoji:
+    for entry in sorted(tables.kaomoji, key=lambda e: -len(e.text)):  # (#ﾟДﾟ) angry before ﾟДﾟ fear
         start = text.find(entry.text)
         if start >= 0 and not chars.intersection(range(start, start + len(entry.text))):
             found.append(Mention(entry.basics, None, "kaomoji", entry.text, CUE, weight=entry.weight))
