@@ -124,8 +124,8 @@ def _walking_before(tokens: Sequence[Token], i: int) -> bool:
 def _walk_asked_for(tokens: Sequence[Token]) -> bool:
     """「怒ってる感じってできる？」「泣いてるみたいな歩き方って可能？」「怯えながら歩くのってどう？」:
     a walk asked for, put as a question of ability or a proposal (not with a question word: どんな歩き方ができる？)."""
-    if any((t.lemma or t.surface) in _WH for t in tokens):
-        return False
+    if any((t.lemma or t.surface) in _WH or (t.lemma or t.surface) in ("以外", "他", "外") for t in tokens):
+        return False  # どんな歩き方ができる？, 歩き方以外の動きもできる？: about the shell
     for i, token in enumerate(tokens):
         if (token.lemma or "") in ("出来る", "可能") and _walk_topic(tokens, i):
             return True

@@ -175,6 +175,14 @@ def _wanted_topic(tokens: tuple[Token, ...], i: int) -> bool:
 _REQUEST_VERBS = frozenset({"下さる", "頂く", "頂ける", "くれる", "呉れる", "貰う", "貰える", "もらえる", "いただける"})
 
 
+def _extent_negation(tokens: tuple[Token, ...], i: int) -> bool:
+    """The ない of 〜ほどでもない / 〜ほどじゃない / 〜ほどではない: an extent denied, the feeling kept."""
+    k = i - 1
+    while k >= 0 and tokens[k].surface in ("で", "も", "は", "じゃ", "では", "じゃあ", "だ"):
+        k -= 1
+    return k >= 1 and k < i - 1 and (tokens[k].lemma or tokens[k].surface) in ("程", "ほど")
+
+
 def _request_negation(tokens: tuple[Token, ...], i: int) -> bool:
     """The ない/ん of a request put as a negative question: 〜てくださいませんか, 〜てもらえない？."""
     k = i - 1
@@ -260,6 +268,9 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             surface = "".join(t.surface for t in tokens[i:end])
             result.units.append(Unit(to_hiragana(surface), surface, to_hiragana(surface), "副詞", i, end - 1, clause))
             i = end
+            continue
+        if is_negation(token) and _extent_negation(tokens, i):
+            i += 1  # 「泣くほどでもない」「怒鳴るほどじゃない」: the feeling, not that far — not its negation
             continue
         if is_negation(token) and _request_negation(tokens, i):
             i += 1  # 「歩いてくださいませんか」「やってもらえない？」: a polite request, nothing negated
