@@ -180,7 +180,8 @@ def _extent_negation(tokens: tuple[Token, ...], i: int) -> bool:
     k = i - 1
     while k >= 0 and tokens[k].surface in ("で", "も", "は", "じゃ", "では", "じゃあ", "だ"):
         k -= 1
-    return k >= 1 and k < i - 1 and (tokens[k].lemma or tokens[k].surface) in ("程", "ほど")
+    return k >= 1 and k < i - 1 and (tokens[k].lemma or tokens[k].surface) in ("程", "ほど") \
+        and tokens[k - 1].surface not in ("って", "と")  # 「うきうきってほどじゃなく」 does negate
 
 
 def _request_negation(tokens: tuple[Token, ...], i: int) -> bool:
