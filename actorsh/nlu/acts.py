@@ -251,6 +251,10 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         # 「この感じ好き、採用」: decided — unless a go-on verb follows (方向性OK、あとは詰めたい)
         score, scored = score_span(tokens)
         return Acts("accept", positions=positions | scored, score=score)
+    if "continue" in found and more and all(m.rule.hopeful for m in found["continue"]) and not strong_feedback:
+        # 「その調子でもっと」 goes on; with a feeling named it is a degree (その方向でもっとはしゃいで)
+        return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs),
+                    judged=positions - _more_positions(sigs))
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
     if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)

@@ -62,6 +62,10 @@ ROUND5_USERS: list[tuple[str, dict[str, object]]] = [
     ("オーディション前の心臓バクバクな感じ", {"intent": E, "basic": "fear"}),
     ("ドキドキしながら", {"intent": Q, "choices": ["joy", "fear"]}),
     ("スピーチが成功したあと", {"intent": E, "basic": "joy"}),
+    # --- a go-on judgement (その調子, その方向) + もっと + a feeling named: a degree of that feeling ---
+    ("その調子でもっと怒って", {"intent": E, "basic": "angry", "intensity": 1.3}),
+    ("この路線でもう少し悲しく", {"intent": E, "basic": "sad"}),
+    ("その調子でもっと", {"intent": F, "feedback": "refine"}),
     # --- 〜ほどでもない / 〜ほどじゃない: the feeling, not that far ---
     ("怒鳴るほどじゃないけどイライラしてる", {"intent": E, "basic": "angry"}),
     ("泣くほどでもない悲しさ", {"intent": E, "basic": "sad"}),
