@@ -36,7 +36,7 @@ _COUNTERS = frozenset({"つ", "個", "回", "手", "歩", "段", "段階", "ス�
 _FIRST = frozenset({"最初", "初め", "一番最初", "始め", "スタート", "振り出し", "出発点", "原点", "初回", "一発目",
                     "一番目", "初期", "元々", "もともと"})
 """Words for the first walk of the session (最初に戻して, スタート地点に戻して, 振り出しに戻す)."""
-_REQUEST_TAIL = frozenset({"下さる", "頂く", "くれる", "貰う", "欲しい", "見る", "為る", "頼む", "願う", "御", "置く",
+_REQUEST_TAIL = frozenset({"下さる", "頂く", "くれる", "呉れる", "貰える", "貰う", "欲しい", "見る", "為る", "頼む", "願う", "御", "置く",
                            "良い", "宜しい", "出来る", "頂ける", "思う", "気"})
 """What may follow the line's own request: requests, hedges (いいと思う), endings."""
 _MORE = frozenset({"もっと", "更に", "さらに", "少し", "一寸", "ちょい", "一声"})
@@ -267,6 +267,10 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         # 「この感じ好き、採用」: decided — unless a go-on verb follows (方向性OK、あとは詰めたい)
         score, scored = score_span(tokens)
         return Acts("accept", positions=positions | scored, score=score)
+    if "continue" in found and more and all(m.rule.hopeful for m in found["continue"]) and not strong_feedback:
+        # 「その調子でもっと」 goes on; with a feeling named it is a degree (その方向でもっとはしゃいで)
+        return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs),
+                    judged=positions - _more_positions(sigs))
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
     if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)

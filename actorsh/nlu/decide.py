@@ -33,7 +33,9 @@ def act_instruction(done: Any, acts: Acts) -> Any:
 
 def _feeling_fields(feeling: Feeling, reading: Reading) -> dict[str, Any]:
     intensity = reading.degree.factor
-    if feeling.factor != 1.0:
+    if feeling.factor > 1.0 and intensity < 1.0:
+        pass  # 「はしゃぎすぎかも、ちょっと抑えて」: the excess is the complaint the direction answers
+    elif feeling.factor != 1.0:
         intensity = round(min(1.5, max(0.5, intensity * feeling.factor)), 3)
     fields: dict[str, Any] = {"intensity": intensity, "excluded": feeling.excluded,
                               "adjust": tuple(reading.gait.changes.items())}
@@ -87,6 +89,8 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
             if reading.degree.factor < 1.0 and _on_verdict(reading, acts):
                 fields["intensity"] = 1.0  # 「ちょっと物足りない」「ちょいズレ」: a little off, not "less"
         return done("feedback", feedback=acts.feedback, **fields)
+    if named and _object_feeling(tokens, reading):
+        return _unknown(done, reading, tokens)  # 「怖い話して」「悲しい歌を歌って」: the feeling is the object's
     if named:
         return done("emotion", **fields)
     if feeling.kind in ("mixed", "ask"):
@@ -230,6 +234,20 @@ _OPPOSITE_BASIC = {"joy": "sad", "sad": "joy"}
 _OPPOSITES = frozenset({"逆", "真逆", "正反対", "正", "反対", "裏腹"})
 
 
+def _object_feeling(tokens: Any, reading: Reading) -> bool:
+    """Another action is the request and the feeling word describes what is acted on: an adjective
+    before the action (怖い|話して) or before its object (悲しい|歌|を|歌って), not a manner (楽しく踊って)."""
+    for end in reading.gait.action_positions:
+        heads = [end]
+        if end >= 2 and tokens[end - 1].surface == "を" and tokens[end - 2].pos == "名詞":
+            heads.append(end - 2)
+        for head in heads:
+            before = tokens[head - 1] if head >= 1 else None
+            if before is not None and before.pos == "形容詞" and (before.c_form or "").startswith(("連体形", "終止形")):
+                return True
+    return False
+
+
 def _opposite(tokens: Any, acts: Acts) -> bool:
     """The feedback phrase is "the opposite" (逆, 正反対): said of a feeling named, it is a direction."""
     return all((tokens[i].lemma or tokens[i].surface) in _OPPOSITES for i in acts.positions)
@@ -237,9 +255,19 @@ def _opposite(tokens: Any, acts: Acts) -> bool:
 
 def _topic_rejected(tokens: Any, acts: Acts) -> bool:
     """「Xのは違う」「Xって違う」: the feedback phrase follows a topic marker after the feeling."""
-    start = min(acts.positions, default=0)
-    before = [t.surface for t in tokens[max(0, start - 2):start]]
-    return bool(before) and before[-1] in ("は", "って")
+    for start in sorted(acts.positions):
+        if start - 1 in acts.positions or start < 1 or tokens[start - 1].surface not in ("は", "って"):
+            continue
+        end = start
+        while end + 1 in acts.positions:
+            end += 1
+        k = end + 1
+        while k < len(tokens) and tokens[k].surface in ("ん", "の", "だ", "です", "んだ"):
+            k += 1
+        after = tokens[k].surface if k < len(tokens) else ""
+        if after not in ("けど", "けれど", "けども", "が"):  # 「楽しそうなのはいいけど、…」 concedes, rejects nothing
+            return True
+    return False
 
 
 def _unknown(done: Any, reading: Reading, tokens: Any) -> Any:

@@ -96,7 +96,7 @@ def _kaomoji(tokens: Sequence[Token], text: str, tables: Tables) -> tuple[list[M
         return [], set()
     found: list[Mention] = []
     chars: set[int] = set()
-    for entry in tables.kaomoji:
+    for entry in sorted(tables.kaomoji, key=lambda e: -len(e.text)):  # (#ﾟДﾟ) angry before ﾟДﾟ fear
         start = text.find(entry.text)
         if start >= 0 and not chars.intersection(range(start, start + len(entry.text))):
             found.append(Mention(entry.basics, None, "kaomoji", entry.text, CUE, weight=entry.weight))
@@ -246,6 +246,12 @@ def _body_phrase(tokens: Sequence[Token], hit: Hit) -> bool:
     return any(tokens[i].pos in ("動詞", "名詞") for i in _covered(list(hit.units)))
 
 
+def _content(tokens: Sequence[Token], hit: Hit) -> set[int]:
+    """A hit's positions but its manner endings (猫背|っぽく, 猫背|みたい|に): what a gait row must cover."""
+    return {i for i in _covered(list(hit.units))
+            if tokens[i].pos not in ("接尾辞", "助動詞", "助詞") and tokens[i].pos2 != "助動詞語幹"}
+
+
 def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
               strong_hits: list[Hit], used: set[int], gait: GaitRequest,
               skip: frozenset[int]) -> tuple[list[Hit], list[Hit], set[int], GaitRequest]:
@@ -263,7 +269,7 @@ def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[
         return strong_hits, [], used, gait
     whole = find_gait(tokens, sigs, clauses, tables, {k for k, s in enumerate(sigs) if s.index in skip},
                       actions=False)
-    postures = [h for h in maybe if _covered(list(h.units)) <= whole.positions]
+    postures = [h for h in maybe if _content(tokens, h) <= whole.positions]
     if not postures:
         return strong_hits, [], used, gait
     feelings = [h for h in strong_hits if h not in postures]

@@ -172,6 +172,29 @@ def _wanted_topic(tokens: tuple[Token, ...], i: int) -> bool:
     return False
 
 
+_REQUEST_VERBS = frozenset({"下さる", "頂く", "頂ける", "くれる", "呉れる", "貰う", "貰える", "もらえる", "いただける"})
+
+
+def _extent_negation(tokens: tuple[Token, ...], i: int) -> bool:
+    """The ない of 〜ほどでもない / 〜ほどじゃない / 〜ほどではない: an extent denied, the feeling kept."""
+    k = i - 1
+    while k >= 0 and tokens[k].surface in ("で", "も", "は", "じゃ", "では", "じゃあ", "だ"):
+        k -= 1
+    return k >= 1 and k < i - 1 and (tokens[k].lemma or tokens[k].surface) in ("程", "ほど") \
+        and tokens[k - 1].surface not in ("って", "と")  # 「うきうきってほどじゃなく」 does negate
+
+
+def _request_negation(tokens: tuple[Token, ...], i: int) -> bool:
+    """The ない/ん of a request put as a negative question: 〜てくださいませんか, 〜てもらえない？."""
+    k = i - 1
+    if k >= 0 and (tokens[k].lemma or "") == "ます":
+        k -= 1
+    if k < 0 or (tokens[k].lemma or tokens[k].surface) not in _REQUEST_VERBS and tokens[k].surface not in _REQUEST_VERBS:
+        return False
+    rest = [t for t in tokens[i + 1 :] if t.pos != "補助記号"]
+    return all(t.pos == "助詞" and t.surface in ("か", "かな", "の", "よ", "ね", "かしら") for t in rest)
+
+
 def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
     """なし/NG/駄目 after a feeling (イライラはなしで), 〜はもういい, or 嘘 in 「…と言ったら嘘になる」."""
     token = tokens[i]
@@ -249,6 +272,12 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             surface = "".join(t.surface for t in tokens[i:end])
             result.units.append(Unit(to_hiragana(surface), surface, to_hiragana(surface), "副詞", i, end - 1, clause))
             i = end
+            continue
+        if is_negation(token) and _extent_negation(tokens, i):
+            i += 1  # 「泣くほどでもない」「怒鳴るほどじゃない」: the feeling, not that far — not its negation
+            continue
+        if is_negation(token) and _request_negation(tokens, i):
+            i += 1  # 「歩いてくださいませんか」「やってもらえない？」: a polite request, nothing negated
             continue
         if is_negation(token) or (result.units and _scope_negator(tokens, i)):
             alone = not any(u.clause == clause and not u.stop for u in result.units)
