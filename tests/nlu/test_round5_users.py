@@ -28,7 +28,7 @@ ROUND5_USERS: list[tuple[str, dict[str, object]]] = [
     ("胸を張ってる風に", {"intent": J, "adjust": {"trunk_lean": -1.0}}),
     ("肩を落とした感じで", {"intent": E, "basic": "sad"}),  # a body idiom of feeling stays a feeling
     # --- 「Xのはいいけど」 concedes; 「Xのは違う」 rejects ---
-    ("怒ってるのはいいんだけど、もう少し強く", {"intent": F, "basic": "angry", "negated": False}),
+    ("怒ってるのはいいんだけど、もう少し強く", {"basic": "angry", "negated": False, "intensity": 1.245}),  # more of it (emotion or feedback)
     ("悲しい感じって違うよね", {"intent": F, "negated": True, "excluded": ["sad"]}),
     # --- a walk asked for as 〜ってできる？/〜って可能？/〜ってどう？ ---
     ("寂しげな雰囲気って出せる？", {"intent": E, "basic": "sad"}),
