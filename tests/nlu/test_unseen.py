@@ -1,14 +1,22 @@
-"""The mechanisms on phrasings in neither direction set (tests/nlu/cases_unseen.py)."""
+"""The mechanisms on phrasings in no direction set: tests/nlu/cases_unseen.py (rounds 1–4) and the
+round-5 tables (cases_round5_directors.py, cases_round5_users.py)."""
 
 from __future__ import annotations
 
 import pytest
 
 from actorsh.nlu.instruction import parse_instruction
+from tests.nlu.cases_round5_directors import ROUND5
+from tests.nlu.cases_round5_users import ROUND5_USERS
 from tests.nlu.cases_unseen import UNSEEN
 
+CASES = [(f"unseen-{i:03d}", text, expected) for i, (text, expected) in enumerate(UNSEEN)] + \
+    [(f"directors-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND5)] + \
+    [(f"users-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND5_USERS)]
 
-@pytest.mark.parametrize(("text", "expected"), UNSEEN, ids=[f"{i:03d}-{t[:12]!r}" for i, (t, _) in enumerate(UNSEEN)])
+
+@pytest.mark.parametrize(("text", "expected"), [(t, e) for _, t, e in CASES],
+                         ids=[f"{tag}-{t[:12]!r}" for tag, t, _ in CASES])
 def test_unseen(text: str, expected: dict[str, object], lexicon) -> None:  # type: ignore[no-untyped-def]
     body = parse_instruction(text, lexicon).to_json()
     assert {k: body[k] for k in expected} == expected

@@ -6,10 +6,6 @@ Only the keys given are checked.
 
 from __future__ import annotations
 
-import pytest
-
-from actorsh.nlu.instruction import parse_instruction
-
 E, F, U, R, Q, J = "emotion", "feedback", "undo", "replay", "unknown", "adjust"
 
 ROUND5_USERS: list[tuple[str, dict[str, object]]] = [
@@ -71,12 +67,3 @@ ROUND5_USERS: list[tuple[str, dict[str, object]]] = [
     ("泣くほどでもない悲しさ", {"intent": E, "basic": "sad"}),
     ("うきうきってほどじゃなく、しんみり", {"intent": E, "basic": "sad", "excluded": ["joy"]}),
 ]
-
-
-@pytest.mark.parametrize(("text", "expected"), ROUND5_USERS,
-                         ids=[f"{i:03d}-{t[:12]!r}" for i, (t, _) in enumerate(ROUND5_USERS)])
-def test_round5_users(text: str, expected: dict[str, object], lexicon) -> None:  # type: ignore[no-untyped-def]
-    body = parse_instruction(text, lexicon).to_json()
-    assert {k: body[k] for k in expected} == expected
-    if body["intent"] == "unknown":
-        assert body["question"]

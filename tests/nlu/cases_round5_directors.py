@@ -6,10 +6,6 @@ None of them is a line of ``directions_dev5.tsv``: they use other words for the 
 
 from __future__ import annotations
 
-import pytest
-
-from actorsh.nlu.instruction import parse_instruction
-
 E, F, A, U, Q, J = "emotion", "feedback", "accept", "undo", "unknown", "adjust"
 
 ROUND5: list[tuple[str, dict[str, object]]] = [
@@ -63,11 +59,3 @@ ROUND5: list[tuple[str, dict[str, object]]] = [
     ("友達に借金を踏み倒された", {"intent": E, "basic": "angry"}),
     ("ずっと探してた鍵がやっと見つかった", {"intent": E, "basic": "joy"}),
 ]
-
-
-@pytest.mark.parametrize(("text", "expected"), ROUND5, ids=[f"{i:03d}-{t[:12]!r}" for i, (t, _) in enumerate(ROUND5)])
-def test_round5(text: str, expected: dict[str, object], lexicon) -> None:  # type: ignore[no-untyped-def]
-    body = parse_instruction(text, lexicon).to_json()
-    assert {k: body[k] for k in expected} == expected
-    if body["intent"] == "unknown":
-        assert body["question"]
