@@ -275,8 +275,8 @@ def dial(
 
     ``target`` (from ``Word.params``) + personal bias + the imagined character's ``style``
     (shape ``(P,)``, a row of :func:`imagined_styles`; none by default) + Gaussian noise
-    (``subject.noise``), in units of each range, clipped and rounded. With probability ``subject.misdial_rate``
-    the trial is a mis-dial: either ``"reversed"`` — the :data:`MISDIAL_PARAMS` parameters
+    (``subject.noise``), in units of each range, clipped and rounded. With probability
+    ``subject.misdial_rate`` the trial is a mis-dial: either ``"reversed"`` — the :data:`MISDIAL_PARAMS` parameters
     that the target moves most from neutral are turned the other way, 1.5× as far — or
     ``"slip"`` — that many random parameters take uniformly random values.
 

@@ -11,6 +11,8 @@ from typing import Sequence
 
 import numpy as np
 
+from actorsh.motion.curves import clamp
+
 
 def axis_rotation(axis: str, angle_rad: np.ndarray) -> np.ndarray:
     """Rotation matrices about one principal axis.
@@ -85,7 +87,7 @@ def matrix_to_euler_zxy(matrix: np.ndarray) -> np.ndarray:
     """
     # R = Rz Rx Ry: R[2,1] = sin x, R[0,1] = -sin z cos x, R[1,1] = cos z cos x,
     # R[2,0] = -cos x sin y, R[2,2] = cos x cos y.
-    sin_x = np.minimum(np.maximum(matrix[..., 2, 1], -1.0), 1.0)
+    sin_x = clamp(matrix[..., 2, 1], -1.0, 1.0)
     x = np.arcsin(sin_x)
     z = np.arctan2(-matrix[..., 0, 1], matrix[..., 1, 1])
     y = np.arctan2(-matrix[..., 2, 0], matrix[..., 2, 2])

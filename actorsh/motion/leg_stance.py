@@ -32,7 +32,7 @@ from actorsh.motion.curves import clamp, smoothstep
 from actorsh.motion.filters import gaussian_smooth
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, leg_length
 from actorsh.motion.leg_swing import knee_from_length
-from actorsh.motion.leg_targets import CARRY_UNTIL, TOE_ROCKER_S, LegTargets
+from actorsh.motion.leg_targets import CARRY_UNTIL, LegTargets
 
 DORSIFLEXION_COMFORT = 24.0
 """Stance dorsiflexion (°) beyond which the heel rises early (normative peak ≈13°, captured
@@ -96,7 +96,7 @@ def heel_for_reach(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee
     rho = np.maximum(np.hypot(along, up), 1e-9)
     reach = leg_length(knee_deg)
     cosine = (np.add.reduce(offset * offset, axis=1) + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
-    direction = np.arctan2(up, along) + np.arccos(np.minimum(np.maximum(cosine, -1.0), 1.0))
+    direction = np.arctan2(up, along) + np.arccos(clamp(cosine, -1.0, 1.0))
     return np.rad2deg(angle - direction)
 
 
@@ -115,7 +115,7 @@ def _dorsiflexion(line: np.ndarray, distance: np.ndarray, forward: np.ndarray, h
     """:func:`stance_dorsiflexion` from the ankle→hip ``line`` ``(..., N, 3)`` and its length ``(..., N)``."""
     along = np.add.reduce(line * forward, axis=-1)
     thigh, shank = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
-    cos_angle = np.minimum(np.maximum((shank**2 + distance**2 - thigh**2) / (2.0 * shank * distance), -1.0), 1.0)
+    cos_angle = clamp((shank**2 + distance**2 - thigh**2) / (2.0 * shank * distance), -1.0, 1.0)
     lean = np.arctan2(along, line[..., 1]) + np.arccos(cos_angle)
     return np.rad2deg(lean) - heel_up
 
@@ -158,7 +158,7 @@ def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndar
         knee_step, ankle_step = pose(heel_up + 1.0)
         dk, da = (knee_step - knee) / KNEE_SD, (ankle_step - ankle) / ANKLE_SD
         rk, ra = (knee - knee_goal) / KNEE_SD, (ankle - ankle_goal) / ANKLE_SD
-        step = np.minimum(np.maximum(heel_up - (dk * rk + da * ra) / np.maximum(dk * dk + da * da, 1e-6), 0.0), MAX_HEEL_UP)
+        step = clamp(heel_up - (dk * rk + da * ra) / np.maximum(dk * dk + da * da, 1e-6), 0.0, MAX_HEEL_UP)
         knee_new, ankle_new = pose(step)
         lower = cost(knee_new, ankle_new)
         better = lower < least  # a Gauss–Newton step may overshoot where the cost bends
@@ -245,17 +245,20 @@ def raise_heels(targets: LegTargets, hip: np.ndarray, fps: float) -> LegTargets:
         rocking = roll > 0.0
         if np.any(rocking):
             r = t[rocking]
-            pivot[rocking] = _in_plane(targets.toe_tip[r], targets.forward[r], TOE_LEVER, TOE_ANGLE - np.deg2rad(roll[rocking]))
+            pivot[rocking] = _in_plane(targets.toe_tip[r], targets.forward[r], TOE_LEVER,
+                                       TOE_ANGLE - np.deg2rad(roll[rocking]))
         hip_t, forward_t, knee_t = hip[t], targets.forward[t], targets.knee_target[t]
         # The heel for the knee's curve, and for the least knee the ankle may straighten it to
         # (never toward its lock), in one pass.
-        reach, floor = heel_for_reach(hip_t, pivot, forward_t, np.stack([knee_t, np.minimum(knee_t, LEAST_STANCE_KNEE)]))
+        reach, floor = heel_for_reach(hip_t, pivot, forward_t,
+                                      np.stack([knee_t, np.minimum(knee_t, LEAST_STANCE_KNEE)]))
         goal = heel_for_knee_and_ankle(hip_t, pivot, forward_t, knee_t, targets.ankle_goal[t],
-                                       np.minimum(np.maximum(reach, 0.0), MAX_HEEL_UP))
+                                       clamp(reach, 0.0, MAX_HEEL_UP))
         goal = reach + _smooth_rows(goal - reach, t, targets.stance.shape[0], SMOOTH_S * fps)
         goal = np.maximum(goal, floor)
         blend = smoothstep((targets.leg_phase[t] - CARRY_UNTIL) / REACH_BLEND)
-        heel_up[late] = clamp(design[late] + blend * (goal - design[late]), np.maximum(roll + TOE_FLEXION_FLOOR, 0.0), MAX_HEEL_UP)
+        heel_up[late] = clamp(design[late] + blend * (goal - design[late]),
+                              np.maximum(roll + TOE_FLEXION_FLOOR, 0.0), MAX_HEEL_UP)
         ball[late] = pivot
         toe_roll = np.zeros(rows.size)
         toe_roll[late] = roll

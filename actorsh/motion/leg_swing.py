@@ -76,7 +76,7 @@ class SwingPlan:
 def knee_from_length(distance: np.ndarray) -> np.ndarray:
     """Knee flexion (°) for a hip–ankle distance (inverse of :func:`leg_length`), same shape."""
     cosine = (distance**2 - THIGH**2 - SHANK**2) / (2.0 * THIGH * SHANK)
-    return np.rad2deg(np.arccos(np.minimum(np.maximum(cosine, -1.0), _COS_1_DEG)))
+    return np.rad2deg(np.arccos(clamp(cosine, -1.0, _COS_1_DEG)))
 
 
 _COS_1_DEG = float(np.cos(np.deg2rad(1.0)))

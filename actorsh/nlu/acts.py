@@ -156,8 +156,6 @@ def score_span(tokens: Sequence[Token]) -> tuple[int | None, frozenset[int]]:
     return None, frozenset()
 
 
-
-
 def _named_scale(tokens: Sequence[Token]) -> tuple[int, set[int]] | None:
     """「五点満点で」「5段階で」「10段階中」: the size of the scale the score is given on, and its positions."""
     for i, token in enumerate(tokens[:-1]):
