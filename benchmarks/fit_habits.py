@@ -27,7 +27,6 @@ Without ``--write`` the module is printed; with it, ``actorsh/corpus/habits.py``
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import tempfile
 from pathlib import Path
@@ -40,8 +39,7 @@ import gait_realism  # noqa: E402
 from generator_reach import FITTED, fit_walk  # noqa: E402
 
 from actorsh.atomic import write_text_atomic  # noqa: E402
-from actorsh.bvh import read_bvh  # noqa: E402
-from actorsh.evaluate.percept import PROPERTIES, property_scale, visible_properties  # noqa: E402
+from actorsh.evaluate.percept import PROPERTIES, property_scale  # noqa: E402
 from actorsh.evaluate.users import SALIENCE  # noqa: E402
 from actorsh.motion.params import DEFAULTS  # noqa: E402
 
@@ -146,10 +144,8 @@ def main() -> None:
     weights = weights / weights.sum()
     with tempfile.TemporaryDirectory() as tmp:
         library = args.library or gait_realism.import_real(Path(tmp) / "real")
-        manifest = json.loads((library / "manifest.json").read_text(encoding="utf-8"))
-        targets = [visible_properties(gait_realism.motion_from_document(
-                       read_bvh(library / clip["files"]["actorsh"]), int(clip["cycles"])))
-                   for clip in manifest["clips"] if str(clip["id"]).endswith(FIT_TAKES)]
+        targets = [values for clip_id, _style, values in gait_realism.real_properties(library)
+                   if clip_id.endswith(FIT_TAKES)]
     # Units: the spread of the fitted walks themselves — not the corpus's, which this fit changes.
     scale = property_scale(np.array(targets))
     fits, distances = zip(*(fit_take(target, weights, scale) for target in targets))

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from actorsh.bvh import read_bvh
-from actorsh.motion import gait, gait_measures, skeleton
+from actorsh.motion import gait, gait_measures
 from actorsh.motion import gait_analysis as ga
 
 REPO = Path(__file__).resolve().parents[1]
@@ -102,15 +102,15 @@ def measure_file(path: Path, bands: dict[str, tuple[np.ndarray, np.ndarray]]) ->
     return values
 
 
-def motion_from_document(doc: object, cycles: int) -> gait.Motion:
-    """A :class:`gait.Motion` view of a file on our skeleton (for the perceptual properties)."""
-    rotations = doc.rotations_deg()  # type: ignore[attr-defined]
-    columns = [doc.names.index(name) for name in skeleton.JOINT_NAMES]  # type: ignore[attr-defined]
-    frames = rotations.shape[0]
-    return gait.Motion(euler=rotations[:, columns], root_positions=doc.root_positions(),  # type: ignore[attr-defined]
-                       fps=doc.fps, phase=np.arange(frames) * cycles / frames,  # type: ignore[attr-defined]
-                       stance=np.zeros((frames, 2), dtype=bool),
-                       cycle_starts=np.linspace(0, frames, cycles + 1)[:-1].astype(int))
+def real_properties(library: Path) -> list[tuple[str, str, np.ndarray]]:
+    """``(id, style, visible properties)`` of each clip of an imported library, measured as a
+    shown walk is (:func:`actorsh.evaluate.percept.clip_properties`: two-cycle windows)."""
+    from actorsh.evaluate.mocap import clip_motion
+    from actorsh.evaluate.percept import clip_properties
+    from actorsh.library import load_library
+
+    opened = load_library(library)
+    return [(str(clip["id"]), str(clip["label"]), clip_properties(clip_motion(opened, clip))) for clip in opened.clips]
 
 
 def coverage(library: Path) -> list[dict[str, object]]:
@@ -131,11 +131,7 @@ def coverage(library: Path) -> list[dict[str, object]]:
     scale = property_scale(props)
     weights = np.array([SALIENCE[p] for p in PROPERTIES])
     weights = weights / weights.sum()
-    manifest = json.loads((library / "manifest.json").read_text(encoding="utf-8"))
-    real = []
-    for clip in manifest["clips"]:
-        doc = read_bvh(library / clip["files"]["actorsh"])
-        real.append((clip["id"], clip["label"], visible_properties(motion_from_document(doc, int(clip["cycles"])))))
+    real = real_properties(library)
     normal_real = np.mean([p for _, label, p in real if label == "normal"], axis=0)
     normal_ours = visible_properties(gait.generate({}, cycles=2, fps=30.0, seed=0))
     rows = []

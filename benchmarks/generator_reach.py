@@ -21,7 +21,6 @@ the real walk it is fitted to; it is a property of the generator, not an evaluat
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import tempfile
 from pathlib import Path
@@ -33,7 +32,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import gait_realism  # noqa: E402  (the benchmark beside this one: import and clip reading)
 
-from actorsh.bvh import read_bvh  # noqa: E402
 from actorsh.corpus.walks import load_corpus  # noqa: E402
 from actorsh.evaluate.bank import MEASURE_CYCLES, MEASURE_FPS, measure_walks  # noqa: E402
 from actorsh.evaluate.percept import PROPERTIES, property_scale, visible_properties  # noqa: E402
@@ -91,11 +89,7 @@ def main() -> None:
     weights = weights / weights.sum()
     with tempfile.TemporaryDirectory() as tmp:
         library = args.library or gait_realism.import_real(Path(tmp) / "real")
-        manifest = json.loads((library / "manifest.json").read_text(encoding="utf-8"))
-        clips = [(clip["id"], clip["label"],
-                  visible_properties(gait_realism.motion_from_document(
-                      read_bvh(library / clip["files"]["actorsh"]), int(clip["cycles"]))))
-                 for clip in manifest["clips"]]
+        clips = gait_realism.real_properties(library)
     print("### Generator reach: parameters fitted to each real walk (perceptual units)\n")
     print("| real walk | nearest corpus walk | fitted walk | largest differences left (z) | parameters at a bound |")
     print("|---|---|---|---|---|")

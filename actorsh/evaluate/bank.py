@@ -20,12 +20,12 @@ from typing import Any, Callable, Mapping
 import numpy as np
 
 from actorsh.corpus.walks import walk_motion
-from actorsh.evaluate.percept import PROPERTIES, property_scale, visible_properties, walk_seconds
+from actorsh.evaluate.percept import WINDOW_CYCLES, PROPERTIES, property_scale, visible_properties, walk_seconds
 from actorsh.motion import gait
 
 CACHE_FILE = "eval-properties.npz"
 CACHE_FORMAT = 2
-MEASURE_CYCLES = 2
+MEASURE_CYCLES = WINDOW_CYCLES
 MEASURE_FPS = 20.0
 
 

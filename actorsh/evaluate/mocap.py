@@ -7,8 +7,9 @@ person's cache folder (keyed on the files' names, sizes and times and on the opt
 reused; a folder that already is an imported library (``manifest.json``) is opened as it is.
 
 Each clip, retargeted onto actorsh's skeleton, becomes one :class:`~actorsh.evaluate.targets.Target`
-of kind ``mocap``: its visible properties are measured on the retargeted motion over its
-whole cycles, exactly as a generated walk's are. Its basic emotion is the library's (or
+of kind ``mocap``: its visible properties are measured on the retargeted motion as a shown walk's are:
+over two whole cycles (the median over the clip's two-cycle windows,
+:func:`~actorsh.evaluate.percept.clip_properties`). Its basic emotion is the library's (or
 ``--basic-map``'s); its word is ``None`` — the person names what they see
 (:func:`actorsh.evaluate.people.word_for_clip`).
 """
@@ -25,7 +26,7 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from actorsh.evaluate.percept import visible_properties, walk_seconds
+from actorsh.evaluate.percept import clip_properties, walk_seconds
 from actorsh.evaluate.targets import Target
 from actorsh.motion import gait
 
@@ -118,7 +119,7 @@ def mocap_targets(library: Any, basic_map: Mapping[str, str] | None = None) -> l
     for clip in library.clips:
         motion = clip_motion(library, clip)
         basic = clip.get("basic") or mapping.get(str(clip["label"])) or None
-        out.append(Target("mocap", f"mocap:{clip['id']}", basic, None, visible_properties(motion), walk_seconds(motion),
+        out.append(Target("mocap", f"mocap:{clip['id']}", basic, None, clip_properties(motion), walk_seconds(motion),
                           clip=str(clip["id"]), label=str(clip["label"])))
     return out
 

@@ -76,6 +76,41 @@ def visible_properties(motion: gait.Motion) -> np.ndarray:
     return np.array([values[name] for name in PROPERTIES], dtype=float)
 
 
+WINDOW_CYCLES = 2
+"""Whole cycles a walk is seen over: every shown walk is measured on this many
+(:data:`actorsh.evaluate.bank.MEASURE_CYCLES`), a recording on windows as long."""
+
+
+def clip_properties(motion: gait.Motion, window_cycles: int = WINDOW_CYCLES) -> np.ndarray:
+    """The visible properties of a recorded walk, measured as a shown walk's are, shape ``(P,)``.
+
+    A generated walk is seen over :data:`WINDOW_CYCLES` cycles; a recording has 4–12. Its
+    peak-to-peak properties grow with its length (the walk wanders), so measuring the whole
+    clip would set its bounce, sway and head yaw apart from any shown walk's. Each window of
+    ``window_cycles`` consecutive whole cycles is measured instead, and each property is the
+    median over the windows (a clip of fewer cycles is measured whole).
+
+    Parameters
+    ----------
+    motion
+        A recorded walk of whole cycles (``cycle_starts`` the first frame of each).
+    window_cycles
+        Cycles per window.
+    """
+    bounds = [int(start) for start in motion.cycle_starts] + [motion.n_frames]
+    if len(bounds) - 1 <= window_cycles:
+        return visible_properties(motion)
+    windows = []
+    for first in range(len(bounds) - 1 - window_cycles + 1):
+        start, stop = bounds[first], bounds[first + window_cycles]
+        window = gait.Motion(euler=motion.euler[start:stop], root_positions=motion.root_positions[start:stop],
+                             fps=motion.fps, phase=motion.phase[start:stop] - motion.phase[start],
+                             stance=motion.stance[start:stop],
+                             cycle_starts=np.array(bounds[first:first + window_cycles]) - start)
+        windows.append(visible_properties(window))
+    return np.median(np.array(windows), axis=0)
+
+
 def walk_seconds(motion: gait.Motion) -> float:
     """Duration of one gait cycle of a walk, in seconds."""
     return motion.n_frames / motion.fps / max(1, len(motion.cycle_starts))

@@ -11,9 +11,9 @@ from actorsh.textwidth import display_width
 def test_counts_name_the_emotions_in_words(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["corpus", "info"]) == 0
     out = capsys.readouterr().out
-    assert "基本感情: 喜び 106（23.6 %）、悲しみ 107" in out and "joy" not in out
+    assert "基本感情: 喜び 108（24.0 %）、悲しみ 107" in out and "joy" not in out
     assert main(["--lang", "en", "corpus", "info"]) == 0
-    assert "basic emotions: joy 106 (23.6 %), sadness 107" in capsys.readouterr().out
+    assert "basic emotions: joy 108 (24.0 %), sadness 107" in capsys.readouterr().out
 
 
 def _table():  # type: ignore[no-untyped-def]

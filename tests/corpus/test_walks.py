@@ -73,7 +73,7 @@ def test_exact_counts(shipped: Corpus) -> None:
 
 def test_basic_emotion_shares(shipped: Corpus) -> None:
     counts = Counter(walk.basic for walk in shipped.walks)
-    assert dict(counts) == {"joy": 106, "sad": 107, "angry": 107, "fear": 130}
+    assert dict(counts) == {"joy": 108, "sad": 107, "angry": 106, "fear": 129}
     for basic in BASIC_EMOTIONS:
         assert 0.2 <= counts[basic] / 450 <= 0.3
 
