@@ -141,8 +141,8 @@ def full_hits(tokens: tuple[Token, ...], units: Sequence[Unit], tables: Tables, 
 
     def match(run: tuple[Unit, ...]) -> Resolution | None:
         key = full_key(run)
-        if run[0].stop:
-            return None
+        if run[0].stop and not all(u.stop for u in run):
+            return None  # an idiom made only of stop words (気が気でない) is matched whole
         if key in words.full:
             found = _from_words(words.full[key], "lemma", "words")
         elif key in index.by_full:

@@ -173,7 +173,23 @@ def tokenize_uncached(text: str) -> tuple[Token, ...]:
                 tokens.extend(retry)
                 continue
         tokens.append(token)
-    return tuple(tokens)
+    return tuple(_join_adverb_rashii(tokens))
+
+
+def _join_adverb_rashii(tokens: list[Token]) -> list[Token]:
+    """An adverb + the auxiliary らしい is one adjective (わざとらしい: UniDic reads 態と|らしい, but
+    dictionaries list わざとらしい as a 形容詞 — a note on style, not "it seems")."""
+    joined: list[Token] = []
+    for token in tokens:
+        last = joined[-1] if joined else None
+        if last is not None and last.pos == "副詞" and token.pos == "助動詞" and token.lemma == "らしい":
+            word = last.surface + "らしい"
+            joined[-1] = Token(surface=last.surface + token.surface, pos="形容詞", pos2="一般", lemma=word,
+                               orth_base=word, reading=(last.reading or last.surface) + "らしい",
+                               c_form=token.c_form, unknown=False)
+            continue
+        joined.append(token)
+    return joined
 
 
 tokenize = lru_cache(maxsize=4096)(tokenize_uncached)

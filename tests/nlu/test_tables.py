@@ -74,11 +74,13 @@ def test_a_missing_table_is_a_data_error(copied: Path) -> None:
 
 
 def test_every_text_entry_gives_a_key() -> None:
-    """An idiom, expression or cue that tokenizes to stop words only could never match: a dead row."""
-    from actorsh.nlu.resolve import entry_units
+    """An idiom, expression or cue that tokenizes to one stop word only could never match: a dead row
+    (an idiom of two or more stop words, 気が気でない, is matched whole by its full key)."""
+    from actorsh.nlu.resolve import entry_all_units, entry_units
 
     tables = load_tables()
-    dead = [e.text for e in (*tables.idioms, *tables.expressions, *tables.events) if not entry_units(e.text)]
+    dead = [e.text for e in (*tables.idioms, *tables.expressions, *tables.events) if not entry_units(e.text)
+            and not (e in tables.idioms and len(entry_all_units(e.text)) >= 2)]
     assert dead == []
 
 
