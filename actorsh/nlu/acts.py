@@ -80,6 +80,11 @@ class Acts:
     score: int | None = None
     conceded: bool = False
     """The verdict is a concession (「このままでいいんだけど」): what follows is the request."""
+    short: bool = False
+    """Every verdict says "not enough" (足りない, 薄い) and nothing judges the direction right: with
+    a more-word or まだ it asks for more of the feeling shown (「まだ全然足りない、もっと」)."""
+    near: bool = False
+    """A near verdict (惜しい, 近い) is among the verdicts, whatever level won."""
     judged: frozenset[int] = frozenset()
     """Positions of the judgement (いい, 合ってる, その調子): never a feeling, even when the line
     is weak (「方向は合ってる、もう少し」: 合う is not ML-Ask's joy)."""
@@ -271,7 +276,10 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
                     judged=positions - _more_positions(sigs))
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
-    if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)
+    verdicts = [m for m in strong_feedback if not any(s.keys & _SHORT for s in sigs if s.index in m.indices)]
+    if hopeful and more and not (verdicts and "concede" in found):
+        # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく); a conceded
+        # judgement followed by a verdict (「…のはいいけど、ちょっと違う。もっと…」) is that verdict
         return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs),
                     judged=positions - _more_positions(sigs),
                     conceded="concede" in found and "positive" not in found)
@@ -279,7 +287,9 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         level = max((m.rule.value for m in strong_feedback), key=FEEDBACK_RANK.__getitem__)
         if any(_not_quite(tokens, m.indices[-1]) for m in strong_feedback):
             level = _WEAKER.get(level, level)  # 「全然違うってわけじゃない」: not that far off
-        return Acts("feedback", level, positions=positions)
+        return Acts("feedback", level, positions=positions,
+                    near=any(m.rule.value == "fine" for m in strong_feedback),
+                    short=not verdicts and not hopeful)
     if "concede" in found:
         return Acts("feedback", "fine", positions=positions, conceded=True)
     if "positive" in found or "accept" in found:

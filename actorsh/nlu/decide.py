@@ -81,13 +81,15 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         return done("adjust", feedback="fine" if acts.weak else acts.feedback,
                     adjust=tuple(reading.gait.changes.items()),
                     intensity=reading.degree.factor)
+    if acts.short and not named and not reading.gait.changes and feeling.kind == "none" \
+            and (reading.degree.factor > 1.0 or _still_short(tokens, acts)):
+        # 「まだ全然足りない、もっと」「まだ足りない」: not enough of what is shown — more of it
+        return done("emotion", intensity=reading.degree.factor if reading.degree.factor > 1.0 else STILL_MORE)
     if acts.intent == "feedback" and not acts.weak:
         acts = _intensified(acts, reading, named)
         if feeling.kind in ("mixed", "ask", "negation") or not named:
             fields = {k: v for k, v in fields.items() if k in ("intensity", "excluded")}
             fields["negated"] = feeling.kind == "negation"
-            if reading.degree.factor < 1.0 and _on_verdict(reading, acts):
-                fields["intensity"] = 1.0  # 「ちょっと物足りない」「ちょいズレ」: a little off, not "less"
         return done("feedback", feedback=acts.feedback, **fields)
     if named and _object_feeling(tokens, reading):
         return _unknown(done, reading, tokens)  # 「怖い話して」「悲しい歌を歌って」: the feeling is the object's
@@ -133,6 +135,16 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     return _unknown(done, reading, tokens)
 
 
+STILL_MORE = 1.3
+"""「まだ足りない」 with no degree word: more, like もっと."""
+
+
+def _still_short(tokens: Any, acts: Acts) -> bool:
+    """まだ (未だ) stands before the "not enough" verdict: still too little, so more."""
+    first, last = min(acts.positions), max(acts.positions)
+    return any((t.lemma or t.surface) in ("未だ", "まだ") for t in tokens[max(0, first - 3) : last])
+
+
 TONE_DOWN = 0.7
 """「そこまで落ち込まなくていい」: the feeling at 0.7 (like 少し)."""
 _EXTENT = frozenset({"そんな", "そんなに", "そこ", "あんな", "あんなに", "こんな", "こんなに", "其れ程", "それほど",
@@ -162,21 +174,16 @@ def _looks_suffix(tokens: Any, i: int) -> bool:
 
 
 def _intensified(acts: Acts, reading: Reading, named: bool) -> Acts:
-    """「かなり違う」「だいぶ異なります」: a strong degree word right before a medium feedback phrase
-    makes it coarse (the walk is far off), when no feeling is named for the degree to scale."""
-    if acts.feedback != "medium" or named or reading.degree.factor < 1.3 or not acts.positions:
+    """The degree of the verdict (:attr:`Reading.verdict`) moves a medium verdict: a strong word
+    (「かなり違う」「だいぶ異なります」) makes it coarse; a small one beside a near verdict
+    (「惜しい、ちょいズレ」) leaves the near one standing — alone, ちょいズレ is ちょっと違う (medium)."""
+    if acts.feedback != "medium" or not reading.verdict.positions:
         return acts
-    if max(reading.degree.positions, default=-2) == min(acts.positions) - 1:
+    if reading.verdict.factor >= 1.3:
         return replace(acts, feedback="coarse")
+    if reading.verdict.factor < 1.0 and acts.near:
+        return replace(acts, feedback="fine")
     return acts
-
-
-def _on_verdict(reading: Reading, acts: Acts) -> bool:
-    """Every degree word stands right before the verdict's words: it says how far off the walk
-    is (ちょっと物足りない), not how much of the feeling."""
-    positions = sorted(reading.degree.positions)
-    return bool(positions) and bool(acts.positions) and all(
-        any(q in acts.positions for q in range(p + 1, p + 3)) for p in positions)
 
 
 _ENOUGH_GAP = frozenset({"で", "程度", "くらい", "ぐらい", "位", "の", "も", "が", "だけ", "、", ","})

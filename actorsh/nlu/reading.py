@@ -58,6 +58,9 @@ class Reading:
     statement: bool = False
     postures: tuple[Mention, ...] = ()
     """Feeling words read as postures (胸を張って): their feeling, for a line with no walk shown."""
+    verdict: Degree = field(default_factory=Degree)
+    """Degree words right before the verdict (ちょいズレ, かなり違う): how far off the walk is, never
+    how much of the feeling (:attr:`degree` holds the others)."""
 
     @property
     def unknown(self) -> bool:
@@ -311,7 +314,12 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
                            gait.words, tuple(sigs[span[-1]].index for _, span in actions))
     used |= {k for k, s in enumerate(sigs) if s.index in gait.positions}
     degree = find_degree(sigs, tables, used, tokens)
-    claimed = gait.positions | degree.positions
+    verdict = Degree()
+    on_verdict = _on_verdict(sigs, tokens, degree, acts)
+    if on_verdict:  # 「ちょっと違う。もっと有頂天に」: the ちょっと is the verdict's, the もっと the feeling's
+        verdict = find_degree(sigs, tables, {k for k in range(len(sigs)) if k not in on_verdict}, tokens)
+        degree = find_degree(sigs, tables, used | on_verdict, tokens)
+    claimed = gait.positions | degree.positions | verdict.positions
     remaining = [u for u in rest if not _covered([u]) & claimed]
     votes, cues = event_votes(remaining, tables)
     cue_units = {id(u) for u, _ in cues}
@@ -338,4 +346,22 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     statement = ending in _STATEMENT_ENDINGS or text.rstrip().endswith(("?", "？", "…", "..."))
     posture = [_mention(h, STRONG, tokens, typed) for h in postures]
     return Reading(feeling, degree, gait, mentions, unresolved, askable, _request(tokens, sigs), statement,
-                   tuple(m for m in posture if len(m.basics) == 1))
+                   tuple(m for m in posture if len(m.basics) == 1), verdict)
+
+
+def _on_verdict(sigs: Sequence[Sig], tokens: Sequence[Token], degree: Degree, acts: Acts) -> set[int]:
+    """Positions (into ``sigs``) of degree words standing right before a verdict's words (only
+    function words between): they say how far off the walk is (ちょいズレ, かなり違う)."""
+    if acts.intent != "feedback" or acts.weak or not acts.positions or not degree.positions:
+        return set()
+    found: set[int] = set()
+    for k, sig in enumerate(sigs):
+        if sig.index not in degree.positions:
+            continue
+        after = sig.index + 1
+        while after < len(tokens) and (after in degree.positions or tokens[after].pos in ("助詞", "助動詞", "接頭辞")
+                                       and tokens[after].surface not in "、。"):
+            after += 1
+        if after in acts.positions:
+            found.add(k)
+    return found
