@@ -225,6 +225,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
             continue
         if is_derived(tokens, match.indices[-1], seems=False):
             continue  # 満足げに, 最高そう: another word than the phrase's
+        if _in_compound(tokens, match.indices):
+            continue  # 逆情 (a slip for 逆上): UniDic split a compound it lacks, 逆 is no verdict
         act = match.rule.act
         if not match.rule.whole and act in _PREDICATES and not is_final(tokens, match.indices[-1]) \
                 and (act != "undo" or _verb_undo(tokens, match)):
@@ -318,6 +320,16 @@ def _not_quite(tokens: Sequence[Token], index: int) -> bool:
         after = lemmas[lemmas.index("訳") + 1:]
         return any(is_negation(t) for t in rest[lemmas.index("訳") + 1:]) and "が" not in after[:1]
     return bool({"迄", "まで"} & set(lemmas[:3])) and "言う" in lemmas and any(is_negation(t) for t in rest)
+
+
+def _in_compound(tokens: Sequence[Token], indices: Sequence[int]) -> bool:
+    """A one-kanji noun phrase glued to a one-kanji noun after it (逆|情): UniDic split a two-kanji
+    compound it does not know — not the phrase's own word (違和|感 is a word and its suffix)."""
+    if len(indices) != 1 or indices[0] + 1 >= len(tokens):
+        return False
+    word, after = tokens[indices[0]], tokens[indices[0] + 1]
+    return all(t.pos == "名詞" and len(t.surface) == 1 and "一" <= t.surface <= "鿿" for t in (word, after)) \
+        and after.surface not in ("感", "気", "風", "系", "的")
 
 
 def _permitted(tokens: Sequence[Token], index: int) -> bool:

@@ -55,6 +55,8 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     feeling = reading.feeling
     fields = _feeling_fields(feeling, reading)
     named = feeling.kind == "one"
+    if acts.intent in ("accept", "undo") and feeling.kind in ("one", "mixed", "ask") and _conceded_first(tokens, acts):
+        return act_instruction(done, acts)  # 「迷うけど…うん、これにする」: the feeling is conceded, the act is the request
     if acts.intent in ("undo", "replay", "command") and (not named or _describes_target(tokens, acts, feeling)):
         return act_instruction(done, acts)  # 「うきうきしたやつに戻して」: the feeling names the walk to go back to
     if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts) \
@@ -143,6 +145,28 @@ def _still_short(tokens: Any, acts: Acts) -> bool:
     """まだ (未だ) stands before the "not enough" verdict: still too little, so more."""
     first, last = min(acts.positions), max(acts.positions)
     return any((t.lemma or t.surface) in ("未だ", "まだ") for t in tokens[max(0, first - 3) : last])
+
+
+_HEDGES = frozenset({"まあ", "先ず", "まず", "じゃあ", "では", "やっぱり", "矢っ張り", "やっぱ", "取り敢えず", "とりあえず",
+                     "もう", "一応", "結局", "仕方", "しょうがない"})
+
+
+def _conceded_first(tokens: Any, acts: Acts) -> bool:
+    """The line's act (accept, undo) opens the clause after a concessive (けど, が, のに) and only
+    fillers, hedges and punctuation stand between: what comes before is conceded, not asked for."""
+    first = min(acts.positions, default=-1)
+    for k in range(first - 1, -1, -1):
+        token = tokens[k]
+        if token.pos == "助詞" and token.pos2 == "接続助詞" and token.surface in _CONCESSIVE:
+            return k > 0
+        if token.pos in ("補助記号", "感動詞", "空白") or (token.lemma or token.surface) in _HEDGES \
+                or (token.pos == "助詞" and token.pos2 != "接続助詞"):
+            continue
+        return False
+    return False
+
+
+_CONCESSIVE = frozenset({"けど", "けれど", "けれども", "だけど", "が", "のに", "ものの"})
 
 
 TONE_DOWN = 0.7
