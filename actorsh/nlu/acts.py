@@ -278,8 +278,9 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
                     judged=positions - _more_positions(sigs))
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
-    verdicts = [m for m in strong_feedback if not any(s.keys & _SHORT for s in sigs if s.index in m.indices)]
-    if hopeful and more and not (verdicts and "concede" in found):
+    verdicts = [m for m in strong_feedback if not m.rule.hopeful
+                and not any(s.keys & _SHORT for s in sigs if s.index in m.indices)]
+    if hopeful and more and not verdicts:
         # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく); a conceded
         # judgement followed by a verdict (「…のはいいけど、ちょっと違う。もっと…」) is that verdict
         return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs),
@@ -289,8 +290,10 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         level = max((m.rule.value for m in strong_feedback), key=FEEDBACK_RANK.__getitem__)
         if any(_not_quite(tokens, m.indices[-1]) for m in strong_feedback):
             level = _WEAKER.get(level, level)  # 「全然違うってわけじゃない」: not that far off
-        return Acts("feedback", level, positions=positions,
-                    near=any(m.rule.value == "fine" for m in strong_feedback),
+        near = any(m.rule.value == "fine" for m in strong_feedback)
+        if near and level == "medium" and all(_slightly(sigs, m) for m in strong_feedback if m.rule.value == "medium"):
+            level = "fine"  # 「惜しいね、ちょっとずれてる」: a little off says how near, not another level
+        return Acts("feedback", level, positions=positions, near=near,
                     short=not verdicts and not hopeful)
     if "concede" in found:
         return Acts("feedback", "fine", positions=positions, conceded=True)
@@ -309,6 +312,12 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
 
 
 _WEAKER = {"coarse": "medium", "medium": "fine"}
+_SLIGHTLY = frozenset({"少し", "一寸", "ちょい", "ちょっと", "若干", "やや", "稍", "微妙"})
+
+
+def _slightly(sigs: Sequence[Sig], match: PhraseMatch) -> bool:
+    """The verdict says it is only a little off (ちょっと違う, 少しずれてる): a small degree word is part of it."""
+    return any(s.keys & _SLIGHTLY for s in sigs if s.index in match.indices)
 
 
 def _not_quite(tokens: Sequence[Token], index: int) -> bool:

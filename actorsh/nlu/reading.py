@@ -328,8 +328,8 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     mentions = [_mention(h, STRONG, tokens, typed) for h in strong_hits] + \
         [_mention(h, WEAK, tokens, typed) for h in weak_hits]
     contrasted = _contrasted_events(tokens, strong_hits, cues)
-    mentions += [Mention(entry.basics, None, "situation", unit.surface, STRONG if id(unit) in contrasted else CUE,
-                         negated=False, weight=entry.weight)
+    mentions += [Mention(_PROSPECT if _prospect(tokens, unit, entry.basics) else entry.basics, None, "situation",
+                         unit.surface, STRONG if id(unit) in contrasted else CUE, negated=False, weight=entry.weight)
                  for unit, entry in cues] + kaomoji
     if any(entry.weight >= 2 for _, entry in cues):
         mentions = _hopes(mentions, strong_hits + weak_hits, tokens)
@@ -347,6 +347,28 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     posture = [_mention(h, STRONG, tokens, typed) for h in postures]
     return Reading(feeling, degree, gait, mentions, unresolved, askable, _request(tokens, sigs), statement,
                    tuple(m for m in posture if len(m.basics) == 1), verdict)
+
+
+_PROSPECT = ("fear",)
+
+
+def _prospect(tokens: Sequence[Token], unit: Unit, basics: tuple[str, ...]) -> bool:
+    """A bad outcome (a sad or angry cue) that has not happened yet — marked possible (かも,
+    かもしれない), about to be (〜そう), or feared (〜んじゃないか): the prospect of an undesirable
+    event is fear (Ortony, Clore & Collins 1988), not the sadness of the event itself."""
+    if not basics or any(b not in ("sad", "angry") for b in basics):
+        return False
+    k, verbs = unit.last + 1, 0  # past the rest of the cue (クビ|を|言い渡さ|れる) and its voice
+    while k < len(tokens) and (tokens[k].pos == "助動詞" and (tokens[k].lemma or "") in ("れる", "られる", "せる", "させる")
+                               or tokens[k].pos2 == "格助詞" and verbs == 0
+                               or tokens[k].pos == "動詞" and verbs == 0 and tokens[k].lemma != "知れる"):
+        verbs += tokens[k].pos == "動詞"
+        k += 1
+    rest = [t.surface for t in tokens[k : k + 5]]
+    text = "".join(rest)
+    if text.startswith(("かも", "んじゃないか", "のではないか", "んではないか")):
+        return True
+    return bool(rest) and rest[0] == "そう" and tokens[k].pos == "形状詞"
 
 
 def _on_verdict(sigs: Sequence[Sig], tokens: Sequence[Token], degree: Degree, acts: Acts) -> set[int]:

@@ -1,5 +1,5 @@
-"""The mechanisms on phrasings in no direction set: tests/nlu/cases_unseen.py (rounds 1–4) and the
-round-5 tables (cases_round5_directors.py, cases_round5_users.py)."""
+"""The mechanisms on phrasings in no direction set: tests/nlu/cases_unseen.py (rounds 1–4), the
+round-5 tables (cases_round5_directors.py, cases_round5_users.py) and round 6a (cases_round6a.py)."""
 
 from __future__ import annotations
 
@@ -8,11 +8,13 @@ import pytest
 from actorsh.nlu.instruction import parse_instruction
 from tests.nlu.cases_round5_directors import ROUND5
 from tests.nlu.cases_round5_users import ROUND5_USERS
+from tests.nlu.cases_round6a import ROUND6A
 from tests.nlu.cases_unseen import UNSEEN
 
 CASES = [(f"unseen-{i:03d}", text, expected) for i, (text, expected) in enumerate(UNSEEN)] + \
     [(f"directors-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND5)] + \
-    [(f"users-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND5_USERS)]
+    [(f"users-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND5_USERS)] + \
+    [(f"round6a-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND6A)]
 
 
 @pytest.mark.parametrize(("text", "expected"), [(t, e) for _, t, e in CASES],
@@ -22,3 +24,13 @@ def test_unseen(text: str, expected: dict[str, object], lexicon) -> None:  # typ
     assert {k: body[k] for k in expected} == expected
     if body["intent"] == "unknown":
         assert body["question"]
+
+
+def test_round6a_lines_are_our_own() -> None:
+    """No line of cases_round6a.py is a line of a direction table (the tables are scored, not taught)."""
+    import csv
+    from pathlib import Path
+
+    tables = {row[2] for path in Path(__file__).parent.glob("directions_dev*.tsv")
+              for row in csv.reader(path.open(encoding="utf-8"), delimiter="\t") if len(row) > 2}
+    assert [text for text, _ in ROUND6A if text in tables] == []
