@@ -46,6 +46,8 @@ ROUND6A: list[tuple[str, dict[str, object]]] = [
     ("先生に叱られそう", {"intent": E, "basic": "fear"}),
     ("試験に落ちるかも", {"intent": E, "basic": "fear"}),
     ("試験に落ちた帰り", {"intent": E, "basic": "sad"}),
+    # --- the end of a good time (events.tsv: 最終日, 帰りたくない) ---
+    ("合宿の最終日で、まだ帰りたくない", {"intent": E, "basic": "sad"}),
     # --- わざとらしい: one adjective, a note of style (less), not a feeling ---
     ("わざとらしいな", {"intent": E, "basic": None, "intensity": 0.75}),
     ("ちょっとわざとらしいので抑えて", {"intent": E, "basic": None}),
