@@ -85,6 +85,8 @@ class Acts:
     a more-word or まだ it asks for more of the feeling shown (「まだ全然足りない、もっと」)."""
     near: bool = False
     """A near verdict (惜しい, 近い) is among the verdicts, whatever level won."""
+    hopeful: bool = False
+    """A right-direction judgement stands beside the verdict (方向は合ってるけど、ずれてる)."""
     judged: frozenset[int] = frozenset()
     """Positions of the judgement (いい, 合ってる, その調子): never a feeling, even when the line
     is weak (「方向は合ってる、もう少し」: 合う is not ML-Ask's joy)."""
@@ -278,8 +280,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
                     judged=positions - _more_positions(sigs))
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
-    verdicts = [m for m in strong_feedback if not m.rule.hopeful
-                and not any(s.keys & _SHORT for s in sigs if s.index in m.indices)]
+    verdicts = [m for m in strong_feedback if not m.rule.hopeful and m.rule.value != "fine"
+                and not any(s.keys & _SHORT for s in sigs if s.index in m.indices)]  # off, not near
     if hopeful and more and not verdicts:
         # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく); a conceded
         # judgement followed by a verdict (「…のはいいけど、ちょっと違う。もっと…」) is that verdict
@@ -293,7 +295,7 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         near = any(m.rule.value == "fine" for m in strong_feedback)
         if near and level == "medium" and all(_slightly(sigs, m) for m in strong_feedback if m.rule.value == "medium"):
             level = "fine"  # 「惜しいね、ちょっとずれてる」: a little off says how near, not another level
-        return Acts("feedback", level, positions=positions, near=near,
+        return Acts("feedback", level, positions=positions, near=near, hopeful=hopeful,
                     short=not verdicts and not hopeful)
     if "concede" in found:
         return Acts("feedback", "fine", positions=positions, conceded=True)

@@ -203,7 +203,7 @@ def _intensified(acts: Acts, reading: Reading, named: bool) -> Acts:
     (「惜しい、ちょいズレ」) leaves the near one standing — alone, ちょいズレ is ちょっと違う (medium)."""
     if acts.feedback != "medium" or not reading.verdict.positions:
         return acts
-    if reading.verdict.factor >= 1.3:
+    if reading.verdict.factor >= 1.3 and not acts.hopeful:  # 「方向は合ってなくもないけど、けっこうズレてる」: medium
         return replace(acts, feedback="coarse")
     if reading.verdict.factor < 1.0 and acts.near:
         return replace(acts, feedback="fine")

@@ -15,6 +15,7 @@ ROUND6A: list[tuple[str, dict[str, object]]] = [
     ("惜しいね、ちょっとずれてる", {"intent": F, "feedback": "fine"}),
     ("ちょいズレかな", {"intent": F, "feedback": "medium"}),  # alone it is ちょっと違う: medium
     ("かなりずれてる", {"intent": F, "feedback": "coarse"}),
+    ("方向性は悪くないけど、だいぶずれてる", {"intent": F, "feedback": "medium"}),  # half right: not coarse
     ("ちょっぴり物足りない", {"intent": F, "feedback": "fine", "intensity": 1.0}),
     # --- a conceded judgement followed by a verdict is that verdict, not "right direction" ---
     ("雰囲気はいいけど、ちょっと違う", {"intent": F, "feedback": "medium"}),
