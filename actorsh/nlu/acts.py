@@ -296,7 +296,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         if near and level == "medium" and all(_slightly(sigs, m) for m in strong_feedback if m.rule.value == "medium"):
             level = "fine"  # 「惜しいね、ちょっとずれてる」: a little off says how near, not another level
         return Acts("feedback", level, positions=positions, near=near, hopeful=hopeful,
-                    short=not verdicts and not hopeful)
+                    short=not hopeful and all(any(s.keys & _SHORT for s in sigs if s.index in m.indices)
+                                              for m in strong_feedback))
     if "concede" in found:
         return Acts("feedback", "fine", positions=positions, conceded=True)
     if "positive" in found or "accept" in found:
