@@ -80,6 +80,13 @@ class Acts:
     score: int | None = None
     conceded: bool = False
     """The verdict is a concession (「このままでいいんだけど」): what follows is the request."""
+    short: bool = False
+    """Every verdict says "not enough" (足りない, 薄い) and nothing judges the direction right: with
+    a more-word or まだ it asks for more of the feeling shown (「まだ全然足りない、もっと」)."""
+    near: bool = False
+    """A near verdict (惜しい, 近い) is among the verdicts, whatever level won."""
+    hopeful: bool = False
+    """A right-direction judgement stands beside the verdict (方向は合ってるけど、ずれてる)."""
     judged: frozenset[int] = frozenset()
     """Positions of the judgement (いい, 合ってる, その調子): never a feeling, even when the line
     is weak (「方向は合ってる、もう少し」: 合う is not ML-Ask's joy)."""
@@ -220,6 +227,8 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
             continue
         if is_derived(tokens, match.indices[-1], seems=False):
             continue  # 満足げに, 最高そう: another word than the phrase's
+        if _in_compound(tokens, match.indices):
+            continue  # 逆情 (a slip for 逆上): UniDic split a compound it lacks, 逆 is no verdict
         act = match.rule.act
         if not match.rule.whole and act in _PREDICATES and not is_final(tokens, match.indices[-1]) \
                 and (act != "undo" or _verb_undo(tokens, match)):
@@ -271,7 +280,11 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
                     judged=positions - _more_positions(sigs))
     if "continue" in found:
         return Acts("feedback", "refine", positions=positions | _more_positions(sigs))
-    if hopeful and more:  # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく)
+    verdicts = [m for m in strong_feedback if not m.rule.hopeful and m.rule.value != "fine"
+                and not any(s.keys & _SHORT for s in sigs if s.index in m.indices)]  # off, not near
+    if hopeful and more and not verdicts:
+        # 「いいぞ、もっと」; with a feeling named it is a degree (いいね、もっと悲しく); a conceded
+        # judgement followed by a verdict (「…のはいいけど、ちょっと違う。もっと…」) is that verdict
         return Acts("feedback", "refine", weak=True, positions=positions | _more_positions(sigs),
                     judged=positions - _more_positions(sigs),
                     conceded="concede" in found and "positive" not in found)
@@ -279,7 +292,12 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         level = max((m.rule.value for m in strong_feedback), key=FEEDBACK_RANK.__getitem__)
         if any(_not_quite(tokens, m.indices[-1]) for m in strong_feedback):
             level = _WEAKER.get(level, level)  # 「全然違うってわけじゃない」: not that far off
-        return Acts("feedback", level, positions=positions)
+        near = any(m.rule.value == "fine" for m in strong_feedback)
+        if near and level == "medium" and all(_slightly(sigs, m) for m in strong_feedback if m.rule.value == "medium"):
+            level = "fine"  # 「惜しいね、ちょっとずれてる」: a little off says how near, not another level
+        return Acts("feedback", level, positions=positions, near=near, hopeful=hopeful,
+                    short=not hopeful and all(any(s.keys & _SHORT for s in sigs if s.index in m.indices)
+                                              for m in strong_feedback))
     if "concede" in found:
         return Acts("feedback", "fine", positions=positions, conceded=True)
     if "positive" in found or "accept" in found:
@@ -297,6 +315,12 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
 
 
 _WEAKER = {"coarse": "medium", "medium": "fine"}
+_SLIGHTLY = frozenset({"少し", "一寸", "ちょい", "ちょっと", "若干", "やや", "稍", "微妙"})
+
+
+def _slightly(sigs: Sequence[Sig], match: PhraseMatch) -> bool:
+    """The verdict says it is only a little off (ちょっと違う, 少しずれてる): a small degree word is part of it."""
+    return any(s.keys & _SLIGHTLY for s in sigs if s.index in match.indices)
 
 
 def _not_quite(tokens: Sequence[Token], index: int) -> bool:
@@ -308,6 +332,16 @@ def _not_quite(tokens: Sequence[Token], index: int) -> bool:
         after = lemmas[lemmas.index("訳") + 1:]
         return any(is_negation(t) for t in rest[lemmas.index("訳") + 1:]) and "が" not in after[:1]
     return bool({"迄", "まで"} & set(lemmas[:3])) and "言う" in lemmas and any(is_negation(t) for t in rest)
+
+
+def _in_compound(tokens: Sequence[Token], indices: Sequence[int]) -> bool:
+    """A one-kanji noun phrase glued to a one-kanji noun after it (逆|情): UniDic split a two-kanji
+    compound it does not know — not the phrase's own word (違和|感 is a word and its suffix)."""
+    if len(indices) != 1 or indices[0] + 1 >= len(tokens):
+        return False
+    word, after = tokens[indices[0]], tokens[indices[0] + 1]
+    return all(t.pos == "名詞" and len(t.surface) == 1 and "一" <= t.surface <= "鿿" for t in (word, after)) \
+        and after.surface not in ("感", "気", "風", "系", "的")
 
 
 def _permitted(tokens: Sequence[Token], index: int) -> bool:

@@ -55,6 +55,8 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     feeling = reading.feeling
     fields = _feeling_fields(feeling, reading)
     named = feeling.kind == "one"
+    if acts.intent in ("accept", "undo") and feeling.kind in ("one", "mixed", "ask") and _conceded_first(tokens, acts):
+        return act_instruction(done, acts)  # 「迷うけど…うん、これにする」: the feeling is conceded, the act is the request
     if acts.intent in ("undo", "replay", "command") and (not named or _describes_target(tokens, acts, feeling)):
         return act_instruction(done, acts)  # 「うきうきしたやつに戻して」: the feeling names the walk to go back to
     if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts) \
@@ -81,13 +83,15 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         return done("adjust", feedback="fine" if acts.weak else acts.feedback,
                     adjust=tuple(reading.gait.changes.items()),
                     intensity=reading.degree.factor)
+    if acts.short and not named and not reading.gait.changes and feeling.kind == "none" \
+            and (reading.degree.factor > 1.0 or _still_short(tokens, acts)):
+        # 「まだ全然足りない、もっと」「まだ足りない」: not enough of what is shown — more of it
+        return done("emotion", intensity=reading.degree.factor if reading.degree.factor > 1.0 else STILL_MORE)
     if acts.intent == "feedback" and not acts.weak:
         acts = _intensified(acts, reading, named)
         if feeling.kind in ("mixed", "ask", "negation") or not named:
             fields = {k: v for k, v in fields.items() if k in ("intensity", "excluded")}
             fields["negated"] = feeling.kind == "negation"
-            if reading.degree.factor < 1.0 and _on_verdict(reading, acts):
-                fields["intensity"] = 1.0  # 「ちょっと物足りない」「ちょいズレ」: a little off, not "less"
         return done("feedback", feedback=acts.feedback, **fields)
     if named and _object_feeling(tokens, reading):
         return _unknown(done, reading, tokens)  # 「怖い話して」「悲しい歌を歌って」: the feeling is the object's
@@ -133,6 +137,38 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     return _unknown(done, reading, tokens)
 
 
+STILL_MORE = 1.3
+"""「まだ足りない」 with no degree word: more, like もっと."""
+
+
+def _still_short(tokens: Any, acts: Acts) -> bool:
+    """まだ (未だ) stands before the "not enough" verdict: still too little, so more."""
+    first, last = min(acts.positions), max(acts.positions)
+    return any((t.lemma or t.surface) in ("未だ", "まだ") for t in tokens[max(0, first - 3) : last])
+
+
+_HEDGES = frozenset({"まあ", "先ず", "まず", "じゃあ", "では", "やっぱり", "矢っ張り", "やっぱ", "取り敢えず", "とりあえず",
+                     "もう", "一応", "結局", "仕方", "しょうがない"})
+
+
+def _conceded_first(tokens: Any, acts: Acts) -> bool:
+    """The line's act (accept, undo) opens the clause after a concessive (けど, が, のに) and only
+    fillers, hedges and punctuation stand between: what comes before is conceded, not asked for."""
+    first = min(acts.positions, default=-1)
+    for k in range(first - 1, -1, -1):
+        token = tokens[k]
+        if token.pos == "助詞" and token.pos2 == "接続助詞" and token.surface in _CONCESSIVE:
+            return k > 0
+        if token.pos in ("補助記号", "感動詞", "空白") or (token.lemma or token.surface) in _HEDGES \
+                or (token.pos == "助詞" and token.pos2 != "接続助詞"):
+            continue
+        return False
+    return False
+
+
+_CONCESSIVE = frozenset({"けど", "けれど", "けれども", "だけど", "が", "のに", "ものの"})
+
+
 TONE_DOWN = 0.7
 """「そこまで落ち込まなくていい」: the feeling at 0.7 (like 少し)."""
 _EXTENT = frozenset({"そんな", "そんなに", "そこ", "あんな", "あんなに", "こんな", "こんなに", "其れ程", "それほど",
@@ -162,21 +198,16 @@ def _looks_suffix(tokens: Any, i: int) -> bool:
 
 
 def _intensified(acts: Acts, reading: Reading, named: bool) -> Acts:
-    """「かなり違う」「だいぶ異なります」: a strong degree word right before a medium feedback phrase
-    makes it coarse (the walk is far off), when no feeling is named for the degree to scale."""
-    if acts.feedback != "medium" or named or reading.degree.factor < 1.3 or not acts.positions:
+    """The degree of the verdict (:attr:`Reading.verdict`) moves a medium verdict: a strong word
+    (「かなり違う」「だいぶ異なります」) makes it coarse; a small one beside a near verdict
+    (「惜しい、ちょいズレ」) leaves the near one standing — alone, ちょいズレ is ちょっと違う (medium)."""
+    if acts.feedback != "medium" or not reading.verdict.positions:
         return acts
-    if max(reading.degree.positions, default=-2) == min(acts.positions) - 1:
+    if reading.verdict.factor >= 1.3 and not acts.hopeful:  # 「方向は合ってなくもないけど、けっこうズレてる」: medium
         return replace(acts, feedback="coarse")
+    if reading.verdict.factor < 1.0 and acts.near:
+        return replace(acts, feedback="fine")
     return acts
-
-
-def _on_verdict(reading: Reading, acts: Acts) -> bool:
-    """Every degree word stands right before the verdict's words: it says how far off the walk
-    is (ちょっと物足りない), not how much of the feeling."""
-    positions = sorted(reading.degree.positions)
-    return bool(positions) and bool(acts.positions) and all(
-        any(q in acts.positions for q in range(p + 1, p + 3)) for p in positions)
 
 
 _ENOUGH_GAP = frozenset({"で", "程度", "くらい", "ぐらい", "位", "の", "も", "が", "だけ", "、", ","})

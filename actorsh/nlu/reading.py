@@ -58,6 +58,9 @@ class Reading:
     statement: bool = False
     postures: tuple[Mention, ...] = ()
     """Feeling words read as postures (胸を張って): their feeling, for a line with no walk shown."""
+    verdict: Degree = field(default_factory=Degree)
+    """Degree words right before the verdict (ちょいズレ, かなり違う): how far off the walk is, never
+    how much of the feeling (:attr:`degree` holds the others)."""
 
     @property
     def unknown(self) -> bool:
@@ -311,7 +314,12 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
                            gait.words, tuple(sigs[span[-1]].index for _, span in actions))
     used |= {k for k, s in enumerate(sigs) if s.index in gait.positions}
     degree = find_degree(sigs, tables, used, tokens)
-    claimed = gait.positions | degree.positions
+    verdict = Degree()
+    on_verdict = _on_verdict(sigs, tokens, degree, acts)
+    if on_verdict:  # 「ちょっと違う。もっと有頂天に」: the ちょっと is the verdict's, the もっと the feeling's
+        verdict = find_degree(sigs, tables, {k for k in range(len(sigs)) if k not in on_verdict}, tokens)
+        degree = find_degree(sigs, tables, used | on_verdict, tokens)
+    claimed = gait.positions | degree.positions | verdict.positions
     remaining = [u for u in rest if not _covered([u]) & claimed]
     votes, cues = event_votes(remaining, tables)
     cue_units = {id(u) for u, _ in cues}
@@ -320,8 +328,8 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     mentions = [_mention(h, STRONG, tokens, typed) for h in strong_hits] + \
         [_mention(h, WEAK, tokens, typed) for h in weak_hits]
     contrasted = _contrasted_events(tokens, strong_hits, cues)
-    mentions += [Mention(entry.basics, None, "situation", unit.surface, STRONG if id(unit) in contrasted else CUE,
-                         negated=False, weight=entry.weight)
+    mentions += [Mention(_PROSPECT if _prospect(tokens, unit, entry.basics) else entry.basics, None, "situation",
+                         unit.surface, STRONG if id(unit) in contrasted else CUE, negated=False, weight=entry.weight)
                  for unit, entry in cues] + kaomoji
     if any(entry.weight >= 2 for _, entry in cues):
         mentions = _hopes(mentions, strong_hits + weak_hits, tokens)
@@ -338,4 +346,44 @@ def read_feelings(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Seque
     statement = ending in _STATEMENT_ENDINGS or text.rstrip().endswith(("?", "？", "…", "..."))
     posture = [_mention(h, STRONG, tokens, typed) for h in postures]
     return Reading(feeling, degree, gait, mentions, unresolved, askable, _request(tokens, sigs), statement,
-                   tuple(m for m in posture if len(m.basics) == 1))
+                   tuple(m for m in posture if len(m.basics) == 1), verdict)
+
+
+_PROSPECT = ("fear",)
+
+
+def _prospect(tokens: Sequence[Token], unit: Unit, basics: tuple[str, ...]) -> bool:
+    """A bad outcome (a sad or angry cue) that has not happened yet — marked possible (かも,
+    かもしれない), about to be (〜そう), or feared (〜んじゃないか): the prospect of an undesirable
+    event is fear (Ortony, Clore & Collins 1988), not the sadness of the event itself."""
+    if not basics or any(b not in ("sad", "angry") for b in basics):
+        return False
+    k, verbs = unit.last + 1, 0  # past the rest of the cue (クビ|を|言い渡さ|れる) and its voice
+    while k < len(tokens) and (tokens[k].pos == "助動詞" and (tokens[k].lemma or "") in ("れる", "られる", "せる", "させる")
+                               or tokens[k].pos2 == "格助詞" and verbs == 0
+                               or tokens[k].pos == "動詞" and verbs == 0 and tokens[k].lemma != "知れる"):
+        verbs += tokens[k].pos == "動詞"
+        k += 1
+    rest = [t.surface for t in tokens[k : k + 5]]
+    text = "".join(rest)
+    if text.startswith(("かも", "んじゃないか", "のではないか", "んではないか")):
+        return True
+    return bool(rest) and rest[0] == "そう" and tokens[k].pos == "形状詞"
+
+
+def _on_verdict(sigs: Sequence[Sig], tokens: Sequence[Token], degree: Degree, acts: Acts) -> set[int]:
+    """Positions (into ``sigs``) of degree words standing right before a verdict's words (only
+    function words between): they say how far off the walk is (ちょいズレ, かなり違う)."""
+    if acts.intent != "feedback" or acts.weak or not acts.positions or not degree.positions:
+        return set()
+    found: set[int] = set()
+    for k, sig in enumerate(sigs):
+        if sig.index not in degree.positions:
+            continue
+        after = sig.index + 1
+        while after < len(tokens) and (after in degree.positions or tokens[after].pos in ("助詞", "助動詞", "接頭辞")
+                                       and tokens[after].surface not in "、。"):
+            after += 1
+        if after in acts.positions:
+            found.add(k)
+    return found
