@@ -34,7 +34,10 @@ Scoring (one outcome per line)
       ``score=N`` (accept) — the JSON ``satisfaction`` is N.
 
     Intents: ``emotion`` lines whose table basic is an emotion also accept ``feedback`` with
-    that basic (「全然違う、もっと怒って」 is both); ``unknown`` lines (out of scope, chit-chat,
+    that basic (「全然違う、もっと怒って」 is both), and ``emotion`` lines of the current feeling
+    (basic ``-``) whose ``feedback`` column is filled — the multi-part convention: "the feedback
+    part goes in its columns" — accept ``feedback`` at that level with the degree asked
+    (「方向性はいい、もう少し控えめに」 is both); ``unknown`` lines (out of scope, chit-chat,
     nonsense) need ``intent: unknown``, no walk and no question about a word (``choices``
     empty).
 *question*
@@ -253,6 +256,9 @@ def score(row: Row, record: dict[str, Any], before: dict[str, Any]) -> tuple[str
         if intent == "emotion" and record.get("basic") in (current, None) and \
                 any(_degree_ok(record, d) for d in alt.degrees):
             return True  # 「ambiguous: degree more」: the current feeling, more, is the other reading
+        if expected_intent == "emotion" and intent == "feedback" and row.basic == "-" \
+                and row.feedback not in ("", "-"):
+            return True  # a multi-part line (「方向性はいい、もう少し控えめに」): the verdict it names, with the degree
         return expected_intent == "emotion" and intent == "feedback" and row.basic in BASICS and \
             record.get("basic") == row.basic
 
@@ -307,7 +313,7 @@ def score(row: Row, record: dict[str, Any], before: dict[str, Any]) -> tuple[str
             problems.append(f"walk of {negated}")
         elif negated not in (record.get("negated") or []):
             partial.append(f"{negated} not seen as negated")
-    elif row.basic == "-" and intent == "emotion":
+    elif row.basic == "-" and (intent == "emotion" or (expected_intent == "emotion" and intent == "feedback")):
         if basic not in (current, None) and basic not in alt.basics:
             problems.append(f"basic {basic} (keep {current})")
     if row.feedback not in ("", "-"):

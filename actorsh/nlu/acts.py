@@ -83,6 +83,9 @@ class Acts:
     judged: frozenset[int] = frozenset()
     """Positions of the judgement (いい, 合ってる, その調子): never a feeling, even when the line
     is weak (「方向は合ってる、もう少し」: 合う is not ML-Ask's joy)."""
+    praised: bool = False
+    """An ``accept`` from a judgement of the walk only (いいね, 悪くない), no accept phrase (決定, 採用):
+    beside a direction (「いいね！倍にして」) it is a right-direction verdict, not a decision."""
 
 
 def _number(token: Token) -> int | None:
@@ -284,7 +287,7 @@ def read_acts(tokens: Sequence[Token], sigs: Sequence[Sig], matches: Sequence[Ph
         return Acts("feedback", "fine", positions=positions, conceded=True)
     if "positive" in found or "accept" in found:
         score, scored = score_span(tokens)
-        return Acts("accept", positions=positions | scored, score=score)
+        return Acts("accept", positions=positions | scored, score=score, praised="accept" not in found)
     if "chitchat" in found:
         return Acts("chitchat", positions=positions)
     score = satisfaction_score(tokens)

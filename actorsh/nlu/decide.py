@@ -71,9 +71,9 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
                     intensity=reading.degree.factor)
-    if acts.feedback == "refine" and not named and reading.degree.directed and not reading.gait.changes \
-            and feeling.kind == "none":  # 「その感じをもっと強く」: go on — by this much
-        return done("emotion", intensity=reading.degree.factor)
+    if _right_and_directed(acts, reading, named, feeling) and not _degree_is_enough(tokens, reading, acts):
+        # 「いい感じ、もう少し強く」「いいね！倍にして」: the direction is right — go on from this walk, by this much
+        return done("feedback", feedback="refine", intensity=reading.degree.factor)
     if acts.intent == "feedback" and (not acts.weak or acts.conceded) and (not named or acts.conceded) \
             and reading.gait.changes and feeling.kind != "negation":
         # 「近い！あとは背筋伸ばして」: the verdict and the change asked — the change is the request
@@ -131,6 +131,15 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         if found is not None:
             return done("emotion", word=found[1], basic=found[2], match="typo", typo=found[0])
     return _unknown(done, reading, tokens)
+
+
+def _right_and_directed(acts: Acts, reading: Reading, named: bool, feeling: Feeling) -> bool:
+    """A right-direction verdict (a go-on phrase, いい感じ + もう少し, a judgement alone) beside a
+    direction of degree (強く, 倍, 控えめに), no feeling named and no gait change: ``refine`` with
+    that intensity — the walk judged right is where the search goes on from (DESIGN §3)."""
+    right = acts.feedback == "refine" or (acts.intent == "accept" and acts.praised)
+    return right and not named and reading.degree.directed and not reading.gait.changes \
+        and feeling.kind == "none"
 
 
 TONE_DOWN = 0.7

@@ -53,14 +53,15 @@ def clamp(factor: float) -> float:
     return round(float(min(high, max(low, factor))), 3)
 
 
-def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None
-                   ) -> list[tuple[DegreeRule, list[int]]]:
+def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = None,
+                   tokens: Sequence[Token] = ()) -> list[tuple[DegreeRule, list[int]]]:
     """Degree rules found in ``sigs`` (positions into ``sigs``), skipping ``used`` positions.
 
     A negated direction is the opposite change (「大げさにしなくていい」 less, 「控えめにしないで」
     more; the light verb する after the word carries its negation): its rule comes back with
     the factor mirrored around 1 and the する in its span. A complaint of excess (やりすぎ) stays
-    what it is when negated (やりすぎないで: still less)."""
+    what it is when negated (やりすぎないで: still less). With ``tokens``, a direction said as the
+    predicate of its clause (「弱いな」「オーバーかな」) judges the walk shown: the opposite too."""
     rules = tables.degrees
     found: list[tuple[DegreeRule, list[int]]] = []
     for number, span in find_rules(sigs, ruleset(tables, "degrees"), used, negatable=True):
@@ -68,10 +69,13 @@ def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = 
         last = span[-1]
         light = last + 1 < len(sigs) and (sigs[last + 1].token.lemma or "") == "為る" \
             and sigs[last + 1].index - sigs[last].index <= 2 and (used is None or last + 1 not in used)
-        negated = sigs[last].negated or (light and sigs[last + 1].negated) or _still(sigs, span)
+        excess = last + 1 < len(sigs) and bool(sigs[last + 1].keys & _EXCESS) \
+            and sigs[last + 1].index == sigs[last].index + 1  # 強すぎ, 派手すぎ: too much of it — less
+        negated = sigs[last].negated or (light and sigs[last + 1].negated) or _still(sigs, span) \
+            or (bool(tokens) and _judged(tokens, sigs[last].index)) or excess
         if negated and rule.role == "dir" and not rule.pattern[-1].keys & _EXCESS:
             rule = replace(rule, factor=2.0 - rule.factor)
-            span = [*span, last + 1] if light and not sigs[last].negated else span
+            span = [*span, last + 1] if (light and not sigs[last].negated) or excess else span
         elif negated and not rule.pattern[-1].negated and not rule.pattern[-1].keys & _EXCESS:
             continue  # a negated modifier (多くない) is no degree
         found.append((rule, span))
@@ -110,6 +114,28 @@ def _still(sigs: Sequence[Sig], span: list[int]) -> bool:
     return any(sigs[k].keys & _STILL for k in range(max(0, span[0] - 3), span[0]))
 
 
+_JUDGED_TAIL = frozenset({"だ", "です", "かも", "知れる", "気", "為る", "思う"})
+"""What may follow a direction said as a judgement: the copula, hedges (かも, 気がする, と思う)."""
+
+
+def _judged(tokens: Sequence[Token], index: int) -> bool:
+    """The direction word at ``index`` is its clause's predicate, a judgement of the walk shown:
+    an adjective in its final form (弱いな, 強い), or a noun with a copula or a sentence-final
+    particle after it (オーバーかな, 派手だね) — not a request (強めに, 弱く, 控えめで, 強め alone)."""
+    token = tokens[index]
+    tail = []
+    for after in tokens[index + 1:]:
+        if after.surface in ("、", ",", "。"):
+            break
+        tail.append(after)
+    if any(not (t.pos == "補助記号" or (t.pos == "助詞" and t.pos2 == "終助詞") or (t.lemma or "") in _JUDGED_TAIL
+                or t.surface in ("と", "な", "ね", "よ", "か", "も", "なあ")) or t.surface in ("に", "で") for t in tail):
+        return False
+    if token.pos == "形容詞":
+        return (token.c_form or "").startswith("終止")
+    return token.pos in ("名詞", "形状詞") and any(t.pos != "補助記号" for t in tail)
+
+
 def combine(found: Sequence[DegreeRule]) -> tuple[float, bool]:
     """(factor before clamping, directed) of the rules found (module docstring)."""
     mods = [rule for rule in found if rule.role == "mod"]
@@ -124,7 +150,7 @@ def find_degree(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = Non
                 tokens: Sequence[Token] = ()) -> Degree:
     """The degree of the significant tokens ``sigs`` (those at ``used`` positions excluded);
     with ``tokens``, a share of the feeling (7割, 120%) is a direction too."""
-    matches = degree_matches(sigs, tables, used)
+    matches = degree_matches(sigs, tables, used, tokens)
     taken = set(used or ()) | {i for _, span in matches for i in span}
     matches += _shares(sigs, tokens, taken)
     if not matches:

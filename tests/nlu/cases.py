@@ -62,9 +62,10 @@ CASES: list[tuple[str, dict[str, object]]] = [
     ("近づいた", {"intent": F, "feedback": "fine"}),
     ("あとちょっと", {"intent": F, "feedback": "fine"}),
     ("あと少し", {"intent": F, "feedback": "fine"}),
-    ("もう少し", {"intent": F, "feedback": "fine"}),
-    ("もうちょっと", {"intent": F, "feedback": "fine"}),
-    ("もうちょい", {"intent": F, "feedback": "fine"}),
+    # もう少し alone asks for a little more of the walk shown (round 6b; あと少し is near)
+    ("もう少し", {"intent": E, "feedback": None, "basic": None, "intensity": 1.2}),
+    ("もうちょっと", {"intent": E, "feedback": None, "basic": None, "intensity": 1.2}),
+    ("もうちょい", {"intent": E, "feedback": None, "basic": None, "intensity": 1.2}),
     ("あと一歩", {"intent": F, "feedback": "fine"}),
     ("もう一息", {"intent": F, "feedback": "fine"}),
     ("いい線いってる", {"intent": F, "feedback": "fine"}),

@@ -248,9 +248,9 @@ UNSEEN: list[tuple[str, dict[str, object]]] = [
     # --- まだ + a weak/strong predicate asks the opposite ---
     ("まだ悲しさが弱い", {"intent": E, "basic": "sad", "intensity": 1.3}),
     ("まだ怒りが強い", {"intent": E, "basic": "angry", "intensity": 0.65}),
-    # --- a go-on phrase with a direction is a degree ---
-    ("この調子でもっと派手に", {"intent": E, "basic": None}),
-    ("その感じでちょっと控えめに", {"intent": E, "basic": None}),
+    # --- a go-on phrase with a direction: refine by that much (round 6b; was a bare degree) ---
+    ("この調子でもっと派手に", {"intent": "feedback", "feedback": "refine", "basic": None, "intensity": 1.455}),
+    ("その感じでちょっと控えめに", {"intent": "feedback", "feedback": "refine", "basic": None, "intensity": 0.82}),
     # --- objects, props and companions are out of scope ---
     ("靴を白にして", {"intent": Q, "reply": "scope", "choices": []}),
     ("画面をもっと明るくして", {"intent": Q, "reply": "scope", "choices": []}),

@@ -79,3 +79,22 @@ def test_an_ambiguous_note_may_follow_another_item(bench: ModuleType) -> None:
     one_back = {"intent": "undo", "steps": 1, "basic": "joy", "motion": {"bvh": "0002.bvh"}}
     assert bench.score(row, one_back, BEFORE)[0] == "partial"  # the count wanted is 2, not an alternative
     assert not _row(bench, "undo", note="count=2").ambiguous
+
+
+def test_a_multi_part_emotion_line_accepts_its_verdict_with_the_degree(bench: ModuleType) -> None:
+    """dev3–dev5 README: "the primary intent is the request … the feedback part goes in its
+    columns": 「方向性はいい、もう少し控えめに」 (emotion, basic -, refine, less) is read either way."""
+    row = bench.Row("x1", "kind", "text", "emotion", "-", "refine", "less", "-", "-")
+    moved = {"basic": "joy", "motion": {"bvh": "0002.bvh", "basic": "joy"}}
+    assert bench.score(row, {**moved, "intent": "emotion", "intensity": 0.79}, BEFORE)[0] == "understood"
+    assert bench.score(row, {**moved, "intent": "feedback", "feedback": "refine", "intensity": 0.79},
+                       BEFORE)[0] == "understood"
+    assert bench.score(row, {**moved, "intent": "feedback", "feedback": "refine", "intensity": 1.3},
+                       BEFORE)[0] == "wrong"  # the degree the other way
+    assert bench.score(row, {**moved, "intent": "feedback", "feedback": "coarse", "intensity": 0.79},
+                       BEFORE)[0] == "wrong"  # another verdict
+    assert bench.score(row, {**moved, "intent": "feedback", "feedback": "refine", "intensity": 0.79,
+                             "basic": "sad"}, BEFORE)[0] == "wrong"  # another feeling
+    plain = bench.Row("x2", "kind", "text", "emotion", "-", "-", "less", "-", "-")  # a degree only
+    assert bench.score(plain, {**moved, "intent": "feedback", "feedback": "refine", "intensity": 0.79},
+                       BEFORE)[0] == "wrong"

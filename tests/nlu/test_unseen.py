@@ -1,5 +1,5 @@
 """The mechanisms on phrasings in no direction set: tests/nlu/cases_unseen.py (rounds 1–4) and the
-round-5 tables (cases_round5_directors.py, cases_round5_users.py)."""
+round-5 and round-6b tables (cases_round5_directors.py, cases_round5_users.py, cases_round6b.py)."""
 
 from __future__ import annotations
 
@@ -8,11 +8,13 @@ import pytest
 from actorsh.nlu.instruction import parse_instruction
 from tests.nlu.cases_round5_directors import ROUND5
 from tests.nlu.cases_round5_users import ROUND5_USERS
+from tests.nlu.cases_round6b import ROUND6B
 from tests.nlu.cases_unseen import UNSEEN
 
 CASES = [(f"unseen-{i:03d}", text, expected) for i, (text, expected) in enumerate(UNSEEN)] + \
     [(f"directors-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND5)] + \
-    [(f"users-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND5_USERS)]
+    [(f"users-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND5_USERS)] + \
+    [(f"round6b-{i:03d}", text, expected) for i, (text, expected) in enumerate(ROUND6B)]
 
 
 @pytest.mark.parametrize(("text", "expected"), [(t, e) for _, t, e in CASES],

@@ -1,0 +1,33 @@
+"""Round 6b (issue 15): each mechanism fixed on the session-log table (dev7), checked on phrasings
+of our own, in no direction set (a table pinned to unidic-lite, like cases_unseen.py).
+
+Only the keys given are checked.
+"""
+
+from __future__ import annotations
+
+E, F, U, Q, J, A = "emotion", "feedback", "undo", "unknown", "adjust", "accept"
+
+ROUND6B: list[tuple[str, dict[str, object]]] = [
+    # --- もう少し / もうちょっと alone: a little more of the walk shown; あと少し is near ---
+    ("もうちょっとかな", {"intent": E, "basic": None, "intensity": 1.2}),
+    ("うーん、もう少し！", {"intent": E, "basic": None, "intensity": 1.2}),
+    ("あと少しだね", {"intent": F, "feedback": "fine"}),
+    # --- a right-direction verdict + a direction of degree: refine by that much ---
+    ("いいね、もうちょっと派手に", {"intent": F, "feedback": "refine", "basic": None, "intensity": 1.245}),
+    ("悪くない、三倍くらいで", {"intent": F, "feedback": "refine", "basic": None}),
+    ("その路線で少し抑えめに", {"intent": F, "feedback": "refine", "basic": None, "intensity": 0.82}),
+    ("いい感じ、もっと悲しく", {"intent": E, "basic": "sad", "intensity": 1.3}),  # a feeling named: its degree
+    ("控えめくらいでいいよ", {"intent": E, "basic": None, "intensity": 0.7}),  # how much is wanted
+    # --- ほぼ/大体 + いい is near ---
+    ("大体いいけど、ちょっと抑えて", {"intent": F, "feedback": "fine", "intensity": 0.82}),
+    # --- a direction said as the predicate judges the walk shown: the opposite ---
+    ("ちょっと弱いかも", {"intent": E, "basic": None, "intensity": 1.18}),
+    ("派手だなあ", {"intent": E, "basic": None, "intensity": 0.65}),
+    ("近いけど、ちょっと大げさかな", {"intent": F, "feedback": "fine", "intensity": 0.79}),
+    ("強めにお願い", {"intent": E, "basic": None, "intensity": 1.35}),  # a request, not a judgement
+    ("地味に", {"intent": E, "basic": None, "intensity": 0.7}),
+    # --- a direction complained of as excess (Xすぎ): less of it ---
+    ("激しすぎ", {"intent": E, "basic": None, "intensity": 0.65}),
+    ("ちょっと地味すぎるね", {"intent": E, "basic": None, "intensity": 1.18}),
+]
