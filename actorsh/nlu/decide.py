@@ -12,7 +12,7 @@ from dataclasses import replace
 from typing import Any
 
 from actorsh.nlu import questions
-from actorsh.nlu.acts import Acts
+from actorsh.nlu.acts import Acts, undo_steps
 from actorsh.nlu.mentions import Feeling
 from actorsh.nlu.reading import Reading
 
@@ -55,8 +55,14 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     feeling = reading.feeling
     fields = _feeling_fields(feeling, reading)
     named = feeling.kind == "one"
-    if acts.intent in ("undo", "replay", "command") and (not named or _describes_target(tokens, acts, feeling)):
-        return act_instruction(done, acts)  # 「うきうきしたやつに戻して」: the feeling names the walk to go back to
+    target = acts.intent == "undo" and named and _describes_target(tokens, acts, feeling)
+    if target and feeling.match != "situation":  # a situation's cue (ボツ) names no walk
+        # 「さっきの悲しいやつに戻して」: the feeling names the walk to go back to — by its count when
+        # one is given (一番最初のうきうきしたやつ), else the latest walk of that feeling
+        return done("undo", command="undo", undo_steps=undo_steps(tokens), word=feeling.word,
+                    basic=feeling.basic, match=feeling.match)
+    if acts.intent in ("undo", "replay", "command") and (not named or target):
+        return act_instruction(done, acts)
     if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts) \
             and _opposite(tokens, acts):  # 「嬉しいのとは逆の感じで」: a direction away from joy, not a verdict
         if feeling.basic in _OPPOSITE_BASIC:  # joy and sadness are each other's opposite

@@ -191,7 +191,7 @@ class Session:
         if intent == "accept":
             return self._accept(text, ins.score)
         if intent == "undo":
-            return self._undo(text, ins.undo_steps or 1)
+            return self._undo(text, ins.undo_steps or 1, feeling=None if ins.undo_steps else ins)
         if intent == "replay":
             return self._replay(text)
         if intent == "adjust" and (self.current is None or self.settled) and ins.basic is not None:
@@ -362,8 +362,22 @@ class Session:
         return self._turn(text, "accept", satisfaction=score, **self._target_fields(), message=message,
                           question=score is None)
 
-    def _undo(self, text: str, steps: int | str) -> Turn:
+    def _undo(self, text: str, steps: int | str, feeling: Instruction | None = None) -> Turn:
+        """Back ``steps`` walks (or to the first); with ``feeling`` (「さっきの悲しいやつに戻して」),
+        back to the latest earlier walk searched with that feeling, or a polite line when none was."""
         earlier = [moment for moment in self.history if moment.shown is not None]
+        if feeling is not None and feeling.basic is not None:
+            back = next((n for n, moment in enumerate(reversed(earlier), start=1) if moment.target is not None
+                         and moment.target.basic == feeling.basic and moment.shown != self.current), None)
+            if back is None:  # the instruction was understood; there is no such walk to go back to
+                name = label(feeling.basic)
+                return self._turn(text, "undo", word=feeling.word, basic=feeling.basic, match=feeling.match,
+                                  steps=None, message=tr(
+                                      f"これまでに見せた歩行に{name}の歩き方はありません。今の歩行のままです。"
+                                      f"{name}の歩き方を見るには『{feeling.word or name}』と言ってください。",
+                                      f"No {name} walk has been shown so far; the walk stays. "
+                                      f"Say 『{feeling.word or name}』 to see one."))
+            steps = back
         if not earlier:  # never back to an empty stage: the only walk stays
             message = tr("これより前の歩行はありません。", "There is no earlier walk.") if self.current is not None \
                 else tr("戻れる歩行がありません。", "There is nothing to go back to.")
@@ -378,7 +392,10 @@ class Session:
         assert moment is not None
         self.policy.restore(moment.state)
         self.shown, self.target, self.search, self.offsets = moment.shown, moment.target, moment.search, dict(moment.offsets)
-        if steps == "first":
+        if feeling is not None and self.target is not None and self.target.basic == feeling.basic:
+            name = label(str(feeling.basic))
+            message = tr(f"{steps}つ前の{name}の歩行に戻りました。", f"Back to the {name} walk, {steps} back.")
+        elif steps == "first":
             message = tr("最初の歩行に戻りました。", "Back to the first walk.")
         elif wanted > len(earlier):
             message = tr(f"{len(earlier)}つ前までしか戻れないので、いちばん前の歩行に戻りました。",

@@ -30,4 +30,13 @@ ROUND6B: list[tuple[str, dict[str, object]]] = [
     # --- a direction complained of as excess (Xすぎ): less of it ---
     ("激しすぎ", {"intent": E, "basic": None, "intensity": 0.65}),
     ("ちょっと地味すぎるね", {"intent": E, "basic": None, "intensity": 1.18}),
+    # --- undo to a walk named by its feeling (no count: the latest of that feeling) ---
+    ("前の怖がってたやつに戻して", {"intent": U, "basic": "fear", "undo_steps": None}),
+    ("さっきのしょんぼりしたのに戻してくれる？", {"intent": U, "basic": "sad", "undo_steps": None}),
+    ("最初の楽しそうなやつに戻して", {"intent": U, "basic": "joy", "undo_steps": "first"}),
+    # --- an earlier walk judged better, with 結局/まだ, a numbered take ---
+    ("最初のテイクが結局ベストだった", {"intent": U, "undo_steps": "first"}),
+    ("二つ前のがまだよかった", {"intent": U, "undo_steps": 2}),
+    ("２個前のテイクでお願いします", {"intent": U, "undo_steps": 2}),
+    ("これはボツ、前のに戻して", {"intent": U, "undo_steps": 1}),
 ]
