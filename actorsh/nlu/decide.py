@@ -124,6 +124,9 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
             and not reading.unknown \
             and _degree_is_enough(tokens, reading, acts):  # 「ほんのりでいいよ」: that much is the request
         return done("emotion", intensity=reading.degree.factor)
+    if acts.intent == "accept" and acts.praised and _exclaimed(tokens, reading) \
+            and min(acts.positions, default=0) > max(reading.degree.positions):
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「すごいねこれ」: praise of the shell
     if acts.intent in ("accept", "chitchat") or (acts.intent == "feedback" and acts.weak):
         return act_instruction(done, acts)
     if acts.weak:
@@ -240,8 +243,8 @@ def _exclaimed(tokens: Any, reading: Reading) -> bool:
     if not positions or any(tokens[i].pos != "形容詞" or not (tokens[i].c_form or "").startswith("終止")
                             for i in positions):
         return False  # すごく alone (連用形) still asks for more
-    return all(t.pos in ("補助記号", "感動詞") or (t.pos == "助詞" and t.pos2 == "終助詞")
-               for t in tokens[positions[-1] + 1:])
+    return all(t.pos in ("補助記号", "感動詞", "代名詞") or (t.pos == "助詞" and t.pos2 == "終助詞")
+               for t in tokens[positions[-1] + 1:])  # 「すごいねこれ」: the thing praised said after
 
 
 _OPPOSITE_BASIC = {"joy": "sad", "sad": "joy"}

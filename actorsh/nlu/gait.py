@@ -92,6 +92,21 @@ def _by_kind(tables: Tables) -> dict[str, list[GaitRule]]:
     return cached[1]
 
 
+_EXCESS = frozenset({"過ぎ", "過ぎる"})
+
+
+def _excess(view: Sequence[Sig], k: int) -> int:
+    """Position in ``view`` of a すぎ right after the word at ``k`` (する between allowed), else 0."""
+    for j in (k + 1, k + 2):
+        if j >= len(view):
+            return 0
+        if view[j].keys & _EXCESS:
+            return j
+        if (view[j].token.lemma or "") != "為る":
+            return 0
+    return 0
+
+
 def find_actions(tokens: Sequence[Token], sigs: Sequence[Sig], tables: Tables) -> list[tuple[GaitRule, list[int]]]:
     """Other actions than walking that are the line's request (踊って, 後ろ向きに歩いて), with sig spans."""
     from actorsh.nlu.acts import is_final
@@ -182,6 +197,9 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
             if after in size_at and (view[after].token.pos == "動詞" or named) and after not in taken:
                 sign *= size_at[after]  # 跳ねるのを抑えて, 腕を振るのを減らして: a verb of change on the phrase
                 taken.add(after)
+            if _excess(view, span[-1]):  # 膝曲げすぎ, 跳ねすぎ: too much of it — the other way
+                sign, excess_at = -sign, _excess(view, span[-1])
+                taken.add(excess_at)
             found.append((str(rule.param), sign))
             taken.update(range(span[0], span[-1] + 1))
             words.append(_text(view, range(span[0], span[-1] + 1)))
@@ -200,9 +218,14 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
             rule = by_kind["part"][number]
             limit = parts[p + 1][1][0] if p + 1 < len(parts) else len(view)
             after = [m for m in markers if span[-1] < m[0] < limit]
+            excess_at = _excess(view, after[0][3][-1] if after else span[-1])
+            if not after and excess_at:  # 腕振りすぎ: the part itself is too much — less
+                after = [(excess_at, "size", 1, [])]
             if not after:
                 continue
             position, kind, sign, marker_span = after[0]
+            if excess_at:  # 上下動が大きすぎ: less
+                sign, marker_span = -sign, [*marker_span, excess_at]
             taken.update(marker_span)
             if kind == "keep":
                 kept.append(str(rule.param))

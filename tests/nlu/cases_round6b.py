@@ -39,4 +39,13 @@ ROUND6B: list[tuple[str, dict[str, object]]] = [
     ("二つ前のがまだよかった", {"intent": U, "undo_steps": 2}),
     ("２個前のテイクでお願いします", {"intent": U, "undo_steps": 2}),
     ("これはボツ、前のに戻して", {"intent": U, "undo_steps": 1}),
+    # --- a gait change complained of as excess (Xすぎ): the other way ---
+    ("腕振りすぎかな", {"intent": J, "adjust": {"arm_swing": -1.0}}),
+    ("足を上げすぎ", {"intent": J, "adjust": {"foot_lift": -1.0}}),
+    ("速すぎる", {"intent": J, "adjust": {"speed": -1.0}}),
+    ("上下動を減らして", {"intent": J, "adjust": {"vertical_bounce": -1.0}}),
+    ("上下の動きが大きすぎ", {"intent": J, "adjust": {"vertical_bounce": -1.0}}),
+    ("膝を曲げて", {"intent": J, "adjust": {"knee_crouch": 1.0}}),  # no excess: as asked
+    # --- praise of the shell said as an exclamation, the thing praised after it: small talk ---
+    ("すごいなこれ", {"intent": Q, "reply": "chitchat", "choices": []}),
 ]
