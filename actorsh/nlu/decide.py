@@ -77,7 +77,7 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
                     intensity=reading.degree.factor)
-    if _right_and_directed(acts, reading, named, feeling) and not _degree_is_enough(tokens, reading, acts):
+    if _right_and_directed(acts, reading, named, feeling, tokens) and not _degree_is_enough(tokens, reading, acts):
         # 「いい感じ、もう少し強く」「いいね！倍にして」: the direction is right — go on from this walk, by this much
         return done("feedback", feedback="refine", intensity=reading.degree.factor)
     if acts.intent == "feedback" and (not acts.weak or acts.conceded) and (not named or acts.conceded) \
@@ -118,6 +118,8 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
                     word=None if posture is None else posture.word,
                     basic=None if posture is None else posture.basics[0],
                     match=None if posture is None else posture.match)
+    if _near(tokens, reading) and acts.intent in (None, "accept"):  # 「もうちょっとなんだけど」「もうちょいで完璧」
+        return done("feedback", feedback="fine")
     if reading.degree.directed and not reading.unknown:  # 「もうちょい大げさに」: a degree, not 「もう少し」
         return done("emotion", intensity=reading.degree.factor)
     if (acts.intent == "accept" or (acts.feedback == "refine" and acts.weak)) and reading.degree.factor != 1.0 \
@@ -142,11 +144,13 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     return _unknown(done, reading, tokens)
 
 
-def _right_and_directed(acts: Acts, reading: Reading, named: bool, feeling: Feeling) -> bool:
+def _right_and_directed(acts: Acts, reading: Reading, named: bool, feeling: Feeling, tokens: Any) -> bool:
     """A right-direction verdict (a go-on phrase, いい感じ + もう少し, a judgement alone) beside a
     direction of degree (強く, 倍, 控えめに), no feeling named and no gait change: ``refine`` with
     that intensity — the walk judged right is where the search goes on from (DESIGN §3)."""
     right = acts.feedback == "refine" or (acts.intent == "accept" and acts.praised)
+    if any(p + 1 < len(tokens) and tokens[p + 1].surface == "を" for p in acts.positions):
+        return False  # 「その感じをもっと強く」: the walk's feel is what the degree acts on — a degree
     return right and not named and reading.degree.directed and not reading.gait.changes \
         and feeling.kind == "none"
 
@@ -234,6 +238,20 @@ def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
         if token.pos not in ("助詞", "補助記号", "助動詞") and k not in acts.positions:
             return False
     return False
+
+
+_NEAR_AFTER = frozenset({"だ", "です", "な", "なん", "で"})
+
+
+def _near(tokens: Any, reading: Reading) -> bool:
+    """The only degree words are もう少し/もうちょっと said as the predicate (「もうちょっとなんだけど」)
+    or before what is nearly reached (「もうちょいで完璧」): a judgement that the walk is near, not
+    "a little more" (which もう少し alone asks)."""
+    positions = sorted(reading.degree.positions)
+    if not positions or tokens[positions[0]].surface != "もう" or reading.degree.directed:
+        return False
+    after = tokens[positions[-1] + 1] if positions[-1] + 1 < len(tokens) else None
+    return after is not None and (after.surface in _NEAR_AFTER or (after.lemma or "") in ("だ", "です"))
 
 
 def _exclaimed(tokens: Any, reading: Reading) -> bool:

@@ -72,7 +72,7 @@ def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = 
         excess = last + 1 < len(sigs) and bool(sigs[last + 1].keys & _EXCESS) \
             and sigs[last + 1].index == sigs[last].index + 1  # 強すぎ, 派手すぎ: too much of it — less
         negated = sigs[last].negated or (light and sigs[last + 1].negated) or _still(sigs, span) \
-            or (bool(tokens) and _judged(tokens, sigs[last].index)) or excess
+            or (bool(tokens) and judged(tokens, sigs[last].index)) or excess
         if negated and rule.role == "dir" and not rule.pattern[-1].keys & _EXCESS:
             rule = replace(rule, factor=2.0 - rule.factor)
             span = [*span, last + 1] if (light and not sigs[last].negated) or excess else span
@@ -118,7 +118,7 @@ _JUDGED_TAIL = frozenset({"だ", "です", "かも", "知れる", "気", "為る
 """What may follow a direction said as a judgement: the copula, hedges (かも, 気がする, と思う)."""
 
 
-def _judged(tokens: Sequence[Token], index: int) -> bool:
+def judged(tokens: Sequence[Token], index: int) -> bool:
     """The direction word at ``index`` is its clause's predicate, a judgement of the walk shown:
     an adjective in its final form (弱いな, 強い), or a noun with a copula or a sentence-final
     particle after it (オーバーかな, 派手だね) — not a request (強めに, 弱く, 控えめで, 強め alone)."""

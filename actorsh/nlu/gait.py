@@ -24,7 +24,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from actorsh.nlu.degree import degree_matches
+from actorsh.nlu.degree import degree_matches, judged
 from actorsh.nlu.phrase_match import Sig, find_rules, ruleset
 from actorsh.nlu.tables import GaitRule, Tables
 from actorsh.nlu.tokenize import Token
@@ -226,6 +226,8 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
             position, kind, sign, marker_span = after[0]
             if excess_at:  # 上下動が大きすぎ: less
                 sign, marker_span = -sign, [*marker_span, excess_at]
+            elif marker_span and judged(tokens, view[marker_span[-1]].index):
+                sign = -sign  # 「上下動が大きい。」「歩幅が小さいな」: the walk shown judged — the other way
             taken.update(marker_span)
             if kind == "keep":
                 kept.append(str(rule.param))

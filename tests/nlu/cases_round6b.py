@@ -48,4 +48,12 @@ ROUND6B: list[tuple[str, dict[str, object]]] = [
     ("膝を曲げて", {"intent": J, "adjust": {"knee_crouch": 1.0}}),  # no excess: as asked
     # --- praise of the shell said as an exclamation, the thing praised after it: small talk ---
     ("すごいなこれ", {"intent": Q, "reply": "chitchat", "choices": []}),
+    # --- もう少し said as the predicate, or before what is nearly reached: near ---
+    ("もう少しなんだよね", {"intent": F, "feedback": "fine"}),
+    ("もうちょっとで正解", {"intent": F, "feedback": "fine"}),
+    # --- the walk's feel as the object of a degree (その感じを): a degree, not a verdict ---
+    ("この雰囲気をもう少し控えめに", {"intent": E, "basic": None}),
+    # --- a part's size said as the predicate judges the walk shown: the other way ---
+    ("歩幅がちょっと狭いね", {"intent": J, "adjust": {"walk_ratio": 0.6}}),
+    ("腕の振りが大きいな。", {"intent": J, "adjust": {"arm_swing": -1.0}}),
 ]
