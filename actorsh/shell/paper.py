@@ -58,7 +58,8 @@ class PaperPolicy(StatePolicy):
     * **Refine** (「いい感じ、もう少し」, DESIGN §3 ``refine``; beyond the paper): the last move
       went the right way, so go on that way, finer: the unrejected walk nearest in leaf order
       on the side the last move went (left or right), inside the current 72-cluster first,
-      then anywhere; with no last move, or nothing on that side, it is 「惜しい」.
+      then anywhere; with no last move, or nothing on that side, it is 「惜しい」. With a degree
+      (「いい感じ、もう少し強く」) only the walks on the asked side of the goal intensity count.
     * **Everything rejected**: cluster rejections are lifted first (message), then walk
       rejections (message); the search goes on.
 
@@ -175,16 +176,18 @@ class PaperPolicy(StatePolicy):
             return self._nearest_cluster72(pool, home72), "72", notes
         return None, "72", notes
 
-    def _fine(self) -> tuple[int | None, str, list[_Note]]:
+    def _fine(self, prefer: bool = False) -> tuple[int | None, str, list[_Note]]:
+        """惜しい; ``prefer``: only walks on the asked side of a degree given (refine, beyond the paper)."""
         space, current = self.space, self.state.current
         assert current is not None
+        narrow = self._prefer_intensity if prefer else (lambda pool: pool)
         home72 = space.cluster72[current]
-        inside = [i for i in space.leaf_order if space.cluster72[i] == home72 and self._allowed(i)]
+        inside = narrow([i for i in space.leaf_order if space.cluster72[i] == home72 and self._allowed(i)])
         if inside:
             return self._nearest_walk(inside, current), "leaf", []
         notes = [("leaf", tr("この 72 クラスターの中はもう見尽くしたので、隣の歩行へ移ります。",
                              "Nothing left inside this 72-cluster; moving to the next walk."))]
-        outside = [i for i in space.leaf_order if self._allowed(i)]
+        outside = narrow([i for i in space.leaf_order if self._allowed(i)])
         if outside:
             return self._nearest_walk(outside, current), "leaf", notes
         return None, "leaf", notes
@@ -198,9 +201,10 @@ class PaperPolicy(StatePolicy):
             home72 = space.cluster72[current]
             for pool in ([i for i in space.leaf_order if space.cluster72[i] == home72 and self._allowed(i) and side(i)],
                          [i for i in space.leaf_order if self._allowed(i) and side(i)]):
+                pool = self._prefer_intensity(pool)  # 「いい感じ、もう少し強く」: that side of the goal intensity
                 if pool:
                     return self._nearest_walk(pool, current), "leaf", []
-        return self._fine()
+        return self._fine(prefer=True)
 
     # ------------------------------------------------------------------ helpers
     def _retry(self, move: Callable[[], tuple[int | None, str, list[_Note]]]) -> Step:
