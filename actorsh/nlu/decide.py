@@ -12,7 +12,7 @@ from dataclasses import replace
 from typing import Any
 
 from actorsh.nlu import questions
-from actorsh.nlu.acts import Acts
+from actorsh.nlu.acts import Acts, undo_steps
 from actorsh.nlu.mentions import Feeling
 from actorsh.nlu.reading import Reading
 
@@ -57,8 +57,16 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
     named = feeling.kind == "one"
     if acts.intent in ("accept", "undo") and feeling.kind in ("one", "mixed", "ask") and _conceded_first(tokens, acts):
         return act_instruction(done, acts)  # 「迷うけど…うん、これにする」: the feeling is conceded, the act is the request
-    if acts.intent in ("undo", "replay", "command") and (not named or _describes_target(tokens, acts, feeling)):
-        return act_instruction(done, acts)  # 「うきうきしたやつに戻して」: the feeling names the walk to go back to
+    describes = named and _describes_target(tokens, acts, feeling)
+    if acts.intent == "undo" and describes and feeling.match != "situation":  # a situation's cue (ボツ) names no walk
+        # 「さっきの悲しいやつに戻して」: the feeling names the walk to go back to — by its count when
+        # one is given (一番最初のうきうきしたやつ), else the latest walk of that feeling
+        return done("undo", command="undo", undo_steps=undo_steps(tokens), word=feeling.word,
+                    basic=feeling.basic, match=feeling.match)
+    if acts.intent in ("undo", "replay", "command") and (not named or describes) \
+            or (acts.intent == "undo" and feeling.match == "situation"):
+        return act_instruction(done, acts)  # 「うきうきしたやつをもう一回」: the feeling names the walk;
+        # 「これはボツ、前のに戻して」: a situation's cue beside an undo is the verdict on the walk shown
     if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts) \
             and _opposite(tokens, acts):  # 「嬉しいのとは逆の感じで」: a direction away from joy, not a verdict
         if feeling.basic in _OPPOSITE_BASIC:  # joy and sadness are each other's opposite
@@ -73,9 +81,9 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
                     intensity=reading.degree.factor)
-    if acts.feedback == "refine" and not named and reading.degree.directed and not reading.gait.changes \
-            and feeling.kind == "none":  # 「その感じをもっと強く」: go on — by this much
-        return done("emotion", intensity=reading.degree.factor)
+    if _right_and_directed(acts, reading, named, feeling, tokens) and not _degree_is_enough(tokens, reading, acts):
+        # 「いい感じ、もう少し強く」「いいね！倍にして」: the direction is right — go on from this walk, by this much
+        return done("feedback", feedback="refine", intensity=reading.degree.factor)
     if acts.intent == "feedback" and (not acts.weak or acts.conceded) and (not named or acts.conceded) \
             and reading.gait.changes and feeling.kind != "negation":
         # 「近い！あとは背筋伸ばして」: the verdict and the change asked — the change is the request
@@ -116,12 +124,17 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
                     word=None if posture is None else posture.word,
                     basic=None if posture is None else posture.basics[0],
                     match=None if posture is None else posture.match)
+    if _near(tokens, reading) and acts.intent in (None, "accept"):  # 「もうちょっとなんだけど」「もうちょいで完璧」
+        return done("feedback", feedback="fine")
     if reading.degree.directed and not reading.unknown:  # 「もうちょい大げさに」: a degree, not 「もう少し」
         return done("emotion", intensity=reading.degree.factor)
     if (acts.intent == "accept" or (acts.feedback == "refine" and acts.weak)) and reading.degree.factor != 1.0 \
             and not reading.unknown \
             and _degree_is_enough(tokens, reading, acts):  # 「ほんのりでいいよ」: that much is the request
         return done("emotion", intensity=reading.degree.factor)
+    if acts.intent == "accept" and acts.praised and _exclaimed(tokens, reading) \
+            and min(acts.positions, default=0) > max(reading.degree.positions):
+        return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「すごいねこれ」: praise of the shell
     if acts.intent in ("accept", "chitchat") or (acts.intent == "feedback" and acts.weak):
         return act_instruction(done, acts)
     if acts.weak:
@@ -147,26 +160,42 @@ def _still_short(tokens: Any, acts: Acts) -> bool:
     return any((t.lemma or t.surface) in ("未だ", "まだ") for t in tokens[max(0, first - 3) : last])
 
 
-_HEDGES = frozenset({"まあ", "先ず", "まず", "じゃあ", "では", "やっぱり", "矢っ張り", "やっぱ", "取り敢えず", "とりあえず",
+_HEDGES = frozenset({"まあ", "先ず", "まず", "じゃあ", "では", "やっぱり", "矢っ張り", "矢張り", "やっぱ", "取り敢えず", "とりあえず",
                      "もう", "一応", "結局", "仕方", "しょうがない"})
 
 
 def _conceded_first(tokens: Any, acts: Acts) -> bool:
     """The line's act (accept, undo) opens the clause after a concessive (けど, が, のに) and only
-    fillers, hedges and punctuation stand between: what comes before is conceded, not asked for."""
+    fillers, hedges, punctuation and the undo's own walk (前の, さっきのやつ) stand between: what
+    comes before is conceded, not asked for (「寂しいけど、やっぱり前のに戻して」)."""
     first = min(acts.positions, default=-1)
     for k in range(first - 1, -1, -1):
         token = tokens[k]
         if token.pos == "助詞" and token.pos2 == "接続助詞" and token.surface in _CONCESSIVE:
             return k > 0
-        if token.pos in ("補助記号", "感動詞", "空白") or (token.lemma or token.surface) in _HEDGES \
-                or (token.pos == "助詞" and token.pos2 != "接続助詞"):
+        lemma = token.lemma or token.surface
+        if token.pos in ("補助記号", "感動詞", "空白") or lemma in _HEDGES \
+                or (token.pos == "助詞" and token.pos2 != "接続助詞") \
+                or (acts.intent == "undo" and (lemma in _TARGETS or lemma in _EARLIER)):
             continue
         return False
     return False
 
 
 _CONCESSIVE = frozenset({"けど", "けれど", "けれども", "だけど", "が", "のに", "ものの"})
+_EARLIER = frozenset({"前", "さっき", "先程", "最初", "元", "初め", "始め", "一番"})
+"""Words that name the earlier walk an undo goes back to (前のに戻して)."""
+
+
+def _right_and_directed(acts: Acts, reading: Reading, named: bool, feeling: Feeling, tokens: Any) -> bool:
+    """A right-direction verdict (a go-on phrase, いい感じ + もう少し, a judgement alone) beside a
+    direction of degree (強く, 倍, 控えめに), no feeling named and no gait change: ``refine`` with
+    that intensity — the walk judged right is where the search goes on from (DESIGN §3)."""
+    right = acts.feedback == "refine" or (acts.intent == "accept" and acts.praised)
+    if any(p + 1 < len(tokens) and tokens[p + 1].surface == "を" for p in acts.positions):
+        return False  # 「その感じをもっと強く」: the walk's feel is what the degree acts on — a degree
+    return right and not named and reading.degree.directed and not reading.gait.changes \
+        and feeling.kind == "none"
 
 
 TONE_DOWN = 0.7
@@ -242,11 +271,34 @@ def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
         pronoun = token.surface == "の" and (token.pos2 == "準体助詞" or tokens[k + 1].surface == "に")
         if (token.lemma or token.surface) in _TARGETS or pronoun \
                 or (token.surface == "のに" and k == start - 1):  # 怒ってたのに戻して: の + に (UniDic: 格助詞 の)
-            before = "".join(t.surface for t in tokens[:k])
+            clause = k  # the feeling must be said in the walk's own clause: 「寂しいけど、前のに戻して」 is conceded
+            while clause > 0 and not _clause_break(tokens[clause - 1]):
+                clause -= 1
+            before = "".join(t.surface for t in tokens[clause:k])
             return feeling.phrase in before or feeling.phrase[:1] in before  # 怒って for 怒る
         if token.pos not in ("助詞", "補助記号", "助動詞") and k not in acts.positions:
             return False
     return False
+
+
+def _clause_break(token: Any) -> bool:
+    """A comma, a full stop or a concessive particle (けど, が, のに) ends the clause before it."""
+    return token.surface in ("、", "，", ",", "。", "！", "!", "？", "?") \
+        or (token.pos == "助詞" and token.pos2 == "接続助詞" and token.surface in _CONCESSIVE)
+
+
+_NEAR_AFTER = frozenset({"だ", "です", "な", "なん", "で"})
+
+
+def _near(tokens: Any, reading: Reading) -> bool:
+    """The only degree words are もう少し/もうちょっと said as the predicate (「もうちょっとなんだけど」)
+    or before what is nearly reached (「もうちょいで完璧」): a judgement that the walk is near, not
+    "a little more" (which もう少し alone asks)."""
+    positions = sorted(reading.degree.positions)
+    if not positions or tokens[positions[0]].surface != "もう" or reading.degree.directed:
+        return False
+    after = tokens[positions[-1] + 1] if positions[-1] + 1 < len(tokens) else None
+    return after is not None and (after.surface in _NEAR_AFTER or (after.lemma or "") in ("だ", "です"))
 
 
 def _exclaimed(tokens: Any, reading: Reading) -> bool:
@@ -256,8 +308,8 @@ def _exclaimed(tokens: Any, reading: Reading) -> bool:
     if not positions or any(tokens[i].pos != "形容詞" or not (tokens[i].c_form or "").startswith("終止")
                             for i in positions):
         return False  # すごく alone (連用形) still asks for more
-    return all(t.pos in ("補助記号", "感動詞") or (t.pos == "助詞" and t.pos2 == "終助詞")
-               for t in tokens[positions[-1] + 1:])
+    return all(t.pos in ("補助記号", "感動詞", "代名詞") or (t.pos == "助詞" and t.pos2 == "終助詞")
+               for t in tokens[positions[-1] + 1:])  # 「すごいねこれ」: the thing praised said after
 
 
 _OPPOSITE_BASIC = {"joy": "sad", "sad": "joy"}

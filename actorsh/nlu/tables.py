@@ -238,7 +238,7 @@ def _load_phrases(path: Path) -> tuple[tuple[PhraseRule, ...], dict[str, tuple[s
 def _load_degrees(path: Path) -> tuple[DegreeRule, ...]:
     rules = []
     for line, (role, pattern, factor, scale) in read_table(path, FILES["degrees.tsv"]):
-        _choice(path, line, "role", role, ("mod", "dir"))
+        _choice(path, line, "role", role, ("mod", "dir", "fault"))
         rules.append(DegreeRule(role, _pattern(path, line, pattern), _number(path, line, "factor", factor, 0.3, 2.0),
                                 1.0 if scale == "-" else _number(path, line, "scale", scale, 0.1, 3.0)))
     rules.sort(key=lambda rule: -len(rule.pattern))

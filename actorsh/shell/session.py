@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from dataclasses import dataclass, field, replace
-from typing import Any, Callable
+from typing import Any, Callable, Mapping
 
 from actorsh.errors import ActorshError
 from actorsh.i18n import tr
@@ -191,7 +191,7 @@ class Session:
         if intent == "accept":
             return self._accept(text, ins.score)
         if intent == "undo":
-            return self._undo(text, ins.undo_steps or 1)
+            return self._undo(text, ins.undo_steps or 1, feeling=None if ins.undo_steps else ins)
         if intent == "replay":
             return self._replay(text)
         if intent == "adjust" and (self.current is None or self.settled) and ins.basic is not None:
@@ -333,8 +333,7 @@ class Session:
         walk = self.adjuster.dress(before, offsets)
         applied = self.adjuster.applied(before, walk)
         if not applied:
-            return self._turn(text, intent, **self._target_fields(), message=tr(
-                "これ以上は変えられません（生成器の範囲の端です）。", "That is as far as the generator goes."))
+            return self._turn(text, intent, **self._target_fields(), message=_at_bound(steps))
         if remember:
             self._remember()
         self.offsets, self.shown = offsets, walk
@@ -362,8 +361,22 @@ class Session:
         return self._turn(text, "accept", satisfaction=score, **self._target_fields(), message=message,
                           question=score is None)
 
-    def _undo(self, text: str, steps: int | str) -> Turn:
+    def _undo(self, text: str, steps: int | str, feeling: Instruction | None = None) -> Turn:
+        """Back ``steps`` walks (or to the first); with ``feeling`` (「さっきの悲しいやつに戻して」),
+        back to the latest earlier walk searched with that feeling, or a polite line when none was."""
         earlier = [moment for moment in self.history if moment.shown is not None]
+        if feeling is not None and feeling.basic is not None:
+            back = next((n for n, moment in enumerate(reversed(earlier), start=1) if moment.target is not None
+                         and moment.target.basic == feeling.basic and moment.shown != self.current), None)
+            if back is None:  # the instruction was understood; there is no such walk to go back to
+                name = label(feeling.basic)
+                return self._turn(text, "undo", word=feeling.word, basic=feeling.basic, match=feeling.match,
+                                  steps=None, message=tr(
+                                      f"これまでに見せた歩行に{name}の歩き方はありません。今の歩行のままです。"
+                                      f"{name}の歩き方を見るには『{feeling.word or name}』と言ってください。",
+                                      f"No {name} walk has been shown so far; the walk stays. "
+                                      f"Say 『{feeling.word or name}』 to see one."))
+            steps = back
         if not earlier:  # never back to an empty stage: the only walk stays
             message = tr("これより前の歩行はありません。", "There is no earlier walk.") if self.current is not None \
                 else tr("戻れる歩行がありません。", "There is nothing to go back to.")
@@ -378,7 +391,10 @@ class Session:
         assert moment is not None
         self.policy.restore(moment.state)
         self.shown, self.target, self.search, self.offsets = moment.shown, moment.target, moment.search, dict(moment.offsets)
-        if steps == "first":
+        if feeling is not None and self.target is not None and self.target.basic == feeling.basic:
+            name = label(str(feeling.basic))
+            message = tr(f"{steps}つ前の{name}の歩行に戻りました。", f"Back to the {name} walk, {steps} back.")
+        elif steps == "first":
             message = tr("最初の歩行に戻りました。", "Back to the first walk.")
         elif wanted > len(earlier):
             message = tr(f"{len(earlier)}つ前までしか戻れないので、いちばん前の歩行に戻りました。",
@@ -438,3 +454,14 @@ class Session:
 
 
 __all__ = ["Session", "Turn", "help_text", "motion_info", "turn_json", "SATISFACTION_RANGE"]
+
+
+def _at_bound(steps: Mapping[str, float]) -> str:
+    """The answer to a change the walk cannot take: which parameters are already at their end."""
+    from actorsh.motion.params import SPEC_BY_NAME
+
+    ends = [(SPEC_BY_NAME[name], delta > 0) for name, delta in steps.items() if delta]
+    ja = "、".join(f"{spec.ja}はもう{'最大' if up else '最小'}" for spec, up in ends)
+    en = "; ".join(f"{spec.en} is already at its {'maximum' if up else 'minimum'}" for spec, up in ends)
+    return tr(f"{ja}です（生成器の範囲の端）。これ以上は変えられません。" if ja else "これ以上は変えられません（生成器の範囲の端です）。",
+              f"{en} (the generator's range ends there)." if en else "That is as far as the generator goes.")
