@@ -323,6 +323,8 @@ def lookup(
 
 def _lookup_mlask(units: tuple[Unit, ...], texts: list[str], base: str, negated: bool,
                   mlask: Callable[[], MlaskIndex]) -> Resolution | None:
+    if len(texts[0]) == 1 and "ぁ" <= texts[0] <= "ヺ":
+        return None  # one kana (ぽんぽこぴー's ぴ, UniDic's ぴっ): a piece, not a word of feeling
     ml = mlask()
     if negated and chain_key(units) in ml.by_key:
         return _mlask(ml.by_key[chain_key(units)], negation_included=True)
