@@ -36,6 +36,7 @@ from actorsh.nlu.phrase_match import clause_ids, find_phrases, significant
 from actorsh.nlu.query import Query, find_query, is_marked_question, is_question, is_request
 from actorsh.nlu.reading import read_feelings
 from actorsh.nlu.resolve import LexiconLike, learned_index, lookup_whole_text, word_index
+from actorsh.nlu.smalltalk import about_the_actor, told_by_person
 from actorsh.nlu.tables import Tables, load_tables
 from actorsh.nlu.tokenize import tokenize
 from actorsh.nlu.typo import read_typo
@@ -151,6 +152,9 @@ _RESPLITS: tuple[tuple[re.Pattern[str], str], ...] = (
 一段落として」 is read as 一段落 (a pause) — before と＋し/す it is 一段＋落とす; a word said twice
 (ちがうちがう, いいよいいよ) is parted like 「ちがう、ちがう」 (not ち|が|うち|が|う); 「ピンとこない」 is
 read as ピン|とこ(所)|ない — it is と＋来ない."""
+
+_LAUGH_END_RE = re.compile(r"(?:笑|[wWｗＷ]+|草)[!！。…]*$")
+"""A line typed ending in a laugh mark (…リアルすぎ笑): a reaction (:func:`~actorsh.nlu.smalltalk.told_by_person`)."""
 
 _RHETORICAL_RE = re.compile(r"(?<=[ぁ-ゖァ-ヺー一-鿿々])(?:ん|の)?(?:じゃない|じゃん|ではない)(?:かな|か)?[?？]$")
 """〜んじゃない？ at the end of a line: an assertion put as a question (いいんじゃない？ = it is good)."""
@@ -278,33 +282,12 @@ def _parse(text: str, lexicon: LexiconLike, user_lexicon: UserLexicon | None, ml
         return done("explain", query=Query("walk"))  # 「嬉しいんじゃない？」: about the walk shown
     if not rhetorical and is_marked_question(norm.text, tokens) and not is_request(tokens):
         return _asked(done, result, tokens)
-    if result.intent == "emotion" and result.basic is not None and _told_story(tokens):
+    if result.intent == "emotion" and result.basic is not None and (
+            told_by_person(tokens, _LAUGH_END_RE.search(norm.text) is not None) or about_the_actor(tokens)):
         return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「昨日…嬉しかったんだよね」
-    if result.unknown_word and result.intent == "unknown" and _addressed(tokens):
+    if result.unknown_word and result.intent == "unknown" and (_addressed(tokens) or about_the_actor(tokens)):
         return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「君のこと好きだよ」
     return result
-
-
-_DAYS = frozenset({"昨日", "今日", "今朝", "昨夜", "昨晩", "一昨日", "先週", "先日", "先月", "今週", "さっき", "この間"})
-_MANNER = frozenset({"歩く", "感じ", "様", "みたい", "風", "様子", "雰囲気", "気分", "気持ち", "つもり", "演じる"})
-
-
-def _told_story(tokens: Any) -> bool:
-    """The person tells what happened to them on a day (「昨日さ、宝くじ当たって嬉しかったんだよね」
-    「今日仕事でつらいことがあって…」): small talk, not a direction — no walk or manner is asked
-    for, a day is named and the line ends in the past (…たんだよね) or trails off after 〜があって."""
-    lemmas = {t.lemma or t.surface for t in tokens}
-    if not lemmas & _DAYS or lemmas & _MANNER:
-        return False
-    content = [t for t in tokens if t.pos not in ("補助記号", "空白") and not (t.pos == "助詞" and t.pos2 == "終助詞")]
-    while content and (content[-1].surface in ("ん", "の", "だ", "です") or (content[-1].lemma or "") == "だ"):
-        content.pop()
-    if not content:
-        return False
-    last = content[-1]
-    if (last.lemma or "") == "た" and last.pos == "助動詞":
-        return True
-    return last.surface in ("て", "で") and len(content) >= 2 and (content[-2].lemma or "") in ("有る", "居る")
 
 
 def _posture_line(tokens: Any, tables: Tables) -> bool:
