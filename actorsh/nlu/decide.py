@@ -116,7 +116,7 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
                     choices=feeling.choices, unknown_word=feeling.phrase,
                     question=questions.negated(feeling.phrase, feeling.excluded, feeling.choices)
                     if feeling.excluded else None)
-    if reading.gait.actions and not reading.gait.changes:
+    if reading.gait.actions and (not reading.gait.changes or _gesture_last(reading)):
         return _unknown(done, reading, tokens)  # 「ちょっと踊ってみてよ」: another action, whatever its degree
     if reading.gait.changes:
         posture = reading.postures[0] if reading.postures else None  # the feeling to show when no walk is
@@ -299,6 +299,16 @@ def _near(tokens: Any, reading: Reading) -> bool:
         return False
     after = tokens[positions[-1] + 1] if positions[-1] + 1 < len(tokens) else None
     return after is not None and (after.surface in _NEAR_AFTER or (after.lemma or "") in ("だ", "です"))
+
+
+def _gesture_last(reading: Reading) -> bool:
+    """The line's last request is an action the walk has no parameter for (手を振ってバイバイして):
+    the gait phrases before it say how that gesture is done — out of scope, not an arm swing."""
+    ends = [(end, rule) for end, rule in zip(reading.gait.action_positions, reading.gait.actions)]
+    if not ends or not reading.gait.positions:
+        return False
+    end, rule = max(ends, key=lambda pair: pair[0])
+    return rule.param is None and end > max(reading.gait.positions)
 
 
 def _exclaimed(tokens: Any, reading: Reading) -> bool:

@@ -75,7 +75,8 @@ def degree_matches(sigs: Sequence[Sig], tables: Tables, used: set[int] | None = 
         excess = last + 1 < len(sigs) and bool(sigs[last + 1].keys & _EXCESS) \
             and sigs[last + 1].index == sigs[last].index + 1  # 強すぎ, 派手すぎ: too much of it — less
         negated = sigs[last].negated or (light and sigs[last + 1].negated) or _still(sigs, span) \
-            or (bool(tokens) and judged(tokens, sigs[last].index)) or excess
+            or (bool(tokens) and rule.role != "mod" and judged(tokens, sigs[last].index)) or excess
+        # a modifier said as the predicate (すごいね、これ) is an exclamation, never a negated one
         if negated and rule.role == "dir" and not rule.pattern[-1].keys & _EXCESS:
             rule = replace(rule, factor=2.0 - rule.factor)
             span = [*span, last + 1] if (light and not sigs[last].negated) or excess else span

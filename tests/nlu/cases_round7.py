@@ -33,3 +33,12 @@ ROUND7: list[tuple[str, dict[str, object]]] = [
     # --- one kana is a piece, not a word of feeling ---
     ("ぺろぴ", {"intent": Q}),
 ]
+ROUND7 += [
+    # --- praise of the shell with a comma before the thing praised: small talk ---
+    ("へえ、すごいな、これ", {"intent": Q, "reply": "chitchat"}),
+    ("めっちゃいいね、これ", {"intent": "accept"}),  # いい is a verdict: accepted
+    # --- a gesture that is not walking, the gait phrase before it says how: out of scope ---
+    ("手を振ってお辞儀して", {"intent": Q, "reply": "scope"}),
+    ("手を大きく振ってバイバイしてみて", {"intent": Q, "reply": "scope"}),
+    ("手を振って歩いて", {"intent": "adjust", "adjust": {"arm_swing": 1.0}}),
+]
