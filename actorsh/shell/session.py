@@ -453,15 +453,17 @@ class Session:
         return Turn(line=self.line, text=text, intent=intent, search=self.search, **fields)
 
 
-__all__ = ["Session", "Turn", "help_text", "motion_info", "turn_json", "SATISFACTION_RANGE"]
-
-
 def _at_bound(steps: Mapping[str, float]) -> str:
     """The answer to a change the walk cannot take: which parameters are already at their end."""
     from actorsh.motion.params import SPEC_BY_NAME
 
     ends = [(SPEC_BY_NAME[name], delta > 0) for name, delta in steps.items() if delta]
-    ja = "、".join(f"{spec.ja}はもう{'最大' if up else '最小'}" for spec, up in ends)
-    en = "; ".join(f"{spec.en} is already at its {'maximum' if up else 'minimum'}" for spec, up in ends)
+    # the parameter's name without its explanation in brackets: 「歩幅÷歩調はもう最大です」
+    ja = "、".join(f"{spec.ja.split('（')[0]}はもう{'最大' if up else '最小'}" for spec, up in ends)
+    en = "; ".join(f"{spec.en.split(':')[0]} is already at its {'maximum' if up else 'minimum'}" for spec, up in ends)
     return tr(f"{ja}です（生成器の範囲の端）。これ以上は変えられません。" if ja else "これ以上は変えられません（生成器の範囲の端です）。",
               f"{en} (the generator's range ends there)." if en else "That is as far as the generator goes.")
+
+
+__all__ = ["Session", "Turn", "help_text", "motion_info", "turn_json", "SATISFACTION_RANGE"]
+
