@@ -284,7 +284,7 @@ def _parse(text: str, lexicon: LexiconLike, user_lexicon: UserLexicon | None, ml
         return _asked(done, result, tokens)
     if result.intent == "emotion" and result.basic is not None and (
             told_by_person(tokens, _LAUGH_END_RE.search(norm.text) is not None) or about_the_actor(tokens)):
-        return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「昨日…嬉しかったんだよね」
+        return done("unknown", reply="chitchat", question=questions.told_line(str(result.basic)))  # 「昨日…嬉しかったんだよね」
     if result.unknown_word and result.intent == "unknown" and (_addressed(tokens) or about_the_actor(tokens)):
         return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「君のこと好きだよ」
     return result

@@ -106,6 +106,17 @@ def chitchat_line() -> str:
     )
 
 
+_TOLD_EXAMPLES = {"joy": "嬉しそうに", "sad": "悲しそうに", "angry": "怒って", "fear": "怖がって"}
+
+
+def told_line(basic: str) -> str:
+    """The answer when a person tells their own feeling rather than asking for a walk
+    (「昨日彼女に振られてさ、悲しいわ」): heard, and how to ask for that walk — no walk, no greeting."""
+    example = _TOLD_EXAMPLES.get(basic, "")
+    return tr(f"そうなんですね。{label(basic)}の歩き方を見るなら『{example}歩いて』と言ってください。",
+              f"I see. To see a {label(basic)} walk, say 『{example}歩いて』.")
+
+
 def degree_without_feeling() -> str:
     """When a degree word comes before any walk (もっと, 控えめに)."""
     return tr("どんな気持ちを強めたり弱めたりしますか？例：『もっと嬉しそうに』『少し悲しく』",
