@@ -134,7 +134,7 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         return done("emotion", intensity=reading.degree.factor)
     if acts.intent == "accept" and acts.praised and _exclaimed(tokens, reading) \
             and min(acts.positions, default=0) > max(reading.degree.positions):
-        return done("unknown", reply="chitchat", question=questions.chitchat_line())  # 「すごいねこれ」: praise of the shell
+        return done("unknown", reply="chitchat", question=questions.thanks_line())  # 「すごいねこれ」: praise of the shell
     if acts.intent in ("accept", "chitchat") or (acts.intent == "feedback" and acts.weak):
         return act_instruction(done, acts)
     if acts.weak:

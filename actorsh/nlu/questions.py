@@ -106,6 +106,12 @@ def chitchat_line() -> str:
     )
 
 
+def thanks_line() -> str:
+    """The answer to praise of the shell itself (「すごいね、これ」): thanks, and how to go on."""
+    return tr("ありがとうございます。気に入った歩き方なら『決定』、まだなら気持ちや『ちょっと違う』で続けてください。",
+              "Thank you. Say 『決定』 if this is the walk, or go on with a feeling or 『ちょっと違う』.")
+
+
 _TOLD_EXAMPLES = {"joy": "嬉しそうに", "sad": "悲しそうに", "angry": "怒って", "fear": "怖がって"}
 
 

@@ -20,3 +20,8 @@ def test_a_told_feeling_is_heard_not_greeted(text: str, example: str, lexicon) -
 def test_a_greeting_is_still_greeted(lexicon) -> None:  # type: ignore[no-untyped-def]
     ins = parse_instruction("こんにちは", lexicon)
     assert ins.intent == "unknown" and "こんにちは" in (ins.question or "")
+
+
+def test_praise_of_the_shell_is_thanked(lexicon) -> None:  # type: ignore[no-untyped-def]
+    ins = parse_instruction("すごいね、これ", lexicon)
+    assert (ins.intent, ins.reply) == ("unknown", "chitchat") and "ありがとう" in (ins.question or "")
