@@ -41,7 +41,11 @@ def test_script_gives_json_lines_and_valid_bvh(policy: str, tmp_path: Path, caps
         assert motion["basic"] == "joy" and isinstance(motion["word"], str)
         assert isinstance(motion["cluster18"], int) and isinstance(motion["cluster72"], int)
         assert Path(motion["bvh"]).is_file()
-    assert lines[0]["motion"]["word"] == "うきうき"
+    # the first walk is the belief's medoid under the word's prior: a joy walk, for synth possibly
+    # another joy word's corpus walk (待ち遠しい on the shipped corpus), for the others the word's own
+    assert lines[0]["intent"] == "emotion" and lines[0]["motion"]["basic"] == "joy"
+    if policy != "synth":
+        assert lines[0]["motion"]["word"] == "うきうき"
     assert lines[4]["intent"] == "undo" and lines[4]["motion"]["id"] == lines[2]["motion"]["id"]
     assert lines[-1]["satisfaction"] == 4
     for path in sorted(tmp_path.glob("[0-9]*.bvh")):
