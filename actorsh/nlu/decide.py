@@ -14,6 +14,7 @@ from typing import Any
 from actorsh.nlu import questions
 from actorsh.nlu.acts import Acts, undo_steps
 from actorsh.nlu.mentions import Feeling
+from actorsh.nlu.phrase_match import is_boundary
 from actorsh.nlu.reading import Reading
 
 
@@ -272,19 +273,13 @@ def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
         if (token.lemma or token.surface) in _TARGETS or pronoun \
                 or (token.surface == "のに" and k == start - 1):  # 怒ってたのに戻して: の + に (UniDic: 格助詞 の)
             clause = k  # the feeling must be said in the walk's own clause: 「寂しいけど、前のに戻して」 is conceded
-            while clause > 0 and not _clause_break(tokens[clause - 1]):
+            while clause > 0 and not is_boundary(tokens[clause - 1]):
                 clause -= 1
             before = "".join(t.surface for t in tokens[clause:k])
             return feeling.phrase in before or feeling.phrase[:1] in before  # 怒って for 怒る
         if token.pos not in ("助詞", "補助記号", "助動詞") and k not in acts.positions:
             return False
     return False
-
-
-def _clause_break(token: Any) -> bool:
-    """A comma, a full stop or a concessive particle (けど, が, のに) ends the clause before it."""
-    return token.surface in ("、", "，", ",", "。", "！", "!", "？", "?") \
-        or (token.pos == "助詞" and token.pos2 == "接続助詞" and token.surface in _CONCESSIVE)
 
 
 _NEAR_AFTER = frozenset({"だ", "です", "な", "なん", "で"})
