@@ -1,4 +1,4 @@
-"""Two 1-D filters over rows of samples, in NumPy.
+"""Two 1-D filters over rows of samples, and their gradient, in NumPy.
 
 The generator smooths curves over one gait cycle, which wraps around (and a few over
 stance phases, whose ends are held). SciPy's
@@ -104,3 +104,23 @@ def _padded(samples: np.ndarray, radius: int, edges: str) -> np.ndarray:
         last = np.repeat(samples[:, -1:], radius, axis=1)
         return np.concatenate([first, samples, last], axis=1)
     return np.pad(samples, ((0, 0), (radius, radius)), mode="wrap")
+
+
+def row_gradient(samples: np.ndarray) -> np.ndarray:
+    """``np.gradient(samples, axis=1)`` (unit spacing) without its set-up cost, the same values.
+
+    Parameters
+    ----------
+    samples
+        Shape ``(R, N, ...)`` with ``N ≥ 2``: ``R`` signals of ``N`` samples.
+
+    Returns
+    -------
+    np.ndarray
+        Same shape: central differences inside, one-sided ones at both ends.
+    """
+    result = np.empty_like(samples, dtype=float)
+    result[:, 1:-1] = (samples[:, 2:] - samples[:, :-2]) / 2.0
+    result[:, 0] = samples[:, 1] - samples[:, 0]
+    result[:, -1] = samples[:, -1] - samples[:, -2]
+    return result

@@ -239,15 +239,17 @@ def generate(
     # heel rise, swing plan and leg IK. The legs see one extra sample before and after the
     # loop (the loop continues there), so every swing lies between two stance poses.
     pelvis_rot = euler_to_matrix(hips_channels, "ZXY")  # (F, 3, 3)
+    rot_ext = np.concatenate([pelvis_rot[-1:], pelvis_rot, pelvis_rot[:1]])
+    hips_ext = legs.hip_offsets(rot_ext)  # (2(F + 2), 3): each leg's loop frames are its rows 1…F
     extended = np.concatenate([[phase[-1] - cycles], phase, [float(cycles)]])
     all_targets = leg_targets.leg_targets(values, timing, timeline, variation, extended)
     targets = all_targets.inner(1, n_frames + 1)
-    root = pelvis.root_position(values, timing, timeline, targets, legs.hip_offsets(pelvis_rot), variation)
+    hips = hips_ext.reshape(2, n_frames + 2, 3)[:, 1 : n_frames + 1].reshape(-1, 3)
+    root = pelvis.root_position(values, timing, timeline, targets, hips, variation)
     loop = np.array([0.0, 0.0, timeline.stride_cm * cycles])
     root_ext = np.concatenate([root[-1:] - loop, root, root[:1] + loop])
-    rot_ext = np.concatenate([pelvis_rot[-1:], pelvis_rot, pelvis_rot[:1]])
     knee_peak, retraction = leg_targets.swing_shape(values, timing)
-    leg_ext = legs.leg_channels(all_targets, root_ext, rot_ext, legs.hip_offsets(rot_ext), fps, knee_peak, retraction)
+    leg_ext = legs.leg_channels(all_targets, root_ext, rot_ext, hips_ext, fps, knee_peak, retraction)
     leg_channels = {name: channels[1 : n_frames + 1] for name, channels in leg_ext.items()}
     root[:, 2] -= root[0, 2]  # start at the origin; angles are unaffected
 

@@ -23,7 +23,7 @@ import numpy as np
 
 from actorsh.motion import skeleton
 from actorsh.motion.curves import smoothstep
-from actorsh.motion.filters import gaussian_smooth, running_maximum
+from actorsh.motion.filters import gaussian_smooth, row_gradient, running_maximum
 from actorsh.motion.kinematics import axis_rotation, matrix_to_euler_zxy
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL, foot_rotation, two_bone_ik
 from actorsh.motion.leg_stance import raise_heels
@@ -42,9 +42,11 @@ def hip_offsets(pelvis_rot: np.ndarray) -> np.ndarray:
 
     ``pelvis_rot`` is the Hips joint's world rotation, shape ``(N, 3, 3)``.
     """
-    return np.concatenate(
-        [pelvis_rot @ np.array(skeleton.JOINTS[skeleton.JOINT_INDEX[f"{side}UpLeg"]].offset) for side in ("Left", "Right")]
-    )
+    return np.concatenate([pelvis_rot @ offset for offset in _HIP_JOINTS])
+
+
+_HIP_JOINTS = tuple(np.array(skeleton.JOINTS[skeleton.JOINT_INDEX[f"{side}UpLeg"]].offset) for side in ("Left", "Right"))
+"""The hip joints' rest offsets from the Hips joint, left and right."""
 
 
 def leg_channels(
@@ -83,13 +85,11 @@ def leg_channels(
     ankle = plan.ankle.copy()
     ankle[:, 1] += clearance_lift(plan.ankle, rotation, toe, ~plan.planned, plan.progress, fps)
     leg = two_bone_ik(hip, ankle, targets.forward)
-    pelvis_both = np.concatenate([pelvis_rot, pelvis_rot])
-    per_joint = {
-        "UpLeg": matrix_to_euler_zxy(np.swapaxes(pelvis_both, 1, 2) @ leg["thigh_rot"]),
-        "Leg": matrix_to_euler_zxy(np.swapaxes(leg["thigh_rot"], 1, 2) @ leg["shank_rot"]),
-        "Foot": matrix_to_euler_zxy(np.swapaxes(leg["shank_rot"], 1, 2) @ rotation),
-        "ToeBase": np.zeros((2 * samples, 3)),
-    }
+    # Thigh, shank and foot relative to their parents (pelvis, thigh, shank), in one product.
+    parents = np.stack([np.concatenate([pelvis_rot, pelvis_rot]), leg["thigh_rot"], leg["shank_rot"]])
+    children = np.stack([leg["thigh_rot"], leg["shank_rot"], rotation])
+    upleg, knee, foot = matrix_to_euler_zxy(np.swapaxes(parents, 2, 3) @ children)
+    per_joint = {"UpLeg": upleg, "Leg": knee, "Foot": foot, "ToeBase": np.zeros((2 * samples, 3))}
     per_joint["ToeBase"][:, 1] = -toe  # toes up is −X (skeleton sign)
     channels: dict[str, np.ndarray] = {}
     for index, side in enumerate(("Left", "Right")):
@@ -190,18 +190,19 @@ def clearance_lift(
         ``(2N,)`` lift, ≥ 0 (0 in stance and wherever the foot is high enough).
     """
     ball = ankle + np.einsum("fij,j->fi", rotation, ANKLE_TO_BALL)
-    heel = ankle + np.einsum("fij,j->fi", rotation, ANKLE_TO_HEEL)
+    # Only the heights of the heel and the toe tip matter: the rotations' up row (index 1).
+    heel_y = ankle[:, 1] + np.einsum("fj,j->f", rotation[:, 1], ANKLE_TO_HEEL)
     toe_rot = rotation @ axis_rotation("X", np.deg2rad(-toe_extension))
-    toe = ball + np.einsum("fij,j->fi", toe_rot, skeleton.TOE_OFFSET)
+    toe_y = ball[:, 1] + np.einsum("fj,j->f", toe_rot[:, 1], skeleton.TOE_OFFSET)
     per_leg = ball[:, [0, 2]].reshape(2, -1, 2)
-    velocity = np.gradient(per_leg, axis=1)
+    velocity = row_gradient(per_leg)
     speed = np.sqrt(np.add.reduce(velocity * velocity, axis=2)).reshape(-1) * fps / 100.0  # m/s
     swinging = ~in_stance
     low_ball = np.where(swinging & (speed > 0.3), np.maximum(BALL_CLEARANCE - ball[:, 1], 0.0), 0.0)
     # The heel is landing in the second half of swing: its margin shrinks from 0.5 cm to 0.
     landing = 1.0 - smoothstep((swing_progress - 0.5) / 0.4)
-    low_sole = np.where(swinging, np.maximum(np.maximum(0.5 * landing - heel[:, 1], 0.5 - toe[:, 1]), 0.0), 0.0)
-    below = np.where(swinging, np.maximum(-np.minimum(heel[:, 1], toe[:, 1]), 0.0), 0.0)  # never under the floor
+    low_sole = np.where(swinging, np.maximum(np.maximum(0.5 * landing - heel_y, 0.5 - toe_y), 0.0), 0.0)
+    below = np.where(swinging, np.maximum(-np.minimum(heel_y, toe_y), 0.0), 0.0)  # never under the floor
     if not (np.any(low_ball > 0.0) or np.any(low_sole > 0.0) or np.any(below > 0.0)):
         return np.zeros(ankle.shape[0])
     # The ball must stay clear while it moves, up to the last frames; the sole margins fade

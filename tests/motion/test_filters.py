@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.ndimage import gaussian_filter1d, maximum_filter1d
 
-from actorsh.motion.filters import gaussian_smooth, running_maximum
+from actorsh.motion.filters import gaussian_smooth, row_gradient, running_maximum
 
 
 @settings(max_examples=60, deadline=None)
@@ -35,3 +35,10 @@ def test_filters_refuse_empty_windows() -> None:
         gaussian_smooth(np.zeros((1, 4)), 0.0)
     with pytest.raises(ValueError):
         gaussian_smooth(np.zeros((1, 4)), 1.0, edges="reflect")
+
+
+@settings(max_examples=40, deadline=None)
+@given(n=st.integers(2, 90), seed=st.integers(0, 2**16))
+def test_row_gradient_is_numpys_gradient(n: int, seed: int) -> None:
+    values = np.random.default_rng(seed).normal(size=(2, n, 2)) * 50.0
+    np.testing.assert_array_equal(row_gradient(values), np.gradient(values, axis=1))
