@@ -26,6 +26,7 @@ are periodic over the loop, so the last frame flows into the first. See
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Mapping
 
 import numpy as np
@@ -151,6 +152,14 @@ PAUSE_CYCLES = 0.07
 """How long (in gait phase) a hesitation's slow-down is spread over, centred in double support."""
 
 
+@lru_cache(maxsize=16)
+def _phase_grid(cycles: int) -> np.ndarray:
+    """Phases 0…``cycles``, 64 per cycle, shape ``(64 · cycles + 1,)`` (read-only: made once per length)."""
+    grid = np.linspace(0.0, cycles, 64 * cycles + 1)
+    grid.flags.writeable = False
+    return grid
+
+
 def make_timeline(values: Mapping[str, float], timing: GaitTiming, cycles: int, fps: float,
                   variation: WalkVariation, rng: np.random.Generator) -> Timeline:
     """Gait phase per frame and the stride integral of a loop of ``cycles``.
@@ -161,7 +170,7 @@ def make_timeline(values: Mapping[str, float], timing: GaitTiming, cycles: int, 
     right heel strike, lasting up to 0.6 s × hesitation, during which the walker all but stops
     (feet planted, arms and trunk held).
     """
-    grid = np.linspace(0.0, cycles, 64 * cycles + 1)
+    grid = _phase_grid(cycles)
     time_noise = variation.cycle.integral(grid, TIME)
     time_grid = grid + time_noise
     time_grid *= cycles / time_grid[-1]

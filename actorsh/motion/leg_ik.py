@@ -74,6 +74,10 @@ def foot_rotation(yaw_deg: np.ndarray, pitch_deg: np.ndarray) -> np.ndarray:
     return result
 
 
+LONGEST = float(leg_length(np.array([1.0]))[0])
+"""Hip-to-ankle distance (cm) at 1° knee flexion: the IK's reach (the knee never fully locks)."""
+
+
 def two_bone_ik(hip: np.ndarray, ankle_target: np.ndarray, forward: np.ndarray) -> dict[str, np.ndarray]:
     """Analytic hip–knee–ankle IK in world space.
 
@@ -95,8 +99,7 @@ def two_bone_ik(hip: np.ndarray, ankle_target: np.ndarray, forward: np.ndarray) 
     """
     reach = ankle_target - hip
     distance = np.sqrt(np.add.reduce(reach * reach, axis=1))
-    longest = leg_length(np.full_like(distance, 1.0))  # the knee never fully locks
-    clamped = clamp(distance, abs(THIGH - SHANK) + 1.0, longest)
+    clamped = clamp(distance, abs(THIGH - SHANK) + 1.0, LONGEST)
     along = reach / distance[:, None]
     knee_dir = forward - np.add.reduce(forward * along, axis=1, keepdims=True) * along
     knee_dir /= np.sqrt(np.add.reduce(knee_dir * knee_dir, axis=1, keepdims=True))

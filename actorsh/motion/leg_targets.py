@@ -210,7 +210,7 @@ def leg_targets(
     frames = phase.shape[0]
     side_sign = np.repeat([1.0, -1.0], frames)  # +1 left, −1 right
     offset = np.repeat([0.0, 0.5], frames)  # the right leg's cycle starts half a cycle later
-    both = np.tile(phase, 2)
+    both = np.concatenate([phase, phase])
     sf = timing.speed_factor
     stance = timing.stance
     leg_phase = both - offset
@@ -224,7 +224,7 @@ def leg_targets(
     toe_off_pitch = float(clamp(40.0 + 24.0 * sf, 40.0, 72.0))
     yaw = side_sign * 7.0  # toe-out (foot progression angle, §1.2)
 
-    def flat_ankle(k: np.ndarray) -> np.ndarray:
+    def flat_ankle(k: np.ndarray, offset: np.ndarray, side_sign: np.ndarray) -> np.ndarray:
         # Footprint: the flat ankle lies under the hip at FOOT_UNDER_HIP of stance, the left
         # ones a little ahead or behind (the walker's step asymmetry), along the wandering path.
         under = k + offset + FOOT_UNDER_HIP * stance
@@ -233,11 +233,23 @@ def leg_targets(
         x = side_sign * width / 2.0 + path_offset(values, variation, under)
         return np.stack([x, np.full_like(z, skeleton.ANKLE_HEIGHT), z], axis=-1)
 
-    # The foot's heading (toe-out) on the floor; sole points in its (forward, up) plane.
-    forward = np.stack([np.sin(np.deg2rad(yaw)), np.zeros_like(yaw), np.cos(np.deg2rad(yaw))], axis=1)
-    current = flat_ankle(cycle)
-    heel_point = current + forward * ANKLE_TO_HEEL[2] + _UP * ANKLE_TO_HEEL[1]
-    ball_point = current + forward * ANKLE_TO_BALL[2] + _UP * ANKLE_TO_BALL[1]
+    # Each leg sets a footprint per cycle: the few footprints are laid once (flat ankle, the
+    # foot's toe-out heading on the floor, sole points in its (forward, up) plane), then
+    # looked up by every row.
+    print_cycle, print_side, print_of_row = _footprints(cycle.reshape(2, frames))
+    print_sign = np.array([1.0, -1.0])[print_side]
+    print_yaw = print_sign * 7.0
+    print_forward = np.stack([np.sin(np.deg2rad(print_yaw)), np.zeros_like(print_yaw), np.cos(np.deg2rad(print_yaw))], axis=1)
+    print_ankle = flat_ankle(print_cycle, np.array([0.0, 0.5])[print_side], print_sign)
+    print_ball = print_ankle + print_forward * ANKLE_TO_BALL[2] + _UP * ANKLE_TO_BALL[1]
+    prints = np.stack([
+        print_forward,
+        print_ankle,
+        print_ankle + print_forward * ANKLE_TO_HEEL[2] + _UP * ANKLE_TO_HEEL[1],
+        print_ball,
+        print_ball + print_forward * skeleton.TOE_OFFSET[2] + _UP * skeleton.TOE_OFFSET[1],
+    ], axis=1)[print_of_row]  # (2F, 5, 3)
+    forward, current, heel_point, ball_point, toe_tip = (prints[:, index] for index in range(5))
 
     # Roll-over: heel rocker (shorter when heavy: the foot slaps down), flat, forefoot.
     q = np.where(in_stance, u / stance, 1.0)
@@ -262,7 +274,7 @@ def leg_targets(
         ball_point=ball_point,
         strike_pitch=strike_pitch,
         toe_extension=np.where(in_stance, heel_up, 0.0),
-        toe_tip=ball_point + forward * skeleton.TOE_OFFSET[2] + _UP * skeleton.TOE_OFFSET[1],
+        toe_tip=toe_tip,
         rocker=rocker,
         stance=in_stance,
         leg_phase=u,
@@ -274,6 +286,30 @@ def leg_targets(
         toe_off_pitch=toe_off_pitch,
         ankle_goal=ankle_goal(sf, in_stance, np.where(in_stance, q, (u - stance) / (1.0 - stance))),
     )
+
+
+def _footprints(cycle: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The footprints of both legs and the footprint of every row.
+
+    Parameters
+    ----------
+    cycle : np.ndarray
+        Shape ``(2, F)``: each row's cycle index (whole numbers as floats), left leg then right.
+
+    Returns
+    -------
+    print_cycle, print_side : np.ndarray
+        Shape ``(P,)``: the cycle index and the leg (0 left, 1 right) of every footprint, each
+        leg's cycles from its first to its last.
+    print_of_row : np.ndarray
+        Shape ``(2F,)``: the footprint of each row (left rows, then right rows).
+    """
+    first, last = cycle.min(axis=1), cycle.max(axis=1)
+    counts = (last - first).astype(int) + 1
+    print_cycle = np.concatenate([np.arange(first[0], last[0] + 0.5), np.arange(first[1], last[1] + 0.5)])
+    print_side = np.repeat([0, 1], counts)
+    print_of_row = ((cycle - first[:, None]).astype(int) + np.array([[0], [counts[0]]])).reshape(-1)
+    return print_cycle, print_side, print_of_row
 
 
 def stance_knee(values: Mapping[str, float], timing: GaitTiming, q: np.ndarray) -> np.ndarray:

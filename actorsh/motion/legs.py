@@ -76,7 +76,7 @@ def leg_channels(
         ZXY channels, shape ``(N, 3)``, keyed by joint (``LeftUpLeg`` … ``RightToeBase``).
     """
     samples = root.shape[0]
-    hip = np.tile(root, (2, 1)) + hips
+    hip = np.concatenate([root, root]) + hips
     targets = raise_heels(targets, hip, fps)
     plan = swing_ankles(targets.stance, hip, targets.ankle, targets.stance_pitch, targets.toe_extension,
                         knee_peak, retraction)

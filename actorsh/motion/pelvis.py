@@ -42,6 +42,8 @@ TIPTOE_HEEL_UP = 55.0
 height: well short of the foot's range, so the toe rocker always has room."""
 HARD_KNEE = 2.5
 """The root never sits higher than every stance leg reaches with this knee flexion (°)."""
+HARD_KNEE_REACH = float(leg_length(np.array(HARD_KNEE)))
+"""Hip-to-ankle distance (cm) at :data:`HARD_KNEE`."""
 MAX_BOB_CM = 10.0
 """Largest vertical bob (cm) a walk may have: a bouncing, not a squatting walk."""
 
@@ -172,8 +174,8 @@ def _bridge_landings(height: np.ndarray) -> np.ndarray:
     inside = ~np.isfinite(height)
     if not np.any(inside) or np.all(inside):
         return height
-    tiled = np.tile(height, 3)
-    window = np.tile(inside, 3)
+    tiled = np.concatenate([height, height, height])
+    window = np.concatenate([inside, inside, inside])
     index = np.arange(3 * frames)
     before = np.maximum.accumulate(np.where(window, -1, index))
     after = np.minimum.accumulate(np.where(window, 3 * frames, index)[::-1])[::-1]
@@ -212,8 +214,8 @@ def _root_height(
     legs stacked (left, then right); ``root_x``, ``root_z`` and ``phase`` have shape ``(F,)``.
     """
     frames = root_x.shape[0]
-    hip_x = np.tile(root_x, 2) + hip_offsets[:, 0]
-    hip_z = np.tile(root_z, 2) + hip_offsets[:, 2]
+    hip_x = np.concatenate([root_x, root_x]) + hip_offsets[:, 0]
+    hip_z = np.concatenate([root_z, root_z]) + hip_offsets[:, 2]
 
     def height_for(rows: np.ndarray | slice, ankle: np.ndarray, reach: np.ndarray | float) -> np.ndarray:
         horizontal2 = (ankle[:, 0] - hip_x[rows]) ** 2 + (ankle[:, 2] - hip_z[rows]) ** 2
@@ -232,11 +234,11 @@ def _root_height(
             ankle = ankle.copy()
             ankle[free] = ankle_about_ball(targets.ball_point[free], targets.forward[free], raised)
             height[free] = height_for(free, ankle[free], leg_length(knee[free]))
-    straight = height_for(every, ankle, float(leg_length(np.array(HARD_KNEE))))
+    straight = height_for(every, ankle, HARD_KNEE_REACH)
     trailing = np.flatnonzero(targets.stance & ~targets.proposes)
     if trailing.size:
         tiptoe = ankle_about_ball(targets.ball_point[trailing], targets.forward[trailing], np.full(trailing.size, TIPTOE_HEEL_UP))
-        straight[trailing] = height_for(trailing, tiptoe, float(leg_length(np.array(HARD_KNEE))))
+        straight[trailing] = height_for(trailing, tiptoe, HARD_KNEE_REACH)
     natural = np.where(targets.proposes, height, np.inf).reshape(2, frames).min(axis=0)
     reach = np.where(targets.stance, straight, np.inf).reshape(2, frames).min(axis=0)
     natural = np.where(np.isfinite(natural), np.minimum(natural, reach), natural)
