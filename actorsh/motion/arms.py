@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Mapping
 import numpy as np
 
 from actorsh.motion import fourier
-from actorsh.motion.curves import channels_from_anatomical, clamp, energy_sharpness, sharpen
+from actorsh.motion.curves import channels_of_joints, clamp, energy_sharpness, sharpen
 
 from actorsh.motion.variation import ARM_PHASE, ARM_SIDE
 
@@ -89,7 +89,7 @@ def arm_channels(
              + ARM_SWING_CLEARANCE_DEG * max(values["arm_swing"] - 1.0, 0.0))
     gap = values["arm_out"] - floor
     held_out = floor + (gap if gap >= 2.0 else (gap + 2.0) ** 2 / 8.0 if gap > -2.0 else 0.0)
-    channels: dict[str, np.ndarray] = {}
+    angles: dict[str, dict[str, np.ndarray | float]] = {}
     for side, offset, side_scale in (("Left", 0.0, balance), ("Right", 0.5, 1.0 / balance)):
         side_phase = fourier.HarmonicBasis(sharpen(phase + offset + lag, sharp))
         flex_wave, abduction_wave, elbow_wave = fourier.oscillations(ARM_CURVES, side_phase)
@@ -100,13 +100,9 @@ def arm_channels(
             values["forearm_swing"] * arm_speed * side_scale
         )
         elbow = 4.0 + np.logaddexp(0.0, elbow - 4.0)  # soft floor: the elbow is never straight
-        angles: dict[str, dict[str, np.ndarray | float]] = {
-            "Shoulder": {"Z": 0.9 * raise_ + 0.6 * sf * np.cos(4.0 * np.pi * (phase - 0.2)),
-                         "Y": 0.6 * raise_ + 0.15 * lean + values["shoulder_forward"]},
-            "Arm": {"Y": flexion, "Z": 90.0 - abduction, "X": np.full(frames, 5.0)},
-            "ForeArm": {"Y": elbow},
-            "Hand": {"Z": 8.0 + 3.0 * flex_wave / 14.4},
-        }
-        for joint, joint_angles in angles.items():
-            channels[f"{side}{joint}"] = channels_from_anatomical(f"{side}{joint}", joint_angles, frames)
-    return channels
+        angles[f"{side}Shoulder"] = {"Z": 0.9 * raise_ + 0.6 * sf * np.cos(4.0 * np.pi * (phase - 0.2)),
+                                     "Y": 0.6 * raise_ + 0.15 * lean + values["shoulder_forward"]}
+        angles[f"{side}Arm"] = {"Y": flexion, "Z": 90.0 - abduction, "X": 5.0}
+        angles[f"{side}ForeArm"] = {"Y": elbow}
+        angles[f"{side}Hand"] = {"Z": 8.0 + 3.0 * flex_wave / 14.4}
+    return channels_of_joints(angles, frames)

@@ -11,6 +11,7 @@ sub-motion calls it; the sub-motions are :mod:`~actorsh.motion.pelvis`,
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Mapping
 
 import numpy as np
@@ -136,13 +137,58 @@ def channels_from_anatomical(joint: str, angles: Mapping[str, np.ndarray | float
     np.ndarray
         Shape ``(F, 3)``: channels in :data:`skeleton.CHANNEL_AXES` order (Z, X, Y), degrees.
     """
-    result = np.zeros((frames, 3))
-    for dof in _DOFS_OF_JOINT[joint]:
-        if dof.axis in angles:
-            value = angles[dof.axis]
-            if np.ndim(value) == 0:  # a constant: clip once, fill the column
-                angle: np.ndarray | float = float(soft_clip(np.array([float(value)]), dof.low, dof.high)[0])
-            else:
-                angle = soft_clip(np.asarray(value, dtype=float), dof.low, dof.high)
-            result[:, _AXIS_COLUMN[dof.axis]] = dof.sign * angle
+    return channels_of_joints({joint: angles}, frames)[joint]
+
+
+def channels_of_joints(angles: Mapping[str, Mapping[str, np.ndarray | float]], frames: int) -> dict[str, np.ndarray]:
+    """:func:`channels_from_anatomical` of several joints at once (one soft clip for all their DOFs).
+
+    Parameters
+    ----------
+    angles : Mapping[str, Mapping[str, np.ndarray | float]]
+        Per joint name, its anatomical angles keyed by axis, each of shape ``(F,)`` or a scalar.
+    frames : int
+        F.
+
+    Returns
+    -------
+    dict[str, np.ndarray]
+        Per joint, shape ``(F, 3)``: channels in :data:`skeleton.CHANNEL_AXES` order (Z, X, Y).
+    """
+    rows = [(joint, dof) for joint, joint_angles in angles.items() for dof in _DOFS_OF_JOINT[joint] if dof.axis in joint_angles]
+    matrix = np.empty((len(rows), frames))
+    for row, (joint, dof) in enumerate(rows):
+        matrix[row] = angles[joint][dof.axis]  # a scalar fills its row
+    low, high, sign = _dof_bounds(tuple(dof for _, dof in rows))
+    clipped = _soft_clip_rows(matrix, low, high) * sign
+    result = {joint: np.zeros((frames, 3)) for joint in angles}
+    for row, (joint, dof) in enumerate(rows):
+        result[joint][:, _AXIS_COLUMN[dof.axis]] = clipped[row]
+    return result
+
+
+@lru_cache(maxsize=64)
+def _dof_bounds(dofs: tuple[skeleton.Dof, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Ranges and signs of ``dofs``: ``low``, ``high`` of shape ``(D,)`` and ``sign`` ``(D, 1)`` (made once per set)."""
+    low = np.array([dof.low for dof in dofs], dtype=float)
+    high = np.array([dof.high for dof in dofs], dtype=float)
+    sign = np.array([[dof.sign] for dof in dofs], dtype=float)
+    for array in (low, high, sign):
+        array.flags.writeable = False
+    return low, high, sign
+
+
+def _soft_clip_rows(values: np.ndarray, low: np.ndarray, high: np.ndarray, knee: float = 4.0) -> np.ndarray:
+    """:func:`soft_clip` of each row of ``values`` ``(D, F)`` into its range ``low[d]…high[d]``, the same values.
+
+    Only the rows that reach into their shoulders are computed; ``values`` itself when none does.
+    """
+    margin = np.minimum(knee, (high - low) / 4.0)
+    inner_low, inner_high = low + margin, high - margin
+    outside = np.flatnonzero((values.min(axis=1) < inner_low) | (values.max(axis=1) > inner_high))
+    if outside.size == 0:
+        return values
+    result = values.copy()
+    for row in outside:
+        result[row] = soft_clip(values[row], float(low[row]), float(high[row]), knee)
     return result

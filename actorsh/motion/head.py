@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Mapping
 import numpy as np
 
 from actorsh.motion import skeleton
-from actorsh.motion.curves import channels_from_anatomical, clamp, smoothstep
+from actorsh.motion.curves import channels_of_joints, clamp, smoothstep
 from actorsh.motion.variation import HEAD_PITCH, HEAD_ROLL, HEAD_YAW
 
 if TYPE_CHECKING:
@@ -67,10 +67,7 @@ def head_channels(
         "X": 0.6 * head_pitch - 0.2 * lean + 0.6 * drift_pitch,
         "Y": -0.8 * trunk.thorax_yaw + glance + wobble * drifts[HEAD_YAW],
     }
-    channels = {
-        "Neck": channels_from_anatomical("Neck", neck, frames),
-        "Head": channels_from_anatomical("Head", head, frames),
-    }
+    channels = channels_of_joints({"Neck": neck, "Head": head}, frames)
     # Roll is not a walking-control DOF: written on the neck's Z channel (left up −, as the
     # spine's lateral bend), within ±15°.
     roll = STEP_ROLL_DEG * np.cos(2.0 * np.pi * (phase - 0.3)) + wobble * drifts[HEAD_ROLL]

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Mapping
 import numpy as np
 
 from actorsh.motion import fourier
-from actorsh.motion.curves import channels_from_anatomical, energy_sharpness, heel_impacts, sharpen
+from actorsh.motion.curves import channels_of_joints, energy_sharpness, heel_impacts, sharpen
 
 from actorsh.motion.variation import TRUNK_PITCH, TRUNK_ROLL
 
@@ -94,8 +94,5 @@ def trunk_motion(
     lean = values["trunk_lean"] + ROUNDING * values["shoulder_forward"]
     spine = {"X": 0.4 * lean + 0.4 * trunk_bob - pelvis.tilt, "Z": 0.4 * spine_bend, "Y": 0.4 * spine_yaw}
     chest = {"X": 0.6 * lean + 0.6 * trunk_bob, "Z": 0.6 * spine_bend, "Y": 0.6 * spine_yaw}
-    channels = {
-        "Spine": channels_from_anatomical("Spine", spine, frames),
-        "Chest": channels_from_anatomical("Chest", chest, frames),
-    }
+    channels = channels_of_joints({"Spine": spine, "Chest": chest}, frames)
     return TrunkMotion(channels=channels, thorax_yaw=thorax_yaw, bob=trunk_bob)
