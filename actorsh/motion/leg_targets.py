@@ -241,15 +241,12 @@ def leg_targets(
     print_yaw = print_sign * 7.0
     print_forward = np.stack([np.sin(np.deg2rad(print_yaw)), np.zeros_like(print_yaw), np.cos(np.deg2rad(print_yaw))], axis=1)
     print_ankle = flat_ankle(print_cycle, np.array([0.0, 0.5])[print_side], print_sign)
+    print_heel = print_ankle + print_forward * ANKLE_TO_HEEL[2] + _UP * ANKLE_TO_HEEL[1]
     print_ball = print_ankle + print_forward * ANKLE_TO_BALL[2] + _UP * ANKLE_TO_BALL[1]
-    prints = np.stack([
-        print_forward,
-        print_ankle,
-        print_ankle + print_forward * ANKLE_TO_HEEL[2] + _UP * ANKLE_TO_HEEL[1],
-        print_ball,
-        print_ball + print_forward * skeleton.TOE_OFFSET[2] + _UP * skeleton.TOE_OFFSET[1],
-    ], axis=1)[print_of_row]  # (2F, 5, 3)
-    forward, current, heel_point, ball_point, toe_tip = (prints[:, index] for index in range(5))
+    print_toe = print_ball + print_forward * skeleton.TOE_OFFSET[2] + _UP * skeleton.TOE_OFFSET[1]
+    forward, current, heel_point, ball_point, toe_tip = (
+        points[print_of_row] for points in (print_forward, print_ankle, print_heel, print_ball, print_toe)
+    )
 
     # Roll-over: heel rocker (shorter when heavy: the foot slaps down), flat, forefoot.
     q = np.where(in_stance, u / stance, 1.0)

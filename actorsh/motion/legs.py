@@ -85,11 +85,13 @@ def leg_channels(
     ankle = plan.ankle.copy()
     ankle[:, 1] += clearance_lift(plan.ankle, rotation, toe, ~plan.planned, plan.progress, fps)
     leg = two_bone_ik(hip, ankle, targets.forward)
-    # Thigh, shank and foot relative to their parents (pelvis, thigh, shank), in one product.
-    parents = np.stack([np.concatenate([pelvis_rot, pelvis_rot]), leg["thigh_rot"], leg["shank_rot"]])
-    children = np.stack([leg["thigh_rot"], leg["shank_rot"], rotation])
-    upleg, knee, foot = matrix_to_euler_zxy(np.swapaxes(parents, 2, 3) @ children)
-    per_joint = {"UpLeg": upleg, "Leg": knee, "Foot": foot, "ToeBase": np.zeros((2 * samples, 3))}
+    pelvis_both = np.concatenate([pelvis_rot, pelvis_rot])
+    per_joint = {
+        "UpLeg": matrix_to_euler_zxy(np.swapaxes(pelvis_both, 1, 2) @ leg["thigh_rot"]),
+        "Leg": matrix_to_euler_zxy(np.swapaxes(leg["thigh_rot"], 1, 2) @ leg["shank_rot"]),
+        "Foot": matrix_to_euler_zxy(np.swapaxes(leg["shank_rot"], 1, 2) @ rotation),
+        "ToeBase": np.zeros((2 * samples, 3)),
+    }
     per_joint["ToeBase"][:, 1] = -toe  # toes up is −X (skeleton sign)
     channels: dict[str, np.ndarray] = {}
     for index, side in enumerate(("Left", "Right")):
