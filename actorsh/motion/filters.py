@@ -79,7 +79,10 @@ def gaussian_smooth(values: np.ndarray, sigma: float, edges: str = "wrap") -> np
     # Pad each row by the kernel's radius (wrapped round, or its end samples held), then a
     # "valid" convolution per row gives one output per input sample.
     padded = _padded(samples, radius, edges)
-    return np.array([np.convolve(row, kernel, mode="valid") for row in padded]).reshape(samples.shape)
+    result = np.empty(samples.shape)
+    for row, padded_row in zip(result, padded):
+        row[:] = np.convolve(padded_row, kernel, mode="valid")
+    return result
 
 
 @lru_cache(maxsize=64)

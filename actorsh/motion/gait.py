@@ -274,7 +274,8 @@ def generate(
         euler[:, legs_idx] = unwrap_degrees(euler[:, legs_idx], axis=0)
 
     stance = targets.stance.reshape(2, n_frames).T
-    left_contact = np.flatnonzero(np.diff(np.floor(phase), prepend=-1.0) > 0)
+    cycle = np.floor(phase)
+    left_contact = np.flatnonzero(np.concatenate([cycle[:1] > -1.0, cycle[1:] > cycle[:-1]]))
     return Motion(
         euler=euler,
         root_positions=root,

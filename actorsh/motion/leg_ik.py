@@ -24,10 +24,11 @@ ANKLE_TO_HEEL = skeleton.HEEL_OFFSET
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise cross product of ``(F, 3)`` arrays (np.cross has a large fixed overhead)."""
-    return np.stack(
-        [a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]],
-        axis=1,
-    )
+    result = np.empty(a.shape)
+    result[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    result[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    result[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return result
 
 
 def leg_length(knee_deg: np.ndarray) -> np.ndarray:
@@ -112,6 +113,8 @@ def two_bone_ik(hip: np.ndarray, ankle_target: np.ndarray, forward: np.ndarray) 
 
     def bone_frame(down: np.ndarray) -> np.ndarray:
         up = -down / np.sqrt(np.add.reduce(down * down, axis=1, keepdims=True))
-        return np.stack([hinge, up, _cross(hinge, up)], axis=2)
+        frame = np.empty(down.shape + (3,))  # columns: hinge, up, hinge × up
+        frame[:, :, 0], frame[:, :, 1], frame[:, :, 2] = hinge, up, _cross(hinge, up)
+        return frame
 
     return {"thigh_rot": bone_frame(knee - hip), "shank_rot": bone_frame(ankle - knee)}

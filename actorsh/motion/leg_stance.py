@@ -205,10 +205,9 @@ def heel_for_dorsiflexion(hip: np.ndarray, ball: np.ndarray, forward: np.ndarray
 def _smooth_rows(values: np.ndarray, rows: np.ndarray, total: int, sigma: float) -> np.ndarray:
     """``values`` on ``rows`` (of ``total``, two legs stacked) smoothed in time within each leg,
     ``(len(rows),)``: a Gaussian of ``sigma`` samples normalised over the rows present."""
-    full, mask = np.zeros(total), np.zeros(total)
-    full[rows], mask[rows] = values, 1.0
-    smooth = gaussian_smooth(full.reshape(2, -1), sigma, edges="nearest").reshape(-1)
-    weight = gaussian_smooth(mask.reshape(2, -1), sigma, edges="nearest").reshape(-1)
+    both = np.zeros((2, total))  # the values and the mask, smoothed in one pass
+    both[0, rows], both[1, rows] = values, 1.0
+    smooth, weight = gaussian_smooth(both.reshape(4, -1), sigma, edges="nearest").reshape(2, -1)
     return smooth[rows] / np.maximum(weight[rows], 1e-9)
 
 

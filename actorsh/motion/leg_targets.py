@@ -208,12 +208,9 @@ def leg_targets(
         Rows ``(2F, …)``: left leg, then right leg.
     """
     frames = phase.shape[0]
-    side_sign = np.repeat([1.0, -1.0], frames)  # +1 left, −1 right
-    offset = np.repeat([0.0, 0.5], frames)  # the right leg's cycle starts half a cycle later
-    both = np.concatenate([phase, phase])
     sf = timing.speed_factor
     stance = timing.stance
-    leg_phase = both - offset
+    leg_phase = np.concatenate([phase, phase - 0.5])  # the right leg's cycle starts half a cycle later
     cycle = np.floor(leg_phase)
     u = leg_phase - cycle
     in_stance = u < stance
@@ -222,7 +219,7 @@ def leg_targets(
     # Foot pitch at heel strike (toe up) and the design's heel-up pitch at toe-off (§5.1).
     strike_pitch = float(clamp(6.0 + 14.0 * sf, 6.0, 24.0) * (1.0 - 0.4 * heaviness) * (0.7 + 0.3 * values["foot_lift"]))
     toe_off_pitch = float(clamp(40.0 + 24.0 * sf, 40.0, 72.0))
-    yaw = side_sign * 7.0  # toe-out (foot progression angle, §1.2)
+    yaw = np.repeat([7.0, -7.0], frames)  # toe-out (foot progression angle, §1.2), left then right
 
     def flat_ankle(k: np.ndarray, offset: np.ndarray, side_sign: np.ndarray) -> np.ndarray:
         # Footprint: the flat ankle lies under the hip at FOOT_UNDER_HIP of stance, the left

@@ -227,7 +227,7 @@ def _root_height(
     height = height_for(every, ankle, leg_length(knee))
     free = np.flatnonzero(targets.proposes & targets.heel_free)
     if free.size:
-        hip = np.column_stack([hip_x[free], height[free] + hip_offsets[free, 1], hip_z[free]])
+        hip = np.stack([hip_x[free], height[free] + hip_offsets[free, 1], hip_z[free]], axis=1)
         design = -targets.stance_pitch[free]
         raised = heel_for_dorsiflexion(hip, targets.ball_point[free], targets.forward[free], design)
         if np.any(raised > design + 1e-9):

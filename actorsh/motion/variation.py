@@ -55,14 +55,14 @@ class PeriodicNoise:
         self.cycles = cycles
         self.weights = weights  # (channels, n_freq)
         self.phases = phases
+        self.frequencies = np.arange(1, weights.shape[1] + 1)  # 1/loop, 2/loop, …
 
     def __call__(self, phase: np.ndarray, channel: int) -> np.ndarray:
         """Value of ``channel`` at gait ``phase`` (any shape)."""
         phase = np.asarray(phase, dtype=float)
         if self.weights.shape[1] == 0:
             return np.zeros_like(phase)
-        frequencies = np.arange(1, self.weights.shape[1] + 1)
-        angle = 2.0 * np.pi * phase[..., None] * frequencies / self.cycles + self.phases[channel]
+        angle = 2.0 * np.pi * phase[..., None] * self.frequencies / self.cycles + self.phases[channel]
         return np.add.reduce(self.weights[channel] * np.cos(angle), axis=-1)
 
     def all(self, phase: np.ndarray) -> np.ndarray:
@@ -71,8 +71,7 @@ class PeriodicNoise:
         channels = self.weights.shape[0]
         if self.weights.shape[1] == 0:
             return np.zeros((channels, phase.shape[0]))
-        frequencies = np.arange(1, self.weights.shape[1] + 1)
-        angle = 2.0 * np.pi * phase[:, None] * frequencies / self.cycles  # (F, K)
+        angle = 2.0 * np.pi * phase[:, None] * self.frequencies / self.cycles  # (F, K)
         # cos(a + p) = cos a cos p − sin a sin p
         return (self.weights * np.cos(self.phases)) @ np.cos(angle).T - (self.weights * np.sin(self.phases)) @ np.sin(angle).T
 
@@ -81,8 +80,7 @@ class PeriodicNoise:
         phase = np.asarray(phase, dtype=float)
         if self.weights.shape[1] == 0:
             return np.zeros_like(phase)
-        frequencies = np.arange(1, self.weights.shape[1] + 1)
-        omega = 2.0 * np.pi * frequencies / self.cycles
+        omega = 2.0 * np.pi * self.frequencies / self.cycles
         start = self.phases[channel]
         angle = phase[..., None] * omega + start
         return np.add.reduce(self.weights[channel] / omega * (np.sin(angle) - np.sin(start)), axis=-1)
