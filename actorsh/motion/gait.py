@@ -269,9 +269,10 @@ def generate(
     for joint_name, channels in leg_channels.items():
         euler[:, J[joint_name]] = channels
     # IK-derived channels can cross ±180° between frames; keep them continuous.
-    legs_idx = [J[name] for name in leg_channels]
-    if np.any(np.abs(np.diff(euler[:, legs_idx], axis=0)) > 180.0):
-        euler[:, legs_idx] = unwrap_degrees(euler[:, legs_idx], axis=0)
+    legs_idx = np.array([J[name] for name in leg_channels])
+    leg_block = euler[:, legs_idx]
+    if (np.abs(leg_block[1:] - leg_block[:-1]) > 180.0).any():
+        euler[:, legs_idx] = unwrap_degrees(leg_block, axis=0)
 
     stance = targets.stance.reshape(2, n_frames).T
     cycle = np.floor(phase)

@@ -13,6 +13,7 @@ import numpy as np
 
 from actorsh.motion import skeleton
 from actorsh.motion.curves import clamp
+from actorsh.motion.kinematics import row_dot
 
 THIGH = skeleton.THIGH_LENGTH
 SHANK = skeleton.SHANK_LENGTH
@@ -99,20 +100,20 @@ def two_bone_ik(hip: np.ndarray, ankle_target: np.ndarray, forward: np.ndarray) 
         X axis is the knee hinge and local −Y the bone direction (the rest pose's frame).
     """
     reach = ankle_target - hip
-    distance = np.sqrt(np.add.reduce(reach * reach, axis=1))
+    distance = np.sqrt(row_dot(reach, reach))
     clamped = clamp(distance, abs(THIGH - SHANK) + 1.0, LONGEST)
     along = reach / distance[:, None]
-    knee_dir = forward - np.add.reduce(forward * along, axis=1, keepdims=True) * along
-    knee_dir /= np.sqrt(np.add.reduce(knee_dir * knee_dir, axis=1, keepdims=True))
+    knee_dir = forward - row_dot(forward, along)[:, None] * along
+    knee_dir /= np.sqrt(row_dot(knee_dir, knee_dir))[:, None]
     cos_hip = (THIGH**2 + clamped**2 - SHANK**2) / (2.0 * THIGH * clamped)
     sin_hip = np.sqrt(clamp(1.0 - cos_hip**2, 0.0, 1.0))
     knee = hip + THIGH * (cos_hip[:, None] * along + sin_hip[:, None] * knee_dir)
     ankle = hip + clamped[:, None] * along
     hinge = _cross(knee_dir, along)
-    hinge /= np.sqrt(np.add.reduce(hinge * hinge, axis=1, keepdims=True))
+    hinge /= np.sqrt(row_dot(hinge, hinge))[:, None]
 
     def bone_frame(down: np.ndarray) -> np.ndarray:
-        up = -down / np.sqrt(np.add.reduce(down * down, axis=1, keepdims=True))
+        up = -down / np.sqrt(row_dot(down, down))[:, None]
         frame = np.empty(down.shape + (3,))  # columns: hinge, up, hinge × up
         frame[:, :, 0], frame[:, :, 1], frame[:, :, 2] = hinge, up, _cross(hinge, up)
         return frame

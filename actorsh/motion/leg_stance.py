@@ -30,6 +30,7 @@ import numpy as np
 from actorsh.motion import skeleton
 from actorsh.motion.curves import clamp, smoothstep
 from actorsh.motion.filters import gaussian_smooth
+from actorsh.motion.kinematics import row_dot
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, leg_length
 from actorsh.motion.leg_swing import knee_from_length
 from actorsh.motion.leg_targets import CARRY_UNTIL, LegTargets
@@ -91,11 +92,11 @@ def heel_for_reach(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee
     have leading axes (several knees per row: shape ``(..., N)``).
     """
     offset = hip - pivot
-    along = np.add.reduce(offset * forward, axis=1)
+    along = row_dot(offset, forward)
     up = offset[:, 1]
     rho = np.maximum(np.hypot(along, up), 1e-9)
     reach = leg_length(knee_deg)
-    cosine = (np.add.reduce(offset * offset, axis=1) + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
+    cosine = (row_dot(offset, offset) + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
     direction = np.arctan2(up, along) + np.arccos(clamp(cosine, -1.0, 1.0))
     return np.rad2deg(angle - direction)
 
@@ -108,12 +109,12 @@ def stance_dorsiflexion(hip: np.ndarray, ankle: np.ndarray, forward: np.ndarray,
     pitch is the dorsiflexion. Sideways offsets of the hip change it by well under a degree.
     """
     line = hip - ankle
-    return _dorsiflexion(line, np.sqrt(np.add.reduce(line * line, axis=-1)), forward, heel_up)
+    return _dorsiflexion(line, np.sqrt(row_dot(line, line)), forward, heel_up)
 
 
 def _dorsiflexion(line: np.ndarray, distance: np.ndarray, forward: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
     """:func:`stance_dorsiflexion` from the ankle→hip ``line`` ``(..., N, 3)`` and its length ``(..., N)``."""
-    along = np.add.reduce(line * forward, axis=-1)
+    along = row_dot(line, forward)
     thigh, shank = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
     cos_angle = clamp((shank**2 + distance**2 - thigh**2) / (2.0 * shank * distance), -1.0, 1.0)
     lean = np.arctan2(along, line[..., 1]) + np.arccos(cos_angle)
@@ -138,7 +139,7 @@ def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndar
     def pose(heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         # Knee and ankle at heel-up pitches of shape (..., N): one pass for every leading axis.
         line = hip - ankle_about_ball(pivot, forward, heel_up)
-        distance = np.sqrt(np.add.reduce(line * line, axis=-1))
+        distance = np.sqrt(row_dot(line, line))
         return knee_from_length(distance), _dorsiflexion(line, distance, forward, heel_up)
 
     def cost(knee: np.ndarray, ankle: np.ndarray) -> np.ndarray:
@@ -234,7 +235,7 @@ def raise_heels(targets: LegTargets, hip: np.ndarray, fps: float) -> LegTargets:
     ball, forward = targets.ball_point[rows].copy(), targets.forward[rows]
     late = ~targets.proposes[rows]
     heel_up = design.copy()
-    if np.any(late):
+    if late.any():
         # In late stance the knee follows its curve: the heel goes where that puts the ankle,
         # taking over from the design over REACH_BLEND of a cycle. In the toe rocker the
         # ball rises on its arc about the toe tip at a steady rate while it does.
@@ -242,7 +243,7 @@ def raise_heels(targets: LegTargets, hip: np.ndarray, fps: float) -> LegTargets:
         pivot = targets.ball_point[t].copy()
         roll = ROCKER_TOE_LIFT * targets.rocker[t]
         rocking = roll > 0.0
-        if np.any(rocking):
+        if rocking.any():
             r = t[rocking]
             pivot[rocking] = _in_plane(targets.toe_tip[r], targets.forward[r], TOE_LEVER,
                                        TOE_ANGLE - np.deg2rad(roll[rocking]))
@@ -265,7 +266,7 @@ def raise_heels(targets: LegTargets, hip: np.ndarray, fps: float) -> LegTargets:
         toe_roll = np.zeros(rows.size)
     # Only a foot still near flat can over-dorsiflex (a raised heel has already taken the lean).
     flat = heel_up < DORSIFLEXION_COMFORT
-    if np.any(flat):
+    if flat.any():
         heel_up[flat] = heel_for_dorsiflexion(hip[rows[flat]], ball[flat], forward[flat], heel_up[flat])
     ankle, pitch, toe = targets.ankle.copy(), targets.stance_pitch.copy(), targets.toe_extension.copy()
     ball_point = targets.ball_point.copy()

@@ -26,6 +26,7 @@ import numpy as np
 
 from actorsh.motion import skeleton
 from actorsh.motion.curves import clamp, smoothstep
+from actorsh.motion.kinematics import row_dot
 from actorsh.motion.leg_ik import leg_length
 
 THIGH, SHANK = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
@@ -136,7 +137,7 @@ def swing_ankles(
     rows = stance.shape[0]
     n = rows // 2
     offset = hip - ankle  # hip relative to the ankle; its reverse is the leg's vector
-    distance = np.sqrt(np.add.reduce(offset * offset, axis=1))
+    distance = np.sqrt(row_dot(offset, offset))
     knee = knee_from_length(distance)
     incline = np.arctan2(-offset[:, 2], offset[:, 1])  # hip→ankle from straight down, forward +
     thigh = incline + hip_angle(knee)
@@ -157,7 +158,7 @@ def swing_ankles(
     start_pitch = np.zeros(rows)
     start_toe = np.zeros(rows)
     start_shank = np.zeros(rows)
-    if not np.any(planned):
+    if not planned.any():
         return SwingPlan(result_ankle, progress, shank_pitch, start_pitch, start_toe, start_shank, planned)
 
     i = np.flatnonzero(planned)

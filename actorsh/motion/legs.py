@@ -146,7 +146,7 @@ MAX_TOE_UP = 15.0
 def _spread(deficit: np.ndarray, fps: float) -> np.ndarray:
     """A deficit ``(2N,)`` spread in time per leg (max filter, then Gaussian, circular), with a
     small margin that fades out for tiny lifts; never below the deficit itself."""
-    if not np.any(deficit > 0.0):
+    if not (deficit > 0.0).any():
         return deficit
     width = max(3, int(round(0.08 * fps)))
     spread = running_maximum(deficit.reshape(2, -1), width)
@@ -198,14 +198,14 @@ def clearance_lift(
     toe_y = ball[:, 1] + np.einsum("fj,j->f", toe_rot[:, 1], skeleton.TOE_OFFSET)
     per_leg = ball[:, [0, 2]].reshape(2, -1, 2)
     velocity = row_gradient(per_leg)
-    speed = np.sqrt(np.add.reduce(velocity * velocity, axis=2)).reshape(-1) * fps / 100.0  # m/s
+    speed = np.sqrt(velocity[..., 0] * velocity[..., 0] + velocity[..., 1] * velocity[..., 1]).reshape(-1) * fps / 100.0  # m/s
     swinging = ~in_stance
     low_ball = np.where(swinging & (speed > 0.3), np.maximum(BALL_CLEARANCE - ball[:, 1], 0.0), 0.0)
     # The heel is landing in the second half of swing: its margin shrinks from 0.5 cm to 0.
     landing = 1.0 - smoothstep((swing_progress - 0.5) / 0.4)
     low_sole = np.where(swinging, np.maximum(np.maximum(0.5 * landing - heel_y, 0.5 - toe_y), 0.0), 0.0)
     below = np.where(swinging, np.maximum(-np.minimum(heel_y, toe_y), 0.0), 0.0)  # never under the floor
-    if not (np.any(low_ball > 0.0) or np.any(low_sole > 0.0) or np.any(below > 0.0)):
+    if not ((low_ball > 0.0).any() or (low_sole > 0.0).any() or (below > 0.0).any()):
         return np.zeros(ankle.shape[0])
     # The ball must stay clear while it moves, up to the last frames; the sole margins fade
     # over the last quarter of swing (the foot is landing).

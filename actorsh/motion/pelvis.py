@@ -172,7 +172,7 @@ def _bridge_landings(height: np.ndarray) -> np.ndarray:
     """
     frames = height.shape[0]
     inside = ~np.isfinite(height)
-    if not np.any(inside) or np.all(inside):
+    if not inside.any() or inside.all():
         return height
     tiled = np.concatenate([height, height, height])
     window = np.concatenate([inside, inside, inside])
@@ -230,7 +230,7 @@ def _root_height(
         hip = np.stack([hip_x[free], height[free] + hip_offsets[free, 1], hip_z[free]], axis=1)
         design = -targets.stance_pitch[free]
         raised = heel_for_dorsiflexion(hip, targets.ball_point[free], targets.forward[free], design)
-        if np.any(raised > design + 1e-9):
+        if (raised > design + 1e-9).any():
             ankle = ankle.copy()
             ankle[free] = ankle_about_ball(targets.ball_point[free], targets.forward[free], raised)
             height[free] = height_for(free, ankle[free], leg_length(knee[free]))
