@@ -89,20 +89,22 @@ def arm_channels(
              + ARM_SWING_CLEARANCE_DEG * max(values["arm_swing"] - 1.0, 0.0))
     gap = values["arm_out"] - floor
     held_out = floor + (gap if gap >= 2.0 else (gap + 2.0) ** 2 / 8.0 if gap > -2.0 else 0.0)
+    # Both arms at once: rows left, right (the right arm half a cycle later, its scale the inverse).
+    side_scale = np.stack([balance, 1.0 / balance])  # (2, F)
+    side_phase = fourier.HarmonicBasis(sharpen(phase + np.array([[0.0], [0.5]]) + lag, sharp))
+    flex_wave, abduction_wave, elbow_wave = fourier.oscillations(ARM_CURVES, side_phase)  # (2, F) each
+    swing = values["arm_swing"] * arm_speed * side_scale * amplitude_noise
+    flexion = -5.0 + 0.8 * chest_pitch + flex_wave * swing
+    abduction = held_out + 0.3 * abduction_wave * swing
+    elbow = values["elbow_flexion"] + elbow_wave * (values["forearm_swing"] * arm_speed * side_scale)
+    elbow = 4.0 + np.logaddexp(0.0, elbow - 4.0)  # soft floor: the elbow is never straight
+    hand = 8.0 + 3.0 * flex_wave / 14.4
+    shrug = {"Z": 0.9 * raise_ + 0.6 * sf * np.cos(4.0 * np.pi * (phase - 0.2)),
+             "Y": 0.6 * raise_ + 0.15 * lean + values["shoulder_forward"]}
     angles: dict[str, dict[str, np.ndarray | float]] = {}
-    for side, offset, side_scale in (("Left", 0.0, balance), ("Right", 0.5, 1.0 / balance)):
-        side_phase = fourier.HarmonicBasis(sharpen(phase + offset + lag, sharp))
-        flex_wave, abduction_wave, elbow_wave = fourier.oscillations(ARM_CURVES, side_phase)
-        swing = values["arm_swing"] * arm_speed * side_scale * amplitude_noise
-        flexion = -5.0 + 0.8 * chest_pitch + flex_wave * swing
-        abduction = held_out + 0.3 * abduction_wave * swing
-        elbow = values["elbow_flexion"] + elbow_wave * (
-            values["forearm_swing"] * arm_speed * side_scale
-        )
-        elbow = 4.0 + np.logaddexp(0.0, elbow - 4.0)  # soft floor: the elbow is never straight
-        angles[f"{side}Shoulder"] = {"Z": 0.9 * raise_ + 0.6 * sf * np.cos(4.0 * np.pi * (phase - 0.2)),
-                                     "Y": 0.6 * raise_ + 0.15 * lean + values["shoulder_forward"]}
-        angles[f"{side}Arm"] = {"Y": flexion, "Z": 90.0 - abduction, "X": 5.0}
-        angles[f"{side}ForeArm"] = {"Y": elbow}
-        angles[f"{side}Hand"] = {"Z": 8.0 + 3.0 * flex_wave / 14.4}
+    for index, side in enumerate(("Left", "Right")):
+        angles[f"{side}Shoulder"] = shrug
+        angles[f"{side}Arm"] = {"Y": flexion[index], "Z": 90.0 - abduction[index], "X": 5.0}
+        angles[f"{side}ForeArm"] = {"Y": elbow[index]}
+        angles[f"{side}Hand"] = {"Z": hand[index]}
     return channels_of_joints(angles, frames)

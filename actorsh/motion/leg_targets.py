@@ -253,18 +253,20 @@ def leg_targets(
     # Pre-swing (the last TOE_ROCKER_S): the foot and the locked toes roll about the toe tips.
     rocker_span = min(0.4, TOE_ROCKER_S / (stance * timing.stride_time))  # fraction of stance
     rocker = np.where(in_stance, clamp((q - 1.0 + rocker_span) / rocker_span, 0.0, 1.0), 0.0)
-    pitch = np.where(q < q_flat, strike_pitch * (1.0 - smoothstep(q / q_flat)), -heel_up)
+    on_heel = q < q_flat  # the heel rocker
+    pitch = np.where(on_heel, strike_pitch * (1.0 - smoothstep(q / q_flat)), -heel_up)
     # Pitch (toe up +) turns the foot about the pivot in its (forward, up) plane.
     turn = np.deg2rad(pitch)
-    heel_pivot = np.where((q < q_flat)[:, None], heel_point, ball_point)
-    lever = np.where(q < q_flat, _HEEL_LEVER, _BALL_LEVER)
-    angle = np.where(q < q_flat, _HEEL_ANGLE, _BALL_ANGLE) + turn
+    heel_pivot = np.where(on_heel[:, None], heel_point, ball_point)
+    lever = np.where(on_heel, _HEEL_LEVER, _BALL_LEVER)
+    angle = np.where(on_heel, _HEEL_ANGLE, _BALL_ANGLE) + turn
     rolled = heel_pivot + lever[:, None] * (np.cos(angle)[:, None] * forward + np.sin(angle)[:, None] * _UP)
-    ankle = np.where(((q < q_flat) | (heel_up > 0.0))[:, None], rolled, current)
+    ankle = np.where((on_heel | (heel_up > 0.0))[:, None], rolled, current)
+    swing_progress = (u - stance) / (1.0 - stance)  # meaningful in swing rows only
     return LegTargets(
         ankle=ankle,
         stance_pitch=np.where(in_stance, pitch, 0.0),
-        heel_free=in_stance & (q >= q_flat),
+        heel_free=in_stance & ~on_heel,
         ball_point=ball_point,
         strike_pitch=strike_pitch,
         toe_extension=np.where(in_stance, heel_up, 0.0),
@@ -272,13 +274,13 @@ def leg_targets(
         rocker=rocker,
         stance=in_stance,
         leg_phase=u,
-        swing=np.where(in_stance, 0.0, (u - stance) / (1.0 - stance)),
+        swing=np.where(in_stance, 0.0, swing_progress),
         knee_target=np.where(in_stance, stance_knee(values, timing, q), np.nan),
         proposes=in_stance & (u < CARRY_UNTIL),
         forward=forward,
         yaw=yaw,
         toe_off_pitch=toe_off_pitch,
-        ankle_goal=ankle_goal(sf, in_stance, np.where(in_stance, q, (u - stance) / (1.0 - stance))),
+        ankle_goal=ankle_goal(sf, in_stance, np.where(in_stance, q, swing_progress)),
     )
 
 
