@@ -113,6 +113,7 @@ _AXIS_COLUMN: dict[str, int] = {axis: skeleton.CHANNEL_AXES.index(axis) for axis
 _DOFS_OF_JOINT: dict[str, list[skeleton.Dof]] = {
     joint.name: [dof for dof in skeleton.DOFS if dof.joint == joint.name] for joint in skeleton.JOINTS
 }
+_DOF_BY_AXIS: dict[tuple[str, str], skeleton.Dof] = {(dof.joint, dof.axis): dof for dof in skeleton.DOFS}
 
 
 def channels_from_anatomical(joint: str, angles: Mapping[str, np.ndarray | float], frames: int) -> np.ndarray:
@@ -159,7 +160,7 @@ def channels_of_joints(angles: Mapping[str, Mapping[str, np.ndarray | float]], f
     matrix = np.empty((len(rows), frames))
     for row, (joint, dof) in enumerate(rows):
         matrix[row] = angles[joint][dof.axis]  # a scalar fills its row
-    low, high, sign = _dof_bounds(tuple(dof for _, dof in rows))
+    low, high, sign = _dof_bounds(tuple((joint, dof.axis) for joint, dof in rows))
     clipped = _soft_clip_rows(matrix, low, high) * sign
     result = {joint: np.zeros((frames, 3)) for joint in angles}
     for row, (joint, dof) in enumerate(rows):
@@ -168,8 +169,10 @@ def channels_of_joints(angles: Mapping[str, Mapping[str, np.ndarray | float]], f
 
 
 @lru_cache(maxsize=64)
-def _dof_bounds(dofs: tuple[skeleton.Dof, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Ranges and signs of ``dofs``: ``low``, ``high`` of shape ``(D,)`` and ``sign`` ``(D, 1)`` (made once per set)."""
+def _dof_bounds(keys: tuple[tuple[str, str], ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Ranges and signs of the DOFs ``(joint, axis)``: ``low``, ``high`` of shape ``(D,)`` and ``sign``
+    ``(D, 1)`` (made once per set; keyed by names, which hash faster than the DOFs)."""
+    dofs = [_DOF_BY_AXIS[key] for key in keys]
     low = np.array([dof.low for dof in dofs], dtype=float)
     high = np.array([dof.high for dof in dofs], dtype=float)
     sign = np.array([[dof.sign] for dof in dofs], dtype=float)

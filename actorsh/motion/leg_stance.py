@@ -148,7 +148,8 @@ def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndar
     # The cost can be flat and have two dips where the goals cannot both be met: start each
     # row from the best of a coarse grid of pitches (and ``start``), then refine.
     count = start.shape[0]
-    candidates = np.concatenate([start[None, :], np.repeat(HEEL_GRID[:, None], count, axis=1)])
+    candidates = np.empty((1 + HEEL_GRID.size, count))
+    candidates[0], candidates[1:] = start, HEEL_GRID[:, None]
     knees, ankles = pose(candidates)
     costs = cost(knees, ankles)
     best = np.argmin(costs, axis=0)
