@@ -38,8 +38,6 @@ from actorsh.motion.kinematics import euler_to_matrix, unwrap_degrees
 from actorsh.motion.params import make_params
 from actorsh.motion.variation import AMPLITUDE, LENGTH, TIME, WalkVariation, draw_variation
 
-J = skeleton.JOINT_INDEX
-
 
 @dataclass(frozen=True)
 class GaitTiming:
@@ -262,17 +260,13 @@ def generate(
     leg_channels = {name: channels[1 : n_frames + 1] for name, channels in leg_ext.items()}
     root[:, 2] -= root[0, 2]  # start at the origin; angles are unaffected
 
-    euler = np.zeros((n_frames, len(skeleton.JOINTS), 3))
-    euler[:, J["Hips"]] = hips_channels
-    for joint_name, channels in upper.items():
-        euler[:, J[joint_name]] = channels
-    for joint_name, channels in leg_channels.items():
-        euler[:, J[joint_name]] = channels
     # IK-derived channels can cross ±180° between frames; keep them continuous.
-    legs_idx = np.array([J[name] for name in leg_channels])
-    leg_block = euler[:, legs_idx]
+    leg_block = np.stack(list(leg_channels.values()), axis=1)  # (F, 8, 3)
     if (np.abs(leg_block[1:] - leg_block[:-1]) > 180.0).any():
-        euler[:, legs_idx] = unwrap_degrees(leg_block, axis=0)
+        leg_block = unwrap_degrees(leg_block, axis=0)
+    by_joint = {"Hips": hips_channels, **upper, **{name: leg_block[:, index] for index, name in enumerate(leg_channels)}}
+    no_channels = np.zeros((n_frames, 3))
+    euler = np.stack([by_joint.get(joint.name, no_channels) for joint in skeleton.JOINTS], axis=1)
 
     stance = targets.stance.reshape(2, n_frames).T
     cycle = np.floor(phase)
