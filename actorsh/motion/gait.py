@@ -25,6 +25,7 @@ are periodic over the loop, so the last frame flows into the first. See
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Mapping
@@ -33,7 +34,7 @@ import numpy as np
 
 from actorsh.errors import UsageError
 from actorsh.motion import arms, head, leg_targets, legs, pelvis, skeleton, trunk
-from actorsh.motion.curves import clamp, smoothstep
+from actorsh.motion.curves import smoothstep
 from actorsh.motion.kinematics import euler_to_matrix, unwrap_degrees
 from actorsh.motion.params import make_params
 from actorsh.motion.variation import AMPLITUDE, LENGTH, TIME, WalkVariation, draw_variation
@@ -65,16 +66,20 @@ def gait_timing(params: Mapping[str, float]) -> GaitTiming:
     """
     speed = params["speed"]
     ratio_m = params["walk_ratio"] / 100.0
-    cadence = float(np.sqrt(60.0 * speed / ratio_m))
-    stance = float(np.interp(speed, [0.3, 0.8, 1.35, 2.0], [0.68, 0.63, 0.60, 0.56]))
+    cadence = math.sqrt(60.0 * speed / ratio_m)
+    stance = float(np.interp(speed, _STANCE_SPEEDS, _STANCE_FRACTIONS))
     return GaitTiming(
         speed=speed,
         cadence=cadence,
         step_length=ratio_m * cadence,
         stride_time=120.0 / cadence,
         stance=stance,
-        speed_factor=float(clamp(speed / 1.35, 0.3, 1.5)),
+        speed_factor=min(max(speed / 1.35, 0.3), 1.5),
     )
+
+
+_STANCE_SPEEDS = np.array([0.3, 0.8, 1.35, 2.0])
+_STANCE_FRACTIONS = np.array([0.68, 0.63, 0.60, 0.56])
 
 
 @dataclass

@@ -42,7 +42,7 @@ def periodic_pink_noise(
     frequencies = np.arange(1, n_freq + 1)
     amplitude = 1.0 / np.sqrt(frequencies)  # power ∝ 1/f
     phases = rng.uniform(0.0, 2.0 * np.pi, size=(channels, n_freq))
-    weights = rng.normal(1.0, 0.25, size=(channels, n_freq)).clip(0.3, None) * amplitude
+    weights = np.maximum(rng.normal(1.0, 0.25, size=(channels, n_freq)), 0.3) * amplitude
     # Sum of sinusoids with amplitudes w has variance Σ w²/2: rescale to the requested std.
     weights *= std / np.sqrt(0.5 * np.add.reduce(weights**2, axis=1, keepdims=True))
     return PeriodicNoise(cycles, weights, phases)
