@@ -156,7 +156,8 @@ def channels_of_joints(angles: Mapping[str, Mapping[str, np.ndarray | float]], f
     dict[str, np.ndarray]
         Per joint, shape ``(F, 3)``: channels in :data:`skeleton.CHANNEL_AXES` order (Z, X, Y).
     """
-    rows = [(joint, dof) for joint, joint_angles in angles.items() for dof in _DOFS_OF_JOINT[joint] if dof.axis in joint_angles]
+    rows = [(joint, dof) for joint, joint_angles in angles.items()
+            for dof in _DOFS_OF_JOINT[joint] if dof.axis in joint_angles]
     matrix = np.empty((len(rows), frames))
     for row, (joint, dof) in enumerate(rows):
         matrix[row] = angles[joint][dof.axis]  # a scalar fills its row

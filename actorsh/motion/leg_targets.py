@@ -236,7 +236,8 @@ def leg_targets(
     print_cycle, print_side, print_of_row = _footprints(cycle.reshape(2, frames))
     print_sign = np.array([1.0, -1.0])[print_side]
     print_yaw = print_sign * 7.0
-    print_forward = np.stack([np.sin(np.deg2rad(print_yaw)), np.zeros_like(print_yaw), np.cos(np.deg2rad(print_yaw))], axis=1)
+    yaw_rad = np.deg2rad(print_yaw)
+    print_forward = np.stack([np.sin(yaw_rad), np.zeros_like(yaw_rad), np.cos(yaw_rad)], axis=1)
     print_ankle = flat_ankle(print_cycle, np.array([0.0, 0.5])[print_side], print_sign)
     print_heel = print_ankle + print_forward * ANKLE_TO_HEEL[2] + _UP * ANKLE_TO_HEEL[1]
     print_ball = print_ankle + print_forward * ANKLE_TO_BALL[2] + _UP * ANKLE_TO_BALL[1]

@@ -198,7 +198,8 @@ def clearance_lift(
     toe_y = ball[:, 1] + np.einsum("fj,j->f", toe_rot[:, 1], skeleton.TOE_OFFSET)
     per_leg = ball[:, [0, 2]].reshape(2, -1, 2)
     velocity = row_gradient(per_leg)
-    speed = np.sqrt(velocity[..., 0] * velocity[..., 0] + velocity[..., 1] * velocity[..., 1]).reshape(-1) * fps / 100.0  # m/s
+    step_x, step_z = velocity[..., 0], velocity[..., 1]
+    speed = np.sqrt(step_x * step_x + step_z * step_z).reshape(-1) * fps / 100.0  # m/s
     swinging = ~in_stance
     low_ball = np.where(swinging & (speed > 0.3), np.maximum(BALL_CLEARANCE - ball[:, 1], 0.0), 0.0)
     # The heel is landing in the second half of swing: its margin shrinks from 0.5 cm to 0.
