@@ -189,7 +189,7 @@ def _soft_clip_rows(values: np.ndarray, low: np.ndarray, high: np.ndarray, knee:
     """
     margin = np.minimum(knee, (high - low) / 4.0)
     inner_low, inner_high = low + margin, high - margin
-    outside = np.flatnonzero((values.min(axis=1) < inner_low) | (values.max(axis=1) > inner_high))
+    outside = ((values.min(axis=1) < inner_low) | (values.max(axis=1) > inner_high)).nonzero()[0]
     if outside.size == 0:
         return values
     result = values.copy()

@@ -275,7 +275,7 @@ def generate(
 
     stance = targets.stance.reshape(2, n_frames).T
     cycle = np.floor(phase)
-    left_contact = np.flatnonzero(np.concatenate([cycle[:1] > -1.0, cycle[1:] > cycle[:-1]]))
+    left_contact = np.concatenate([cycle[:1] > -1.0, cycle[1:] > cycle[:-1]]).nonzero()[0]
     return Motion(
         euler=euler,
         root_positions=root,

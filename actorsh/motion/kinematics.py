@@ -96,11 +96,11 @@ def matrix_to_euler_zxy(matrix: np.ndarray) -> np.ndarray:
     """
     # R = Rz Rx Ry: R[2,1] = sin x, R[0,1] = -sin z cos x, R[1,1] = cos z cos x,
     # R[2,0] = -cos x sin y, R[2,2] = cos x cos y.
-    sin_x = clamp(matrix[..., 2, 1], -1.0, 1.0)
-    x = np.arcsin(sin_x)
-    z = np.arctan2(-matrix[..., 0, 1], matrix[..., 1, 1])
-    y = np.arctan2(-matrix[..., 2, 0], matrix[..., 2, 2])
-    return np.rad2deg(np.stack([z, x, y], axis=-1))
+    angles = np.empty(matrix.shape[:-2] + (3,))
+    angles[..., 0] = np.arctan2(-matrix[..., 0, 1], matrix[..., 1, 1])  # z
+    angles[..., 1] = np.arcsin(clamp(matrix[..., 2, 1], -1.0, 1.0))  # x
+    angles[..., 2] = np.arctan2(-matrix[..., 2, 0], matrix[..., 2, 2])  # y
+    return np.rad2deg(angles, out=angles)
 
 
 def unwrap_degrees(angles_deg: np.ndarray, axis: int = 0) -> np.ndarray:

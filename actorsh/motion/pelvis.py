@@ -179,7 +179,7 @@ def _bridge_landings(height: np.ndarray) -> np.ndarray:
     index = np.arange(3 * frames)
     before = np.maximum.accumulate(np.where(window, -1, index))
     after = np.minimum.accumulate(np.where(window, 3 * frames, index)[::-1])[::-1]
-    rows = np.flatnonzero(window[frames : 2 * frames]) + frames
+    rows = window[frames : 2 * frames].nonzero()[0] + frames
     a, b = before[rows], after[rows]
     span = (b - a).astype(float)
     t = (rows - a) / span
@@ -225,7 +225,7 @@ def _root_height(
     ankle = targets.ankle
     knee = np.where(targets.stance, targets.knee_target, 0.0)
     height = height_for(every, ankle, leg_length(knee))
-    free = np.flatnonzero(targets.proposes & targets.heel_free)
+    free = (targets.proposes & targets.heel_free).nonzero()[0]
     if free.size:
         hip = np.stack([hip_x[free], height[free] + hip_offsets[free, 1], hip_z[free]], axis=1)
         design = -targets.stance_pitch[free]
@@ -235,7 +235,7 @@ def _root_height(
             ankle[free] = ankle_about_ball(targets.ball_point[free], targets.forward[free], raised)
             height[free] = height_for(free, ankle[free], leg_length(knee[free]))
     straight = height_for(every, ankle, HARD_KNEE_REACH)
-    trailing = np.flatnonzero(targets.stance & ~targets.proposes)
+    trailing = (targets.stance & ~targets.proposes).nonzero()[0]
     if trailing.size:
         tiptoe = ankle_about_ball(targets.ball_point[trailing], targets.forward[trailing], np.full(trailing.size, TIPTOE_HEEL_UP))
         straight[trailing] = height_for(trailing, tiptoe, HARD_KNEE_REACH)
