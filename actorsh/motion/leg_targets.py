@@ -139,7 +139,8 @@ class LegTargets:
         n = self.stance.shape[0] // 2
 
         def cut(array: np.ndarray) -> np.ndarray:
-            return np.concatenate([array[start:stop], array[n + start : n + stop]])
+            rest = array.shape[1:]
+            return array.reshape((2, n) + rest)[:, start:stop].reshape((-1,) + rest)  # each leg's rows
 
         return replace(self, **{name: cut(getattr(self, name)) for name in _ROW_FIELDS})
 
