@@ -9,8 +9,9 @@ Run once per tree, then compare::
 ``dump`` generates, for ``--count`` random parameter vectors
 (``params.random_params(np.random.default_rng(0))``, seed = index), the walk at 4 s / 60 fps,
 2 cycles / 30 fps and 2 cycles / 100 fps, plus the default walk, and saves every channel, the
-root path, the phase and the stance flags. ``compare`` prints the largest absolute difference
-per quantity and exits 1 if any exceeds ``--tolerance`` (degrees / cm) or a frame count differs.
+root path, the phase, the stance flags and the cycle starts. ``compare`` prints the largest
+absolute difference per quantity (0 everywhere: bit-identical) and exits 1 if any exceeds
+``--tolerance`` (degrees / cm) or a frame count differs.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from actorsh.motion import gait, params
 
 SETTINGS = (("4s60", {"seconds": 4.0, "fps": 60.0}), ("2c30", {"cycles": 2, "fps": 30.0}),
             ("2c100", {"cycles": 2, "fps": 100.0}))
-QUANTITIES = ("euler", "root_positions", "phase", "stance")
+QUANTITIES = ("euler", "root_positions", "phase", "stance", "cycle_starts")
 
 
 def dump(path: str, count: int) -> None:
