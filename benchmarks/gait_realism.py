@@ -73,6 +73,93 @@ def normative_bands() -> dict[str, tuple[np.ndarray, np.ndarray]]:
     }
 
 
+def _columns() -> dict[str, np.ndarray]:
+    with NORMATIVE_CSV.open(encoding="utf-8") as handle:
+        rows = list(csv.DictReader(handle))
+    return {name: np.array([float(row[name]) for row in rows]) for name in rows[0]}
+
+
+_BAND_COLUMNS = {"knee": ("knee_flex_mean",), "thigh": ("hip_flex_mean", "pelvis_ant_tilt_mean"),
+                 "ankle": ("ankle_dorsi_mean",)}
+"""The normative columns of each band's mean (the thigh: hip flexion minus pelvic tilt)."""
+
+
+def mean_angle_walk(cycles: int = 8, fps: float = 60.0) -> tuple[gait.Motion, dict[str, np.ndarray]]:
+    """A walk whose legs move exactly along CGM2.3's mean curves, and its true gait phase per side.
+
+    Cycles of :data:`MEAN_WALK_CYCLE_S` with the root moving straight ahead at
+    :data:`MEAN_WALK_SPEED` at a constant height (Zeni's events read the ankle relative to the
+    pelvis, which neither changes), the pelvis level and square, each thigh's inclination,
+    knee and ankle set to the normative means at the walk's phase (the right leg half a cycle
+    later; 0 = initial contact, as the normative curves are normalised), the rest of the body
+    at rest. Nothing of the generator but the skeleton is used. Returns the motion and
+    ``{side: phase (F,)}``.
+    """
+    from actorsh.motion import skeleton
+
+    columns = _columns()
+    percent = columns["pct_cycle"] / 100.0
+    frames = int(round(cycles * MEAN_WALK_CYCLE_S * fps))
+    time = np.arange(frames) / fps
+    walk_phase = time / MEAN_WALK_CYCLE_S
+    root = np.stack([np.zeros(frames), np.full(frames, skeleton.ROOT_HEIGHT), MEAN_WALK_SPEED * 100.0 * time], axis=1)
+    euler = np.zeros((frames, len(skeleton.JOINTS), 3))
+    joint = skeleton.JOINT_INDEX
+    axis_x = skeleton.CHANNEL_AXES.index("X")
+    sign = {(dof.joint, dof.axis): dof.sign for dof in skeleton.DOFS}
+    phases = {}
+    for side, offset in zip(ga.SIDES, (0.0, 0.5)):
+        phase = (walk_phase - offset) % 1.0
+        phases[side] = phase
+        curve = {name: np.interp(phase, percent, columns[name]) for name in columns}
+        angles = {"UpLeg": curve["hip_flex_mean"] - curve["pelvis_ant_tilt_mean"], "Leg": curve["knee_flex_mean"],
+                  "Foot": curve["ankle_dorsi_mean"]}
+        for name, angle in angles.items():
+            euler[:, joint[side + name], axis_x] = sign[(side + name, "X")] * angle
+    stance = np.stack([phases[side] < STANCE_FRACTION for side in ga.SIDES], axis=1)
+    starts = np.flatnonzero(np.diff(np.floor(walk_phase), prepend=-1.0) > 0)
+    motion = gait.Motion(euler=euler, root_positions=root, fps=fps, phase=walk_phase, stance=stance, cycle_starts=starts)
+    return motion, phases
+
+
+STANCE_FRACTION = 0.6
+"""Toe-off of the CGM2.3 curves (their knee's toe-off at 60 %)."""
+MEAN_WALK_CYCLE_S = 1.05
+MEAN_WALK_SPEED = 1.35
+"""Cycle time (s) and speed (m/s) of :func:`mean_angle_walk`: a free-speed walk (gait-facts.md §1.1)."""
+
+
+def seen_bands(bands: dict[str, tuple[np.ndarray, np.ndarray]]) -> tuple[dict[str, tuple[np.ndarray, np.ndarray]], dict[str, float]]:
+    """The normative bands as the measures see them: through the same Zeni events and cycle normalisation.
+
+    Zeni's events come from positions (the ankle furthest ahead of the pelvis), not from the
+    force plates the normative curves were normalised by. Applied to :func:`mean_angle_walk` —
+    a walk that *is* the normative mean — they find heel strike a few per cent of a cycle early,
+    so a walk that moves exactly like the mean is read shifted against the band. Here each
+    band's mean and SD, as signals over that walk's frames at its true phase, are averaged over
+    its Zeni cycles like any measured curve: the band a person walking the mean would be
+    compared with. Returns the seen bands and, as a check, the raw band fit of the mean-angle
+    walk itself and where Zeni puts its heel strike (``strike_phase``: mean true phase).
+    """
+    motion, phases = mean_angle_walk()
+    walk = ga.from_motion(motion)
+    seen: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    percent = np.linspace(0.0, 1.0, 51)
+    for curve, (mean, sd) in bands.items():
+        per_side = []
+        for side in ga.SIDES:
+            events = ga.gait_events(walk, side)
+            phase = phases[side]
+            per_side.append([ga.mean_cycle(np.interp(phase, percent, values), events) for values in (mean, sd)])
+        seen[curve] = (np.mean([m for m, _ in per_side], axis=0), np.mean([s for _, s in per_side], axis=0))
+    check = {f"{curve}_in_band_pct": float(np.mean([gait_measures.normative_fit(walk, side, curve, *bands[curve])["in_band_pct"]
+                                                     for side in ga.SIDES])) for curve in bands}
+    strikes = [phases[side][ga.gait_events(walk, side).strikes] for side in ga.SIDES]
+    offsets = np.concatenate(strikes)
+    check["strike_phase"] = float(np.mean(np.where(offsets > 0.5, offsets - 1.0, offsets)))
+    return seen, check
+
+
 def write_walk(folder: Path, name: str, word: str | None, cycles: int, seed: int) -> Path:
     """``actorsh walk`` in a separate process; the BVH file's path."""
     path = folder / f"{name}.bvh"
@@ -90,8 +177,9 @@ def import_real(folder: Path) -> Path:
     return folder
 
 
-def measure_file(path: Path, bands: dict[str, tuple[np.ndarray, np.ndarray]]) -> dict[str, float]:
-    """Every measure of one BVH file."""
+def measure_file(path: Path, bands: dict[str, tuple[np.ndarray, np.ndarray]],
+                 seen: dict[str, tuple[np.ndarray, np.ndarray]] | None = None) -> dict[str, float]:
+    """Every measure of one BVH file (``seen``: also the fit to :func:`seen_bands`, keys ``*_seen_*``)."""
     walk = ga.from_document(read_bvh(path))
     values = {**gait_measures.leg_measures(walk), **gait_measures.variation_measures(walk),
               **gait_measures.cue_measures(walk)}
@@ -99,6 +187,10 @@ def measure_file(path: Path, bands: dict[str, tuple[np.ndarray, np.ndarray]]) ->
         fits = [gait_measures.normative_fit(walk, side, curve, mean, sd) for side in ga.SIDES]
         for key in ("in_band_pct", "rms", "r"):
             values[f"{curve}_{key}"] = float(np.mean([fit[key] for fit in fits]))
+    for curve, (mean, sd) in (seen or {}).items():
+        fits = [gait_measures.normative_fit(walk, side, curve, mean, sd) for side in ga.SIDES]
+        for key in ("in_band_pct", "rms"):
+            values[f"{curve}_seen_{key}"] = float(np.mean([fit[key] for fit in fits]))
     return values
 
 
@@ -206,17 +298,18 @@ def main() -> None:
             print_coverage(coverage(args.library or import_real(Path(tmp) / "real")))
         return
     bands = normative_bands()
+    seen, check = seen_bands(bands)
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         ours: list[tuple[str, dict[str, float]]] = [
-            ("default", measure_file(write_walk(folder, "default", None, args.cycles, args.seed), bands))]
+            ("default", measure_file(write_walk(folder, "default", None, args.cycles, args.seed), bands, seen))]
         for basic, words in EMOTION_WORDS.items():
             for number, word in enumerate(words):
                 path = write_walk(folder, f"{basic}{number}", word, args.cycles, args.seed)
-                ours.append((f"{basic} {word}", measure_file(path, bands)))
+                ours.append((f"{basic} {word}", measure_file(path, bands, seen)))
         library = args.library or import_real(folder / "real")
         manifest = json.loads((library / "manifest.json").read_text(encoding="utf-8"))
-        real = [(clip["id"], clip["label"], measure_file(library / clip["files"]["source"], bands))
+        real = [(clip["id"], clip["label"], measure_file(library / clip["files"]["source"], bands, seen))
                 for clip in manifest["clips"]]
         covered = coverage(library)
     summary = _real_summary(real)
@@ -224,6 +317,12 @@ def main() -> None:
     _table("Legs: swing and contact", LEG_KEYS, ours + summary)
     band_keys = tuple(f"{c}_{k}" for c in bands for k in ("in_band_pct", "rms", "r"))
     _table("Against the normative band (CGM2.3 Spont mean ± 1 SD; thigh = hip − pelvic tilt)", band_keys, ours + summary)
+    print(f"A walk whose legs move exactly along the CGM2.3 means, measured so: knee {check['knee_in_band_pct']:.0f} %, "
+          f"thigh {check['thigh_in_band_pct']:.0f} %, ankle {check['ankle_in_band_pct']:.0f} % in band; Zeni puts its heel "
+          f"strike at {100 * check['strike_phase']:+.1f} % of its true cycle.")
+    seen_keys = tuple(f"{c}_seen_{k}" for c in seen for k in ("in_band_pct", "rms"))
+    _table("Against the normative band as these measures see it (the band through the same Zeni events: seen_bands)",
+           seen_keys, ours + summary)
     _table("Variation", VARIATION_KEYS, ours + summary)
     _table("Emotion cues", gait_measures.CUE_NAMES, ours + summary)
     print_coverage(covered)

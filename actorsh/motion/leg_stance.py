@@ -42,13 +42,15 @@ REACH_BLEND = 0.05
 SMOOTH_S = 0.03
 """Time (s, a Gaussian's σ) over which the ankle's pull on the late-stance heel is smoothed: the
 heel then rises without the knee catching up in a jerk."""
-KNEE_SD, ANKLE_SD = 5.0, 3.0
-"""Spreads (°) of people's knee and ankle over push-off, in which the heel rise weighs their
-misses (CGM2.3 Spont SDs over 50–64 % of the cycle: knee 3.9–6.0°, ankle 4.0–6.2°)."""
-ROCKER_TOE_LIFT = 32.0
-"""Roll (°) of the toes about their tips over the toe rocker, at a steady rate: the ball is
-then ≈5 cm up, clear of the skating measure's contact height, when the foot swings away, and
-has moved slower than 0.4 m/s."""
+KNEE_SD, ANKLE_SD = 7.0, 4.8
+"""Spreads (°) in which the heel rise weighs the knee's and the ankle's misses over push-off
+(CGM2.3 Spont SDs over 50–64 % of the cycle: knee 3.9–6.0°, ankle 4.0–6.2°); the knee's is
+wider, so that where both cannot be met the ankle's push-off leads (its band is narrower)."""
+ROCKER_TOE_LIFT = 24.0
+"""Roll (°) of the toes about their tips over the toe rocker, at a steady rate: with the heel's
+rise the ball is clear of the skating measure's contact height when the foot swings away, and
+has moved slower than 0.4 m/s; more roll lifts the ball, shortens the leg and bends the knee
+past its push-off curve."""
 TOE_FLEXION_FLOOR = -8.0
 """Least toe extension (°) in the toe rocker (toes curled a little, within their −10° range)."""
 MAX_HEEL_UP = 75.0

@@ -6,9 +6,9 @@ two curves over the swing's progress σ (0 at ``a``, 1 at ``b``), as the knee an
 do (gait-facts.md §1.2, §5.9):
 
 * **knee** — keeps flexing at its toe-off rate (cubic Hermite) to the swing peak at σ ≈ 0.3
-  (≈72 % of the cycle), then extends and, just before contact, reaches its least flexion
-  (never below 2.5°) and flexes into contact at the stance knee's loading rate, as people's
-  knees do: never parked at a limit, no snap;
+  (≈72 % of the cycle), then extends to its least flexion at σ ≈ 0.9 (never below 2.5°) and
+  flexes into contact, arriving at the stance knee's loading rate, as people's knees do: never
+  parked at a limit, no snap;
 * **thigh** — flexes from its toe-off inclination and rate to ``retraction`` degrees above its
   contact inclination at σ ≈ 0.65 (≈86 %), then eases back by that much: no pawing back.
 
@@ -32,10 +32,11 @@ THIGH, SHANK = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
 KNEE_PEAK_AT = 0.3
 """Swing progress of the knee's peak flexion (72 % of a cycle with toe-off at 60 %)."""
 KNEE_FLOOR = 2.5
-KNEE_DIP = 1.5
-"""Least knee flexion (°) of a swing, and how far (°) below its contact angle it may dip: the
-knee reaches forward to its least flexion just before contact (CGM2.3: 2.3° at 96 %, 7° at
-contact), then flexes into the loading response."""
+KNEE_DIP = 3.5
+KNEE_LEAST_AT = 0.90
+"""Least knee flexion (°) of a swing, how far (°) below its contact angle it dips, and the swing
+progress at which it does: the knee reaches forward to its least flexion just before contact
+(CGM2.3: 2.3° at 96 % of the cycle, 7° at contact), then flexes into the loading response."""
 THIGH_PEAK_AT = 0.65
 """Swing progress of the thigh's peak flexion (86 %)."""
 THIGH_EARLY = 1.7
@@ -171,14 +172,17 @@ def swing_ankles(
     peak = np.maximum(knee_peak, np.maximum(knee[a], knee[b]) + 8.0)
 
     rise = _hermite(sigma / KNEE_PEAK_AT, knee[a], clamp(knee_rate * KNEE_PEAK_AT, 0.0, 3.0 * (peak - knee[a])), peak)
-    # Extension to contact: the ease from the peak to the contact angle, minus a bump that
-    # lets the knee arrive flexing at the stance's loading rate A; the bump dips the knee
-    # below its contact angle by ≈ A² / (12 (peak − contact)) just before contact, so A is
-    # capped to keep that dip within KNEE_DIP and above KNEE_FLOOR.
-    t = clamp((sigma - KNEE_PEAK_AT) / (1.0 - KNEE_PEAK_AT), 0.0, 1.0)
-    dip = clamp(knee[b] - KNEE_FLOOR, 0.0, KNEE_DIP)
-    arrive = clamp(loading_rate * (1.0 - KNEE_PEAK_AT), 0.0, np.sqrt(12.0 * (peak - knee[b]) * dip))
-    extend = knee[b] + (peak - knee[b]) * (1.0 - t) ** 2 * (1.0 + 2.0 * t) - arrive * t * t * (1.0 - t)
+    # Extension: a smooth ease from the peak to the swing's least flexion at KNEE_LEAST_AT
+    # (people's knee is nearly straight over the last few per cent of swing), then a rise to
+    # the contact angle that arrives flexing at the stance's loading rate (capped so the rise
+    # stays monotonic).
+    least = np.maximum(knee[b] - KNEE_DIP, KNEE_FLOOR)
+    t = clamp((sigma - KNEE_PEAK_AT) / (KNEE_LEAST_AT - KNEE_PEAK_AT), 0.0, 1.0)
+    extend = least + (peak - least) * (1.0 - t) ** 2 * (1.0 + 2.0 * t)
+    u = (sigma - KNEE_LEAST_AT) / (1.0 - KNEE_LEAST_AT)
+    gap = np.maximum(knee[b] - least, 0.0)
+    arrive = clamp(loading_rate * (1.0 - KNEE_LEAST_AT), 0.0, 2.0 * gap)
+    extend = np.where(sigma > KNEE_LEAST_AT, _hermite(u, least, 0.0, knee[b], arrive), extend)
     swing_knee = np.where(sigma < KNEE_PEAK_AT, rise, extend)
 
     top = thigh[b] + np.deg2rad(retraction)

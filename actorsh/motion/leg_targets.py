@@ -44,30 +44,40 @@ from actorsh.motion.variation import WIDTH, WalkVariation
 if TYPE_CHECKING:
     from actorsh.motion.gait import GaitTiming, Timeline
 
-FOOT_UNDER_HIP = 0.43
-"""Fraction of stance at which the flat ankle is under the hip (CGM2.3: ≈25 % of the cycle)."""
+FOOT_UNDER_HIP = 0.41
+"""Fraction of stance at which the flat ankle is under the hip: 24.6 % of a free-speed cycle
+(CGM2.3's thigh inclination and shank tilt cancel their horizontal reaches at 23–24 %; at 0.43
+the stance thigh leaned ≈2.5° too far forward and the ankle read too plantar-flexed)."""
 CARRY_UNTIL = 0.35
 """Leg phase until which a stance leg's knee curve sets the root height (≈ mid-stance, the bob's
 high point); from there to the other foot's landing the root descends on a smooth curve and
 the stance leg follows it through its heel (:mod:`actorsh.motion.leg_stance`)."""
-HEEL_RISE_Q = 0.55
-TOE_ROCKER_S = 0.1
+FOOT_FLAT_Q = 0.13
+"""Stance progress at which the heel rocker ends (foot flat) at heaviness 0 (7.8 % of a
+free-speed cycle; CGM2.3's ankle leaves its loading plantar flexion at ≈6–8 %)."""
+HEEL_RISE_Q = 0.63
+"""Fraction of stance at which the design's heel starts to rise (38 % of a free-speed cycle;
+:mod:`actorsh.motion.leg_stance` takes over from mid-stance)."""
+TOE_ROCKER_S = 0.085
 """For the last TOE_ROCKER_S seconds of stance the foot and the toes, locked at their
 extension, roll about the toe tips (the toe rocker, :mod:`actorsh.motion.leg_stance`), so the
 ball leaves the floor slowly before the foot swings: it never slides near the floor (the
 skating measure counts a joint below 5 cm moving faster than 0.5 m/s)."""
-"""Fraction of stance at which the heel starts to rise (≈39 % of a free-speed cycle)."""
 CONTACT_KNEE = 4.0
 """Knee flexion (°) the root height is chosen for at heel strike (3–7° in people)."""
 SPEED_FACTORS = (0.3, 0.55, 0.8, 1.0, 1.25, 1.5)
 """Speed factors (speed / 1.35 m/s) of the tables below, from very slow to very fast."""
-LOADING_FLEXION = (2.0, 4.0, 10.0, 15.0, 17.0, 17.0)
+LOADING_FLEXION = (2.0, 4.0, 10.0, 17.0, 17.0, 17.0)
 """Loading-response knee flexion above the contact angle (°), Schwartz 2008 five speeds
-(8 → 23° peaks, contact 5–9°) and CGM2.3 (22° at 7.5°), gait-facts.md §1.2, §1.5; at free
-speed a little above CGM2.3's 14°, since the knee already flexes before the Zeni strike the
-measures see (measured: 13.5°)."""
-TOE_OFF_KNEE = (24.0, 29.0, 36.0, 40.0, 43.0, 46.0)
-"""Knee flexion (°) at toe-off (CGM2.3 41°, Schwartz free 34°; less when slow)."""
+(8 → 23° peaks, contact 5–9°) and CGM2.3 (22° at 7.5°: 14.5° above contact), gait-facts.md
+§1.2, §1.5; at free speed a little above CGM2.3's, since the contact angle is lower."""
+LOADING_PEAK_Q = 0.14
+"""Stance progress of the loading-response knee's peak (8.4 % of a free-speed cycle; with the
+root's bob the knee peaks at ≈11 %, CGM2.3's 12 %)."""
+TOE_OFF_KNEE = (24.0, 29.0, 36.0, 44.0, 44.0, 46.0)
+"""Knee flexion (°) at toe-off (CGM2.3 41°, Schwartz free 34°; less when slow): the stance
+knee's design, which the late-stance heel (:mod:`actorsh.motion.leg_stance`) follows as far
+as the ankle's push-off lets it; the measured knee at toe-off is a few degrees higher."""
 
 
 @dataclass(frozen=True)
@@ -155,12 +165,12 @@ SWING_KNEE_PEAK = (0.70, 0.76, 0.93, 1.0, 1.03, 1.05)
 def swing_shape(values: Mapping[str, float], timing: GaitTiming) -> tuple[float, float]:
     """The swing's peak knee flexion and thigh retraction (degrees).
 
-    Peak 70° at free speed (CGM2.3 65 ± 4.7°, Schwartz 59°, the Bandai Namco sample 72°), lower
+    Peak 64° at free speed (CGM2.3 65 ± 4.7°, Schwartz 59°, the Bandai Namco sample 72°), lower
     when slow (:data:`SWING_KNEE_PEAK`);
     ``foot_lift`` scales it (0.4 → 73 %, a shuffle; 2 → 145 %, a high-stepping march). The
     thigh flexes 1.5° past its contact angle (CGM2.3 peaks 2.5° above its contact value).
     """
-    peak = 70.0 * speed_table(timing, SWING_KNEE_PEAK) * (0.55 + 0.45 * values["foot_lift"])
+    peak = 64.0 * speed_table(timing, SWING_KNEE_PEAK) * (0.55 + 0.45 * values["foot_lift"])
     return peak, 0.0
 
 
@@ -241,7 +251,7 @@ def leg_targets(
 
     # Roll-over: heel rocker (shorter when heavy: the foot slaps down), flat, forefoot.
     q = np.where(in_stance, u / stance, 1.0)
-    q_flat = 0.15 * (1.0 - 0.4 * heaviness)
+    q_flat = FOOT_FLAT_Q * (1.0 - 0.4 * heaviness)
     rise = clamp((q - HEEL_RISE_Q) / (1.0 - HEEL_RISE_Q), 0.0, 1.0)
     heel_up = toe_off_pitch * rise**2  # slowly, then faster; still rotating at toe-off
     # Pre-swing (the last TOE_ROCKER_S): the foot and the locked toes roll about the toe tips.
@@ -280,14 +290,14 @@ def stance_knee(values: Mapping[str, float], timing: GaitTiming, q: np.ndarray) 
     """The natural stance knee flexion (degrees) at stance progress ``q`` (0…1), same shape.
 
     :data:`CONTACT_KNEE` + ``knee_crouch`` at strike; the loading response
-    (:data:`LOADING_FLEXION`, +12° per unit ``heaviness`` above 0.3) peaking at 20 % of stance
+    (:data:`LOADING_FLEXION`, +12° per unit ``heaviness`` above 0.3) peaking at :data:`LOADING_PEAK_Q` of stance
     and gone by 60 %; +3° by mid-stance; then the
     pre-swing flexion rising as the square of progress from 62 % of stance to the toe-off
     angle (:data:`TOE_OFF_KNEE`), so the knee still flexes at toe-off as the swing continues.
     """
     contact = CONTACT_KNEE + values["knee_crouch"]
     loading = max(0.0, speed_table(timing, LOADING_FLEXION) + 12.0 * (values["heaviness"] - 0.3))
-    peak, end = 0.2, 0.6
+    peak, end = LOADING_PEAK_Q, 0.6
     rising = np.sin(0.5 * np.pi * clamp(q / peak, 0.0, 1.0))  # flexing already at contact
     falling = np.cos(0.5 * np.pi * clamp((q - peak) / (end - peak), 0.0, 1.0)) ** 2
     bump = np.where(q < peak, rising, falling)

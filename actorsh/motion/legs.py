@@ -134,7 +134,7 @@ def clearance_toe_up(targets: LegTargets, plan: SwingPlan, toe: np.ndarray, fps:
     return np.where(plan.planned, np.minimum(late * lift / np.maximum(per_degree, 0.1), MAX_TOE_UP), 0.0)
 
 
-TOE_UP_SHARE = 0.7
+TOE_UP_SHARE = 0.5
 """Share of the late-swing lift that becomes dorsiflexion; the rest still lifts the ankle (a
 thigh retraction of ≲ 2°, like people's: CGM2.3's thigh peaks 2.5° above its contact angle)."""
 MAX_TOE_UP = 15.0
