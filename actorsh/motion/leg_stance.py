@@ -42,7 +42,7 @@ REACH_BLEND = 0.05
 SMOOTH_S = 0.03
 """Time (s, a Gaussian's σ) over which the ankle's pull on the late-stance heel is smoothed: the
 heel then rises without the knee catching up in a jerk."""
-KNEE_SD, ANKLE_SD = 7.0, 4.8
+KNEE_SD, ANKLE_SD = 7.0, 4.0
 """Spreads (°) in which the heel rise weighs the knee's and the ankle's misses over push-off
 (CGM2.3 Spont SDs over 50–64 % of the cycle: knee 3.9–6.0°, ankle 4.0–6.2°); the knee's is
 wider, so that where both cannot be met the ankle's push-off leads (its band is narrower)."""

@@ -32,7 +32,7 @@ THIGH, SHANK = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
 KNEE_PEAK_AT = 0.3
 """Swing progress of the knee's peak flexion (72 % of a cycle with toe-off at 60 %)."""
 KNEE_FLOOR = 2.5
-KNEE_DIP = 3.5
+KNEE_DIP = 1.5
 KNEE_LEAST_AT = 0.90
 """Least knee flexion (°) of a swing, how far (°) below its contact angle it dips, and the swing
 progress at which it does: the knee reaches forward to its least flexion just before contact
