@@ -74,6 +74,10 @@ LOADING_FLEXION = (2.0, 4.0, 10.0, 17.0, 17.0, 17.0)
 LOADING_PEAK_Q = 0.14
 """Stance progress of the loading-response knee's peak (8.4 % of a free-speed cycle; with the
 root's bob the knee peaks at ≈11 %, CGM2.3's 12 %)."""
+HEAVY_PEAK_DELAY = -0.05
+"""How much sooner (stance progress per unit ``heaviness`` above 0.3, negative) a heavy walker's
+loading knee peaks: のしのし's (heaviness 1) at 10.5 % of stance — the body stopped harder, the
+pelvis's upward jolt after contact (the impact cue, heavy footfalls: gait-facts.md §4) larger."""
 TOE_OFF_KNEE = (24.0, 29.0, 36.0, 44.0, 44.0, 46.0)
 """Knee flexion (°) at toe-off (CGM2.3 41°, Schwartz free 34°; less when slow): the stance
 knee's design, which the late-stance heel (:mod:`actorsh.motion.leg_stance`) follows as far
@@ -291,13 +295,15 @@ def stance_knee(values: Mapping[str, float], timing: GaitTiming, q: np.ndarray) 
 
     :data:`CONTACT_KNEE` + ``knee_crouch`` at strike; the loading response
     (:data:`LOADING_FLEXION`, +12° per unit ``heaviness`` above 0.3) peaking at :data:`LOADING_PEAK_Q` of stance
+    (sooner when heavy: :data:`HEAVY_PEAK_DELAY`)
     and gone by 60 %; +3° by mid-stance; then the
     pre-swing flexion rising as the square of progress from 62 % of stance to the toe-off
     angle (:data:`TOE_OFF_KNEE`), so the knee still flexes at toe-off as the swing continues.
     """
     contact = CONTACT_KNEE + values["knee_crouch"]
     loading = max(0.0, speed_table(timing, LOADING_FLEXION) + 12.0 * (values["heaviness"] - 0.3))
-    peak, end = LOADING_PEAK_Q, 0.6
+    # A heavy walker's knee gives deeper and sooner: the body is stopped harder (its footfall).
+    peak, end = LOADING_PEAK_Q + HEAVY_PEAK_DELAY * max(0.0, values["heaviness"] - 0.3), 0.6
     rising = np.sin(0.5 * np.pi * clamp(q / peak, 0.0, 1.0))  # flexing already at contact
     falling = np.cos(0.5 * np.pi * clamp((q - peak) / (end - peak), 0.0, 1.0)) ** 2
     bump = np.where(q < peak, rising, falling)
