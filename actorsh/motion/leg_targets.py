@@ -169,12 +169,12 @@ SWING_KNEE_PEAK = (0.70, 0.76, 0.93, 1.0, 1.03, 1.05)
 def swing_shape(values: Mapping[str, float], timing: GaitTiming) -> tuple[float, float]:
     """The swing's peak knee flexion and thigh retraction (degrees).
 
-    Peak 64° at free speed (CGM2.3 65 ± 4.7°, Schwartz 59°, the Bandai Namco sample 72°), lower
+    Peak 66° at free speed (CGM2.3 65 ± 4.7°, Schwartz 59°, the Bandai Namco sample 72°), lower
     when slow (:data:`SWING_KNEE_PEAK`);
     ``foot_lift`` scales it (0.4 → 73 %, a shuffle; 2 → 145 %, a high-stepping march). The
     thigh flexes 1.5° past its contact angle (CGM2.3 peaks 2.5° above its contact value).
     """
-    peak = 64.0 * speed_table(timing, SWING_KNEE_PEAK) * (0.55 + 0.45 * values["foot_lift"])
+    peak = 66.0 * speed_table(timing, SWING_KNEE_PEAK) * (0.55 + 0.45 * values["foot_lift"])
     return peak, 0.0
 
 
