@@ -46,7 +46,7 @@ KNEE_SD, ANKLE_SD = 7.0, 4.0
 """Spreads (°) in which the heel rise weighs the knee's and the ankle's misses over push-off
 (CGM2.3 Spont SDs over 50–64 % of the cycle: knee 3.9–6.0°, ankle 4.0–6.2°); the knee's is
 wider, so that where both cannot be met the ankle's push-off leads (its band is narrower)."""
-ROCKER_TOE_LIFT = 24.0
+ROCKER_TOE_LIFT = 28.0
 """Roll (°) of the toes about their tips over the toe rocker, at a steady rate: with the heel's
 rise the ball is clear of the skating measure's contact height when the foot swings away, and
 has moved slower than 0.4 m/s; more roll lifts the ball, shortens the leg and bends the knee
