@@ -103,6 +103,29 @@ def matrix_to_euler_zxy(matrix: np.ndarray) -> np.ndarray:
     return np.rad2deg(angles, out=angles)
 
 
+def matrix_to_euler_zxy_near_rest(matrix: np.ndarray) -> np.ndarray:
+    """ZXY Euler angles (degrees, ``(..., 3)``) of the two that make each rotation, the nearer the rest pose.
+
+    Every rotation has two ZXY triples, ``(z, x, y)`` and ``(z + 180°, 180° − x, y + 180°)``;
+    :func:`matrix_to_euler_zxy` always returns the one with X in [−90°, 90°]. A knee bent past
+    90° (a high step) is then written as X = 180° − flexion with Z and Y near ±180°, their signs
+    set by rounding noise, and an unwrap turns those into whole extra turns (and every reader
+    of X sees the wrong flexion). Here the triple with the smaller |Z| + |Y| is kept: a hinge
+    about X reads as its own angle, X beyond 90° where it bends that far; where |X| < 90° and
+    the twist is small the two agree with :func:`matrix_to_euler_zxy`.
+    """
+    angles = matrix_to_euler_zxy(matrix)
+    z, x, y = angles[..., 0], angles[..., 1], angles[..., 2]
+    flip_z = np.where(z > 0.0, z - 180.0, z + 180.0)
+    flip_y = np.where(y > 0.0, y - 180.0, y + 180.0)
+    flip = np.abs(flip_z) + np.abs(flip_y) < np.abs(z) + np.abs(y)
+    if flip.any():
+        angles[..., 0] = np.where(flip, flip_z, z)
+        angles[..., 1] = np.where(flip, 180.0 - x, x)
+        angles[..., 2] = np.where(flip, flip_y, y)
+    return angles
+
+
 def unwrap_degrees(angles_deg: np.ndarray, axis: int = 0) -> np.ndarray:
     """Remove ±360° jumps along ``axis`` so channel curves stay continuous."""
     return np.rad2deg(np.unwrap(np.deg2rad(angles_deg), axis=axis))

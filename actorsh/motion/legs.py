@@ -24,7 +24,7 @@ import numpy as np
 from actorsh.motion import skeleton
 from actorsh.motion.curves import smoothstep
 from actorsh.motion.filters import gaussian_smooth, row_gradient, running_maximum
-from actorsh.motion.kinematics import axis_rotation, matrix_to_euler_zxy
+from actorsh.motion.kinematics import axis_rotation, matrix_to_euler_zxy_near_rest
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL, foot_rotation, two_bone_ik
 from actorsh.motion.leg_stance import raise_heels
 from actorsh.motion.leg_swing import SwingPlan, swing_ankles
@@ -87,9 +87,11 @@ def leg_channels(
     leg = two_bone_ik(hip, ankle, targets.forward)
     pelvis_both = np.concatenate([pelvis_rot, pelvis_rot])
     per_joint = {
-        "UpLeg": matrix_to_euler_zxy(np.swapaxes(pelvis_both, 1, 2) @ leg["thigh_rot"]),
-        "Leg": matrix_to_euler_zxy(np.swapaxes(leg["thigh_rot"], 1, 2) @ leg["shank_rot"]),
-        "Foot": matrix_to_euler_zxy(np.swapaxes(leg["shank_rot"], 1, 2) @ rotation),
+        # Of a rotation's two ZXY triples, the one near the rest pose: a knee bent past 90° is
+        # X = its flexion, not 180° − flexion with Z and Y at ±180° by rounding noise.
+        "UpLeg": matrix_to_euler_zxy_near_rest(np.swapaxes(pelvis_both, 1, 2) @ leg["thigh_rot"]),
+        "Leg": matrix_to_euler_zxy_near_rest(np.swapaxes(leg["thigh_rot"], 1, 2) @ leg["shank_rot"]),
+        "Foot": matrix_to_euler_zxy_near_rest(np.swapaxes(leg["shank_rot"], 1, 2) @ rotation),
         "ToeBase": np.zeros((2 * samples, 3)),
     }
     per_joint["ToeBase"][:, 1] = -toe  # toes up is −X (skeleton sign)

@@ -12,3 +12,23 @@ def test_row_dot_is_add_reduce_of_the_products() -> None:
     for shape in [(3,), (470, 3), (9, 120, 3)]:
         a, b = rng.normal(size=shape) * 60.0, rng.normal(size=shape)
         np.testing.assert_array_equal(kinematics.row_dot(a, b), np.add.reduce(a * b, axis=-1))
+
+
+def test_a_knee_bent_past_ninety_degrees_reads_as_its_flexion() -> None:
+    flexion = np.array([10.0, 89.0, 91.0, 120.0, 150.0])
+    matrices = kinematics.axis_rotation("X", np.deg2rad(flexion))
+    canonical = kinematics.matrix_to_euler_zxy(matrices)
+    assert np.all(np.abs(canonical[flexion > 90.0][:, [0, 2]]) > 179.0)  # the other triple: Z, Y at ±180°
+    near = kinematics.matrix_to_euler_zxy_near_rest(matrices)
+    np.testing.assert_allclose(near[:, 1], flexion, atol=1e-9)
+    np.testing.assert_allclose(near[:, [0, 2]], 0.0, atol=1e-9)
+
+
+def test_the_near_rest_triple_is_the_same_rotation() -> None:
+    rng = np.random.default_rng(3)
+    angles = np.column_stack([rng.uniform(-170, 170, 500), rng.uniform(-89, 89, 500), rng.uniform(-170, 170, 500)])
+    matrices = kinematics.euler_to_matrix(angles)
+    near = kinematics.matrix_to_euler_zxy_near_rest(matrices)
+    np.testing.assert_allclose(kinematics.euler_to_matrix(near), matrices, atol=1e-9)
+    small = (np.abs(angles[:, 0]) + np.abs(angles[:, 2])) < 90.0  # little twist: the usual triple
+    np.testing.assert_allclose(near[small], angles[small], atol=1e-7)

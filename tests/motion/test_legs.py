@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from actorsh.motion import gait, legs, skeleton
+from actorsh.motion import gait_analysis as ga
 from actorsh.motion.fourier import KNEE_FLEXION
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL
 from tests.motion.helpers import positions
@@ -66,3 +67,14 @@ def test_clearance_lifts_a_dragging_swing_foot_and_leaves_a_high_one_alone() -> 
     high = ankle + [0.0, 30.0, 0.0]
     assert not np.any(legs.clearance_lift(high, rotation, toe, in_stance, swing, 120.0))
     assert not np.any(legs.clearance_lift(ankle, rotation, toe, ~in_stance, swing, 120.0))  # stance is never lifted
+
+
+def test_high_steps_write_the_knee_as_one_hinge_angle() -> None:
+    """A march (foot_lift 2) bends the swing knee past 90°: its channel is that flexion about X,
+    with no twist, and no unwrap turns (the old conversion wrote Z and Y at ±180°, up to 1440°)."""
+    motion = gait.generate({"foot_lift": 2.0, "speed": 1.3}, cycles=2, fps=60.0, seed=1)
+    knee = motion.euler[:, skeleton.JOINT_INDEX["LeftLeg"]]
+    assert knee[:, 1].max() > 90.0
+    assert np.abs(knee[:, [0, 2]]).max() < 1.0
+    walk = ga.from_motion(motion)
+    np.testing.assert_allclose(knee[:, 1], ga.knee_flexion(walk, "Left"), atol=0.5)
