@@ -36,8 +36,12 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
 @pytest.fixture(scope="session", autouse=True)
 def _isolated_dirs(tmp_path_factory: pytest.TempPathFactory) -> Iterator[None]:
     """Model caches and the person's data folder live in temporary folders for the whole run."""
-    saved = {name: os.environ.get(name) for name in ("XDG_CACHE_HOME", "ACTORSH_HOME", "ACTORSH_LANG")}
+    saved = {name: os.environ.get(name) for name in ("XDG_CACHE_HOME", "ACTORSH_HOME", "ACTORSH_LANG",
+                                                     "ACTORSH_NLU_FALLBACK")}
     os.environ["XDG_CACHE_HOME"] = str(tmp_path_factory.mktemp("cache"))
+    # the grammar's tests test the grammar: the statistical fallback (round 8) has its own tests,
+    # tests/nlu/test_fallback.py, which turn it on
+    os.environ["ACTORSH_NLU_FALLBACK"] = "off"
     os.environ["ACTORSH_HOME"] = str(tmp_path_factory.mktemp("home"))
     os.environ.pop("ACTORSH_LANG", None)
     set_language("ja")

@@ -113,6 +113,8 @@ def _step_lines(step: dict[str, Any]) -> list[str]:
         return [tr(f"質問です（{about or 'シェルの使い方'}について）", f"a question (about {about or 'the shell'})")]
     if kind == "result":
         return []
+    if kind == "fallback":
+        return [_fallback_sentence(step)]
     rest = "  ".join(f"{k}={v}" for k, v in step.items() if k != "step")
     return [f"{kind}: {rest}"]
 
@@ -206,6 +208,31 @@ def _feelings_lines(step: dict[str, Any]) -> list[str]:
     return lines
 
 
+_FALLBACK_LABEL = {
+    "degree:more": ("いまの気持ちをもっと強く", "more of the current feeling"),
+    "degree:less": ("いまの気持ちを控えめに", "less of the current feeling"),
+    "accept": _INTENT["accept"], "undo": _INTENT["undo"], "replay": _INTENT["replay"],
+}
+
+
+def _fallback_label(answer: str) -> str:
+    """The fallback's answer (``emotion:sad``, ``feedback:coarse`` …) in words."""
+    kind, _, value = answer.partition(":")
+    if kind == "emotion":
+        return label(value)
+    if kind == "feedback":
+        return tr(f"評価「{tr(*_FEEDBACK[value])}」", f"the feedback “{tr(*_FEEDBACK[value])}”")
+    return tr(*_FALLBACK_LABEL.get(answer, (answer, answer)))
+
+
+def _fallback_sentence(step: dict[str, Any]) -> str:
+    """The statistical fallback answered in place of the grammar's question."""
+    return tr(f"文法では読み取れなかったので、統計的な推測（フォールバック）で答えます: "
+              f"{_fallback_label(step['label'])}（確からしさ {step['probability']}）",
+              f"the grammar could not read it; the statistical fallback answers: "
+              f"{_fallback_label(step['label'])} (probability {step['probability']})")
+
+
 def _result_sentence(body: dict[str, Any]) -> str:
     """What the whole input asks for, as one sentence."""
     intent = body["intent"]
@@ -249,6 +276,9 @@ def render(body: dict[str, Any]) -> str:
     for step in body["steps"]:
         lines.extend(_step_lines(step))
     lines.append(tr("結果: ", "result: ") + _result_sentence(body))
+    if body.get("match") == "fallback":
+        lines.append(tr("（この答えは文法ではなく統計的な推測によるものです）",
+                        "(this answer comes from the statistical fallback, not from the grammar)"))
     if body["question"]:
         lines.append(tr("質問", "question") + f": {body['question']}")
     return "\n".join(lines)

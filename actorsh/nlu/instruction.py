@@ -29,6 +29,7 @@ from typing import Any
 from actorsh.nlu import questions
 from actorsh.nlu.acts import Acts, is_final, read_acts
 from actorsh.nlu.decide import act_instruction, decide
+from actorsh.nlu.fallback import consult as consult_fallback
 from actorsh.nlu.gait import find_gait
 from actorsh.nlu.mlask_index import MlaskIndex, default_index
 from actorsh.nlu.normalize import clean_ime, is_laugh, normalize, unswap_letters
@@ -191,9 +192,12 @@ def parse_instruction(
     *,
     mlask: MlaskIndex | None = None,
     trace: bool = True,
+    fallback: bool = True,
 ) -> Instruction:
     """Understand one line of input; a line understood as nothing is read again with a stray
-    letter taken as two swapped keys (ゆっくいr → ゆっくり), kept when that reading understands it.
+    letter taken as two swapped keys (ゆっくいr → ゆっくり), kept when that reading understands it;
+    a line the grammar would only ask about goes to the statistical fallback
+    (:func:`actorsh.nlu.fallback.consult`: its answer only when it is confident).
 
     Parameters
     ----------
@@ -208,6 +212,9 @@ def parse_instruction(
         The ML-Ask index (default: the installed mlask-official data, built once).
     trace
         Record the trace (for ``actorsh lookup``); off saves a few microseconds.
+    fallback
+        Consult the statistical fallback where the grammar would ask (off: the grammar alone,
+        as when the fallback's own training data are read).
     """
     result = _parse(text, lexicon, user_lexicon, mlask, trace)
     if result.intent == "unknown" and isinstance(text, str) and len(text) <= MAX_INPUT_CHARS:
@@ -216,7 +223,7 @@ def parse_instruction(
             again = _parse(swapped, lexicon, user_lexicon, mlask, trace)
             if again.intent != "unknown":
                 return replace(again, text=text)
-    return result
+    return consult_fallback(result) if fallback else result
 
 
 def _parse(text: str, lexicon: LexiconLike, user_lexicon: UserLexicon | None, mlask: MlaskIndex | None,
