@@ -2,7 +2,9 @@
 
 Model caches (``XDG_CACHE_HOME``) and the person's data folder (``ACTORSH_HOME``) live in
 temporary folders for the whole run, and every test starts and ends with Japanese messages
-(an in-process ``--lang en`` would otherwise stick to the next test).
+(an in-process ``--lang en`` would otherwise stick to the next test). The NLU's statistical
+fallback is off (``ACTORSH_NLU_FALLBACK=off``): the grammar's tests test the grammar, and
+``tests/nlu/test_fallback.py`` turns the fallback on where it tests it.
 
 Under pytest-xdist the tests of a package whose session fixture is expensive (the study's
 inputs, the protocol run) are sent to one worker (``--dist loadgroup``), so it is built once
