@@ -180,6 +180,9 @@ class Session:
         if intent == "emotion" and (ins.basic is not None or ins.word in self.space.by_word):  # or a library label
             notes = [tr(f"『{ins.typo}』は『{ins.word}』と読みました。", f"Read “{ins.typo}” as “{ins.word}”.")] \
                 if ins.typo else None
+            if ins.match == "fallback" and ins.basic is not None:  # a guess says it is one
+                notes = [tr(f"{label(ins.basic)}と推測しました。違ったら『違う』と言ってください。",
+                            f"Guessed {label(ins.basic)}; say 『違う』 if it is not.")]
             return self._start(text, ins.word, ins.basic, ins.match, ins.intensity, adjust=dict(ins.adjust),
                                notes=notes)
         if intent == "emotion" and ins.negated:

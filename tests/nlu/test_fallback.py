@@ -186,5 +186,5 @@ def test_the_shell_walks_the_fallbacks_answer(stub: _Stub, tmp_path: Path) -> No
     finally:
         shell.close()
     assert (record["intent"], record["basic"], record["match"]) == ("emotion", "sad", "fallback")
-    assert record["motion"] and not record.get("choices")
+    assert record["motion"] and not record.get("choices") and "推測" in record["message"]
     assert asked["intent"] == "unknown" and asked["choices"]  # below the threshold: the grammar asks
