@@ -16,16 +16,17 @@ grammar walks feeling X, the classifier is sure of feeling Y: ask "X or Y?" inst
 verdict of that question, scored by the same :func:`score` on the record the question gives.
 
 ``study`` trains the fallback (logistic regression) on six tables and applies it to the seventh, for each
-of the seven. The threshold for the held-out table is chosen **inside the six training tables
-only** (nested: train on five, look at the sixth, for each of the six), maximising
-``Δunderstood − W·Δwrong`` (``--wrong-weight``, default 5). It prints grammar alone and grammar +
+of the seven. The threshold and the weight decay (``--l2``, a comma-separated list) for the
+held-out table are chosen **inside the six training tables only** (nested: train on five, look at
+the sixth, for each of the six), maximising ``Δunderstood − W·Δwrong`` (``--wrong-weight``,
+default 5). It prints grammar alone and grammar +
 fallback per table (understood / question / partial / wrong) and the totals.
 
 Trained models are kept in ``FILE.models/`` beside the cache (``cache`` empties it; delete it by
 hand after changing the features or the trainer).
 
 ``confirm`` checks the look-up against the real thing: for each held-out table it writes the
-six-table model with its nested threshold to a temporary file and runs the table through
+six-table model with its nested threshold and weight decay to a temporary file and runs the table through
 ``nlu_directions.run_rows`` with ``ACTORSH_NLU_FALLBACK`` pointing at it.
 """
 
@@ -176,7 +177,7 @@ def _counts(rows: Sequence[dict[str, Any]], preds: Sequence[tuple[str, float]], 
     return Counter(_outcome(r, p, tau, tau_rev) for r, p in zip(rows, preds))
 
 
-_MODELS: dict[frozenset[str], fallback.FallbackModel] = {}
+_MODELS: dict[tuple[frozenset[str], tuple[tuple[str, Any], ...]], fallback.FallbackModel] = {}
 MODEL_DIR: Path | None = None
 """Where the trained models are kept between runs (beside the cache; ``cache`` empties it)."""
 
@@ -184,7 +185,7 @@ MODEL_DIR: Path | None = None
 def _train(tables: dict[str, list[dict[str, Any]]], names: Sequence[str], **kw: Any) -> fallback.FallbackModel:
     """The model trained on ``names``, as written to disk (float16 weights, like the shipped file);
     remembered, so the nested runs share their five-table models."""
-    key = frozenset(names)
+    key = (frozenset(names), tuple(sorted(kw.items())))
     if key not in _MODELS:
         stem = "+".join(sorted(n.removeprefix("directions_").removesuffix(".tsv") for n in names))
         path = (MODEL_DIR or Path(tempfile.mkdtemp())) / f"{stem}-{'-'.join(f'{k}{v}' for k, v in sorted(kw.items()))}.npz"
@@ -196,52 +197,55 @@ def _train(tables: dict[str, list[dict[str, Any]]], names: Sequence[str], **kw: 
 
 
 def _choose(tables: dict[str, list[dict[str, Any]]], names: Sequence[str], weight: float, rev: bool,
-            **kw: Any) -> tuple[float, float]:
-    """The thresholds that maximise Δunderstood − weight·Δwrong over a LOTO inside ``names``."""
-    inner = []
-    for held in names:
-        model = _train(tables, [n for n in names if n != held], **kw)
-        inner.append((tables[held], _predict(model, tables[held])))
-    base = Counter(r["grammar"] for rows, _ in inner for r in rows)
-    best = (float("-inf"), 1.01, 1.01)
-    for tau in reversed(GRID):  # ties keep the more cautious threshold
-        for tau_rev in (tuple(reversed(GRID)) if rev else (1.01,)):
-            got = sum((_counts(rows, preds, tau, tau_rev) for rows, preds in inner), Counter())
-            gain = (got["understood"] - base["understood"]) - weight * (got["wrong"] - base["wrong"])
-            if gain > best[0] + 1e-9:
-                best = (gain, tau, tau_rev)
-    return best[1], best[2]
+            l2s: Sequence[float], **kw: Any) -> tuple[float, float, float]:
+    """The thresholds and weight decay that maximise Δunderstood − weight·Δwrong over a LOTO
+    inside ``names`` (ties keep the more cautious threshold, then the first ``l2``)."""
+    best = (float("-inf"), 1.01, 1.01, l2s[0])
+    for l2 in l2s:
+        inner = []
+        for held in names:
+            model = _train(tables, [n for n in names if n != held], l2=l2, **kw)
+            inner.append((tables[held], _predict(model, tables[held])))
+        base = Counter(r["grammar"] for rows, _ in inner for r in rows)
+        for tau in reversed(GRID):
+            for tau_rev in (tuple(reversed(GRID)) if rev else (1.01,)):
+                got = sum((_counts(rows, preds, tau, tau_rev) for rows, preds in inner), Counter())
+                gain = (got["understood"] - base["understood"]) - weight * (got["wrong"] - base["wrong"])
+                if gain > best[0] + 1e-9:
+                    best = (gain, tau, tau_rev, l2)
+    return best[1], best[2], best[3]
 
 
 def _line(c: Counter[str], n: int) -> str:
     return f"{100 * c['understood'] / n:5.1f}% {c['question']:>3} {c['partial']:>3} {c['wrong']:>3}"
 
 
-def study(cache: dict[str, Any], weight: float, rev: bool, **kw: Any) -> dict[str, Any]:
+def study(cache: dict[str, Any], weight: float, rev: bool, l2s: Sequence[float], **kw: Any) -> dict[str, Any]:
     tables = cache["tables"]
     names = sorted(tables)
     totals: dict[str, Counter[str]] = {"grammar": Counter(), "fallback": Counter()}
     result: dict[str, Any] = {}
     curve: dict[float, Counter[str]] = {tau: Counter() for tau in GRID}
-    print(f"{'table':<22}{'n':>5} {'asks':>5}  {'grammar u% q p w':>18}  {'+fallback u% q p w':>18}  tau  tau_rev")
+    print(f"{'table':<22}{'n':>5} {'asks':>5}  {'grammar u% q p w':>18}  {'+fallback u% q p w':>18}  tau  tau_rev l2")
     for held in names:
         others = [n for n in names if n != held]
-        tau, tau_rev = _choose(tables, others, weight, rev, **kw)
-        model = _train(tables, others, **kw)
+        tau, tau_rev, l2 = _choose(tables, others, weight, rev, l2s, **kw)
+        model = _train(tables, others, l2=l2, **kw)
         rows = tables[held]
         preds = _predict(model, rows)
         g = Counter(r["grammar"] for r in rows)
         f = _counts(rows, preds, tau, tau_rev)
+        curve_preds = _predict(_train(tables, others, l2=l2s[-1], **kw), rows)
         for t in GRID:
-            curve[t] += _counts(rows, preds, t, 1.01)
+            curve[t] += _counts(rows, curve_preds, t, 1.01)
         totals["grammar"] += g
         totals["fallback"] += f
         n = len(rows)
         print(f"{held:<22}{n:>5} {sum(r['asks'] for r in rows):>5}  {_line(g, n):>18}  {_line(f, n):>18}  "
-              f"{tau:<5} {tau_rev if rev else '-'}")
+              f"{tau:<5} {tau_rev if rev else '-':<5} {l2:g}")
         changed = [(r["id"], r["text"], r["grammar"], _outcome(r, p, tau, tau_rev), p[0], round(p[1], 3))
                    for r, p in zip(rows, preds) if _outcome(r, p, tau, tau_rev) != r["grammar"]]
-        result[held] = {"n": n, "tau": tau, "tau_rev": tau_rev, "grammar": dict(g), "fallback": dict(f),
+        result[held] = {"n": n, "tau": tau, "tau_rev": tau_rev, "l2": l2, "grammar": dict(g), "fallback": dict(f),
                         "changed": changed}
     n = sum(len(v) for v in tables.values())
     for key in ("grammar", "fallback"):
@@ -249,7 +253,7 @@ def study(cache: dict[str, Any], weight: float, rev: bool, **kw: Any) -> dict[st
         print(f"{'all ' + key:<22}{n:>5}        {100 * c['understood'] / n:5.1f}% understood, {c['question']} questions, "
               f"{c['partial']} partial, {c['wrong']} wrong ({100 * c['wrong'] / n:.2f}%)")
     base = totals["grammar"]
-    print("\none threshold for every held-out table (outer LOTO; for reading the curve, not for choosing):")
+    print(f"\none threshold for every held-out table (outer LOTO, l2 {l2s[-1]:g}; for reading the curve, not for choosing):")
     for t in GRID:
         c = curve[t]
         print(f"  tau {t:<7} understood {c['understood'] - base['understood']:+4d}  questions "
@@ -259,7 +263,7 @@ def study(cache: dict[str, Any], weight: float, rev: bool, **kw: Any) -> dict[st
     return result
 
 
-def confirm(cache: dict[str, Any], weight: float, rev: bool, **kw: Any) -> None:
+def confirm(cache: dict[str, Any], weight: float, rev: bool, l2s: Sequence[float], **kw: Any) -> None:
     """Each held-out table end to end with its six-table model and nested threshold (``ACTORSH_NLU_FALLBACK``)."""
     from actorsh.i18n import set_language
 
@@ -269,8 +273,8 @@ def confirm(cache: dict[str, Any], weight: float, rev: bool, **kw: Any) -> None:
     total: Counter[str] = Counter()
     for held in names:
         others = [n for n in names if n != held]
-        tau, _ = _choose(tables, others, weight, False, **kw)
-        model = _train(tables, others, **kw)
+        tau, _, l2 = _choose(tables, others, weight, False, l2s, **kw)
+        model = _train(tables, others, l2=l2, **kw)
         path = Path(tempfile.mkdtemp(prefix="actorsh-fb-model-")) / "model.npz"
         fallback.save(replace(model, threshold=min(tau, 1.01)), path)
         os.environ[fallback.ENV] = str(path)
@@ -278,7 +282,7 @@ def confirm(cache: dict[str, Any], weight: float, rev: bool, **kw: Any) -> None:
         c = Counter(o.verdict for o in outcomes)
         total += c
         n = len(outcomes)
-        print(f"{held:<22} n={n:>4} tau={tau}: understood {100 * c['understood'] / n:5.1f}%  questions {c['question']:>3}"
+        print(f"{held:<22} n={n:>4} tau={tau} l2={l2:g}: understood {100 * c['understood'] / n:5.1f}%  questions {c['question']:>3}"
               f"  partial {c['partial']:>3}  wrong {c['wrong']:>3}", flush=True)
         grammar = {r["id"]: r["grammar"] for r in tables[held]}
         for o in outcomes:
@@ -295,7 +299,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--cache", type=Path, default=DEFAULT_CACHE)
     parser.add_argument("--wrong-weight", type=float, default=5.0)
     parser.add_argument("--reverse", action="store_true", help="also the reverse gate (ask where the classifier disagrees)")
-    parser.add_argument("--l2", type=float, default=1e-5)
+    parser.add_argument("--l2", default="1e-5,1e-6",
+                        help="weight decays to choose from, comma-separated (nested, like the threshold)")
     parser.add_argument("--min-count", type=int, default=2)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
@@ -307,13 +312,14 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     cache = json.loads(args.cache.read_text(encoding="utf-8"))
     _prepare(cache)
-    kw = {"l2": args.l2, "min_count": args.min_count}
+    kw = {"min_count": args.min_count}
+    l2s = [float(v) for v in args.l2.split(",")]
     if args.what == "study":
-        result = study(cache, args.wrong_weight, args.reverse, **kw)
+        result = study(cache, args.wrong_weight, args.reverse, l2s, **kw)
         if args.json:
             print(json.dumps(result, ensure_ascii=False))
     else:
-        confirm(cache, args.wrong_weight, args.reverse, **kw)
+        confirm(cache, args.wrong_weight, args.reverse, l2s, **kw)
     return 0
 
 

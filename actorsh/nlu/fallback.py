@@ -158,7 +158,7 @@ def _design(examples: Sequence[tuple[Sequence[str], str]], vocab: dict[str, int]
     return inputs
 
 
-def train(examples: Sequence[tuple[Sequence[str], str]], *, l2: float = 1e-5, min_count: int = 2,
+def train(examples: Sequence[tuple[Sequence[str], str]], *, l2: float = 1e-6, min_count: int = 2,
           iterations: int = 300, step: float = 0.05, threshold: float = 0.95, tables: str = "") -> FallbackModel:
     """Fit the classifier: softmax cross-entropy + ``l2``, full-batch Adam from zero weights
     (deterministic: classes in :data:`LABELS` order, features sorted, no random start).
@@ -276,7 +276,7 @@ def best_action(model: Classifier, result: Instruction) -> tuple[str, float]:
 def consult(result: Instruction, model: Classifier | None = None) -> Instruction:
     """The grammar's ``result``, or the fallback's answer where the grammar would ask
     (:func:`would_ask`, not a :func:`mixed_question`) and the classifier is confident: its best
-    class is an action (not ``other``) at posterior ≥ ``model.threshold``."""
+    class is an action (not ``unknown`` or ``other``) at posterior ≥ ``model.threshold``."""
     if not would_ask(result) or mixed_question(result):
         return result
     model = model if model is not None else default_model()
