@@ -19,6 +19,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping
 
+from actorsh.i18n import tr
+
 
 STEP_SHARE = 0.12
 """One step of an adjustment, as a share of the parameter's range (speed: 0.2 m/s)."""
@@ -146,3 +148,15 @@ class Adjuster:
         """``motion_info`` of an adjusted walk from that of its base walk."""
         found = self._walks[index]
         return {**base_info, "id": f"s{found.number:04d}", "synthesised": True}
+
+
+def at_bound_message(steps: Mapping[str, float]) -> str:
+    """The answer to a change the walk cannot take: which parameters are already at their end."""
+    from actorsh.motion.params import SPEC_BY_NAME
+
+    ends = [(SPEC_BY_NAME[name], delta > 0) for name, delta in steps.items() if delta]
+    # the parameter's name without its explanation in brackets: 「歩幅÷歩調はもう最大です」
+    ja = "、".join(f"{spec.ja.split('（')[0]}はもう{'最大' if up else '最小'}" for spec, up in ends)
+    en = "; ".join(f"{spec.en.split(':')[0]} is already at its {'maximum' if up else 'minimum'}" for spec, up in ends)
+    return tr(f"{ja}です（生成器の範囲の端）。これ以上は変えられません。" if ja else "これ以上は変えられません（生成器の範囲の端です）。",
+              f"{en} (the generator's range ends there)." if en else "That is as far as the generator goes.")

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from dataclasses import dataclass, field, replace
-from typing import Any, Callable, Mapping
+from dataclasses import dataclass, replace
+from typing import Any, Callable
 
 from actorsh.errors import ActorshError
 from actorsh.i18n import tr
@@ -24,25 +24,16 @@ from actorsh.nlu.instruction import Instruction, parse_instruction
 from actorsh.nlu.questions import numbered
 from actorsh.shell import explain
 from actorsh.shell.explain import help_text
-from actorsh.shell.adjust import Adjuster
+from actorsh.shell.adjust import Adjuster, at_bound_message
+from actorsh.shell.history import History, Moment, Target
 from actorsh.shell.search import Policy, SearchSpace, Step
 from actorsh.shell.turns import Turn, motion_info, turn_json
 
 SATISFACTION_RANGE = (1, 5)
 """満足度: 5 大変満足, 4 満足, 3 どちらとも言えない, 2 不満, 1 大変不満 (the paper's scale)."""
 
-UNDO_LIMIT = 1000
-"""How many steps 「戻して」 can go back (each holds a policy snapshot, ≈ 1–2 kB)."""
-
 _TRAILING_DIGIT = re.compile(r"^(?P<head>.*?)[\s、,:：]*(?P<digit>[1-5])\s*[点。.!！]?$")
 _SATISFACTION_ONLY = re.compile(r"^\s*(?P<digit>[1-5])\s*[点。.!！]?\s*$")
-
-
-@dataclass(frozen=True)
-class _Target:
-    word: str | None
-    basic: str | None
-    match: str | None
 
 
 @dataclass
@@ -52,17 +43,6 @@ class _Pending:
     kind: str  # "basic" | "satisfaction"
     word: str | None = None
     choices: tuple[str, ...] = ()
-
-
-@dataclass(frozen=True)
-class _Moment:
-    """What undo restores: the policy's state, the walk on stage, the search, its gait offsets."""
-
-    state: object
-    shown: int | None
-    target: _Target | None
-    search: int
-    offsets: dict[str, float] = field(default_factory=dict)
 
 
 class Session:
@@ -99,9 +79,9 @@ class Session:
         self.line = 0
         self.turns = 0
         self.search = 0
-        self.target: _Target | None = None
+        self.target: Target | None = None
         self.pending: _Pending | None = None
-        self.history: list[_Moment] = []
+        self.history = History()
         self.shown: int | None = None
         self.offsets: dict[str, float] = {}
         self.settled = False  # the walk shown was accepted: a posture feeling now starts the next walk
@@ -224,11 +204,11 @@ class Session:
         self._remember()
         step = self.policy.start(word, basic, intensity, reject_current=reject_current)
         if step.walk is None:
-            self.history.pop()
+            self.history.forget_last()
             return self._turn(text, intent, feedback=feedback, word=word, basic=basic, match=match,
                               message=" ".join([*(notes or []), *step.messages]))
         self.search += 1
-        self.target = _Target(word, basic, match)
+        self.target = Target(word, basic, match)
         self.offsets = {}
         messages = [*(notes or []), *step.messages]
         changes: dict[str, float] = {}
@@ -265,7 +245,7 @@ class Session:
                intensity: float = 1.0) -> Turn:
         messages = [*step.messages, *([extra] if extra else [])]
         if step.walk is None:
-            self.history.pop()
+            self.history.forget_last()
             return self._turn(text, intent, feedback=feedback, **self._target_fields(), message=" ".join(messages))
         self.shown = self.adjuster.dress(step.walk, self.offsets)
         return self._turn(text, intent, feedback=feedback, **self._target_fields(), walk=self.shown, presented=True,
@@ -336,7 +316,7 @@ class Session:
         walk = self.adjuster.dress(before, offsets)
         applied = self.adjuster.applied(before, walk)
         if not applied:
-            return self._turn(text, intent, **self._target_fields(), message=_at_bound(steps))
+            return self._turn(text, intent, **self._target_fields(), message=at_bound_message(steps))
         if remember:
             self._remember()
         self.offsets, self.shown = offsets, walk
@@ -367,10 +347,9 @@ class Session:
     def _undo(self, text: str, steps: int | str, feeling: Instruction | None = None) -> Turn:
         """Back ``steps`` walks (or to the first); with ``feeling`` (「さっきの悲しいやつに戻して」),
         back to the latest earlier walk searched with that feeling, or a polite line when none was."""
-        earlier = [moment for moment in self.history if moment.shown is not None]
+        earlier = self.history.walks()
         if feeling is not None and feeling.basic is not None:
-            back = next((n for n, moment in enumerate(reversed(earlier), start=1) if moment.target is not None
-                         and moment.target.basic == feeling.basic and moment.shown != self.current), None)
+            back = self.history.steps_to(feeling.basic, self.current)
             if back is None:  # the instruction was understood; there is no such walk to go back to
                 name = label(feeling.basic)
                 return self._turn(text, "undo", word=feeling.word, basic=feeling.basic, match=feeling.match,
@@ -384,14 +363,8 @@ class Session:
             message = tr("これより前の歩行はありません。", "There is no earlier walk.") if self.current is not None \
                 else tr("戻れる歩行がありません。", "There is nothing to go back to.")
             return self._turn(text, "undo", **self._target_fields(), message=message, steps=steps)
-        wanted = len(earlier) if steps == "first" else int(steps)
-        count = min(wanted, len(earlier))
-        moment = None
-        while count:
-            moment = self.history.pop()
-            if moment.shown is not None:
-                count -= 1
-        assert moment is not None
+        wanted = earlier if steps == "first" else int(steps)
+        moment = self.history.back(min(wanted, earlier))
         self.policy.restore(moment.state)
         self.shown, self.target, self.search, self.offsets = moment.shown, moment.target, moment.search, dict(moment.offsets)
         if feeling is not None and self.target is not None and self.target.basic == feeling.basic:
@@ -399,9 +372,9 @@ class Session:
             message = tr(f"{steps}つ前の{name}の歩行に戻りました。", f"Back to the {name} walk, {steps} back.")
         elif steps == "first":
             message = tr("最初の歩行に戻りました。", "Back to the first walk.")
-        elif wanted > len(earlier):
-            message = tr(f"{len(earlier)}つ前までしか戻れないので、いちばん前の歩行に戻りました。",
-                         f"Only {len(earlier)} walk(s) back are possible; back to the earliest.")
+        elif wanted > earlier:
+            message = tr(f"{earlier}つ前までしか戻れないので、いちばん前の歩行に戻りました。",
+                         f"Only {earlier} walk(s) back are possible; back to the earliest.")
         else:
             message = tr("一つ前の歩行に戻りました。" if wanted == 1 else f"{wanted}つ前の歩行に戻りました。",
                          "Back to the previous walk." if wanted == 1 else f"Back {wanted} walks.")
@@ -440,9 +413,7 @@ class Session:
         return int(found["digit"]) if head.intent == "accept" else None
 
     def _remember(self) -> None:
-        self.history.append(_Moment(self.policy.snapshot(), self.shown, self.target, self.search, dict(self.offsets)))
-        if len(self.history) > UNDO_LIMIT:  # a long session must not keep every snapshot
-            del self.history[0]
+        self.history.remember(Moment(self.policy.snapshot(), self.shown, self.target, self.search, dict(self.offsets)))
 
     def _target_fields(self) -> dict[str, Any]:
         if self.target is None:
@@ -454,18 +425,6 @@ class Session:
         if fields.get("presented"):
             self.settled = False
         return Turn(line=self.line, text=text, intent=intent, search=self.search, **fields)
-
-
-def _at_bound(steps: Mapping[str, float]) -> str:
-    """The answer to a change the walk cannot take: which parameters are already at their end."""
-    from actorsh.motion.params import SPEC_BY_NAME
-
-    ends = [(SPEC_BY_NAME[name], delta > 0) for name, delta in steps.items() if delta]
-    # the parameter's name without its explanation in brackets: 「歩幅÷歩調はもう最大です」
-    ja = "、".join(f"{spec.ja.split('（')[0]}はもう{'最大' if up else '最小'}" for spec, up in ends)
-    en = "; ".join(f"{spec.en.split(':')[0]} is already at its {'maximum' if up else 'minimum'}" for spec, up in ends)
-    return tr(f"{ja}です（生成器の範囲の端）。これ以上は変えられません。" if ja else "これ以上は変えられません（生成器の範囲の端です）。",
-              f"{en} (the generator's range ends there)." if en else "That is as far as the generator goes.")
 
 
 __all__ = ["Session", "Turn", "help_text", "motion_info", "turn_json", "SATISFACTION_RANGE"]

@@ -35,7 +35,7 @@ def _bench() -> ModuleType:
 
 def test_two_thousand_turns_keep_memory_and_latency_flat(tmp_path: Path, home: Path) -> None:
     """RSS grows < 20 MB after warm-up; the last block's median latency ≤ 2× the first's."""
-    from actorsh.shell.session import UNDO_LIMIT
+    from actorsh.shell.history import UNDO_LIMIT
 
     bench = _bench()
     shell = bench.build(tmp_path / "out", home)
@@ -69,10 +69,10 @@ def test_two_thousand_turns_keep_memory_and_latency_flat(tmp_path: Path, home: P
 def test_undo_history_is_bounded_but_undo_keeps_working(tmp_path: Path, home: Path,
                                                         monkeypatch: pytest.MonkeyPatch) -> None:
     """With a small limit: history never exceeds it, and 戻して walks back through it to the end."""
-    from actorsh.shell import session as shell_module
+    from actorsh.shell import history as history_module
     from tests.hardening.conftest import make_shell
 
-    monkeypatch.setattr(shell_module, "UNDO_LIMIT", 5)
+    monkeypatch.setattr(history_module, "UNDO_LIMIT", 5)
     shell = make_shell("--json --seed 2", tmp_path / "out")
     try:
         shown = [shell.run_line(text)["motion"]["id"] for text in ["うきうき"] + ["惜しい"] * 12]
