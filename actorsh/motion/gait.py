@@ -35,7 +35,7 @@ import numpy as np
 from actorsh.errors import UsageError
 from actorsh.motion import arms, head, leg_targets, legs, pelvis, skeleton, trunk
 from actorsh.motion.curves import smoothstep
-from actorsh.motion.kinematics import euler_to_matrix, unwrap_degrees
+from actorsh.motion.kinematics import euler_zxy_to_matrix, unwrap_degrees
 from actorsh.motion.params import make_params
 from actorsh.motion.variation import AMPLITUDE, LENGTH, TIME, WalkVariation, draw_variation
 
@@ -250,7 +250,7 @@ def generate(
     # Legs and root. Order matters: stance targets → root (height from the stance knees) →
     # heel rise, swing plan and leg IK. The legs see one extra sample before and after the
     # loop (the loop continues there), so every swing lies between two stance poses.
-    pelvis_rot = euler_to_matrix(hips_channels, "ZXY")  # (F, 3, 3)
+    pelvis_rot = euler_zxy_to_matrix(hips_channels)  # (F, 3, 3)
     rot_ext = np.concatenate([pelvis_rot[-1:], pelvis_rot, pelvis_rot[:1]])
     hips_ext = legs.hip_offsets(rot_ext)  # (2(F + 2), 3): each leg's loop frames are its rows 1…F
     extended = np.concatenate([[phase[-1] - cycles], phase, [float(cycles)]])

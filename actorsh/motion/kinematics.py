@@ -81,6 +81,34 @@ def euler_to_matrix(angles_deg: np.ndarray, order: str = "ZXY") -> np.ndarray:
     return result
 
 
+def euler_zxy_to_matrix(angles_deg: np.ndarray) -> np.ndarray:
+    """``euler_to_matrix(angles_deg, "ZXY")`` written out, the same matrices up to rounding.
+
+    Rz · Rx · Ry from one cosine and one sine call over all three channels: two batched 3 × 3
+    products (a BLAS call per row each) cost the generator several times as much.
+
+    Parameters
+    ----------
+    angles_deg
+        Shape ``(..., 3)``: the (Z, X, Y) channels in degrees.
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(..., 3, 3)``.
+    """
+    radians = np.deg2rad(np.asarray(angles_deg, dtype=float))
+    cos, sin = np.cos(radians), np.sin(radians)
+    cz, cx, cy = cos[..., 0], cos[..., 1], cos[..., 2]
+    sz, sx, sy = sin[..., 0], sin[..., 1], sin[..., 2]
+    sz_sx, cz_sx = sz * sx, cz * sx
+    result = np.empty(radians.shape[:-1] + (3, 3))
+    result[..., 0, 0], result[..., 0, 1], result[..., 0, 2] = cz * cy - sz_sx * sy, -sz * cx, cz * sy + sz_sx * cy
+    result[..., 1, 0], result[..., 1, 1], result[..., 1, 2] = sz * cy + cz_sx * sy, cz * cx, sz * sy - cz_sx * cy
+    result[..., 2, 0], result[..., 2, 1], result[..., 2, 2] = -cx * sy, sx, cx * cy
+    return result
+
+
 def matrix_to_euler_zxy(matrix: np.ndarray) -> np.ndarray:
     """Rotation matrices to ZXY Euler angles (inverse of ``euler_to_matrix(·, "ZXY")``).
 
@@ -114,7 +142,39 @@ def matrix_to_euler_zxy_near_rest(matrix: np.ndarray) -> np.ndarray:
     about X reads as its own angle, X beyond 90° where it bends that far; where |X| < 90° and
     the twist is small the two agree with :func:`matrix_to_euler_zxy`.
     """
-    angles = matrix_to_euler_zxy(matrix)
+    return _near_rest(matrix_to_euler_zxy(matrix))
+
+
+def relative_euler_zxy_near_rest(parent: np.ndarray, child: np.ndarray) -> np.ndarray:
+    """:func:`matrix_to_euler_zxy_near_rest` of ``parentᵀ · child`` from the five entries it reads.
+
+    The local rotation of a joint under its parent; entry (i, j) of ``parentᵀ · child`` is
+    column i of ``parent`` · column j of ``child``, so the four entries the angles never read
+    are not computed and no batched 3 × 3 product is made (each costs a BLAS call per row).
+    The same angles up to rounding.
+
+    Parameters
+    ----------
+    parent, child
+        World rotations, shape ``(..., 3, 3)``.
+
+    Returns
+    -------
+    np.ndarray
+        Shape ``(..., 3)`` in degrees, columns (Z, X, Y).
+    """
+    def entry(i: int, j: int) -> np.ndarray:
+        return row_dot(parent[..., :, i], child[..., :, j])
+
+    angles = np.empty(parent.shape[:-2] + (3,))
+    angles[..., 0] = np.arctan2(-entry(0, 1), entry(1, 1))  # z
+    angles[..., 1] = np.arcsin(clamp(entry(2, 1), -1.0, 1.0))  # x
+    angles[..., 2] = np.arctan2(-entry(2, 0), entry(2, 2))  # y
+    return _near_rest(np.rad2deg(angles, out=angles))
+
+
+def _near_rest(angles: np.ndarray) -> np.ndarray:
+    """Of each ZXY triple ``(..., 3)`` (X in [−90°, 90°]) and its twin, the one nearer the rest pose (in place)."""
     z, x, y = angles[..., 0], angles[..., 1], angles[..., 2]
     flip_z = np.where(z > 0.0, z - 180.0, z + 180.0)
     flip_y = np.where(y > 0.0, y - 180.0, y + 180.0)

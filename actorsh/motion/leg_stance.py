@@ -111,16 +111,42 @@ def stance_dorsiflexion(hip: np.ndarray, ankle: np.ndarray, forward: np.ndarray,
     pitch is the dorsiflexion. Sideways offsets of the hip change it by well under a degree.
     """
     line = hip - ankle
-    return _dorsiflexion(line, np.sqrt(row_dot(line, line)), forward, heel_up)
+    return _dorsiflexion(row_dot(line, forward), line[:, 1], np.sqrt(row_dot(line, line)), heel_up)
 
 
-def _dorsiflexion(line: np.ndarray, distance: np.ndarray, forward: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
-    """:func:`stance_dorsiflexion` from the ankle→hip ``line`` ``(..., N, 3)`` and its length ``(..., N)``."""
-    along = row_dot(line, forward)
+def _dorsiflexion(along: np.ndarray, up: np.ndarray, distance: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
+    """:func:`stance_dorsiflexion` from the ankle→hip line's components along the foot and up and
+    its length (all of shape ``(..., N)``)."""
     thigh, shank = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
     cos_angle = clamp((shank**2 + distance**2 - thigh**2) / (2.0 * shank * distance), -1.0, 1.0)
-    lean = np.arctan2(along, line[..., 1]) + np.arccos(cos_angle)
+    lean = np.arctan2(along, up) + np.arccos(cos_angle)
     return np.rad2deg(lean) - heel_up
+
+
+def _lever(heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The ball→ankle lever's parts along the foot and up (cm) at heel-up pitches ``heel_up`` (°), same shape."""
+    angle = FLAT_ANGLE - np.deg2rad(heel_up)
+    return BALL_LEVER * np.cos(angle), BALL_LEVER * np.sin(angle)
+
+
+class _HipInFootPlane:
+    """A hip seen from a stance foot's pivot, for poses that only turn the foot about the pivot.
+
+    The ankle moves in the foot's (forward, up) plane (``forward`` is level), so the ankle→hip
+    line is hip − pivot less the ankle's lever in that plane: its parts along the foot and up,
+    and its sideways part (which the heel never changes), are all a pose needs — no 3-vectors
+    per pitch. ``hip``, ``pivot`` and ``forward`` have shape ``(N, 3)``.
+    """
+
+    def __init__(self, hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray) -> None:
+        offset = hip - pivot
+        self.along, self.up = row_dot(offset, forward), offset[:, 1]
+        self.side_squared = row_dot(offset, offset) - self.along * self.along - self.up * self.up
+
+    def line(self, lever_along: np.ndarray, lever_up: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Ankle→hip line along the foot, up, and its length, for levers of shape ``(..., N)``."""
+        along, up = self.along - lever_along, self.up - lever_up
+        return along, up, np.sqrt(along * along + up * up + self.side_squared)
 
 
 def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee_goal: np.ndarray,
@@ -138,11 +164,15 @@ def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndar
 
     ``hip``, ``pivot`` and ``forward`` have shape ``(N, 3)``; the others ``(N,)``.
     """
+    plane = _HipInFootPlane(hip, pivot, forward)
+
+    def pose_at(lever_along: np.ndarray, lever_up: np.ndarray, heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        # Knee and ankle with the pivot→ankle lever's parts (..., N): one pass for every leading axis.
+        along, up, distance = plane.line(lever_along, lever_up)
+        return knee_from_length(distance), _dorsiflexion(along, up, distance, heel_up)
+
     def pose(heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        # Knee and ankle at heel-up pitches of shape (..., N): one pass for every leading axis.
-        line = hip - ankle_about_ball(pivot, forward, heel_up)
-        distance = np.sqrt(row_dot(line, line))
-        return knee_from_length(distance), _dorsiflexion(line, distance, forward, heel_up)
+        return pose_at(*_lever(heel_up), heel_up)
 
     def cost(knee: np.ndarray, ankle: np.ndarray) -> np.ndarray:
         return ((knee - knee_goal) / KNEE_SD) ** 2 + ((ankle - ankle_goal) / ANKLE_SD) ** 2
@@ -150,9 +180,12 @@ def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndar
     # The cost can be flat and have two dips where the goals cannot both be met: start each
     # row from the best of a coarse grid of pitches (and ``start``), then refine.
     count = start.shape[0]
-    candidates = np.empty((1 + HEEL_GRID.size, count))
-    candidates[0], candidates[1:] = start, HEEL_GRID[:, None]
-    knees, ankles = pose(candidates)
+    candidates = np.empty((3, 1 + HEEL_GRID.size, count))  # pitch, lever along, lever up
+    start_angle = FLAT_ANGLE - np.deg2rad(start)
+    candidates[:, 0] = start, BALL_LEVER * np.cos(start_angle), BALL_LEVER * np.sin(start_angle)
+    candidates[:, 1:] = _GRID_LEVERS[:, :, None]  # the grid's levers are constants
+    knees, ankles = pose_at(candidates[1], candidates[2], candidates[0])
+    candidates = candidates[0]
     costs = cost(knees, ankles)
     best = np.argmin(costs, axis=0)
     columns = np.arange(count)
@@ -177,6 +210,9 @@ LEAST_STANCE_KNEE = 7.0
 stance minimum is 10 ± 4.6° at 37 %), well clear of the IK's 1° lock."""
 HEEL_GRID = np.linspace(0.0, 70.0, 8)
 """Heel-up pitches (°) the search starts from."""
+_GRID_LEVERS = np.stack([HEEL_GRID, BALL_LEVER * np.cos(FLAT_ANGLE - np.deg2rad(HEEL_GRID)),
+                         BALL_LEVER * np.sin(FLAT_ANGLE - np.deg2rad(HEEL_GRID))])
+"""Shape ``(3, 8)``: :data:`HEEL_GRID` and the pivot→ankle lever's parts along the foot and up at each."""
 
 
 HINGE_WIDTH = 3.0
@@ -193,16 +229,17 @@ def heel_for_dorsiflexion(hip: np.ndarray, ball: np.ndarray, forward: np.ndarray
     Two fixed-point steps on the rows near the limit: raising the heel also stands the shank
     up, so each step asks for the remaining excess. All arrays have ``N`` rows.
     """
-    excess = stance_dorsiflexion(hip, ankle_about_ball(ball, forward, heel_up), forward, heel_up) - DORSIFLEXION_COMFORT
-    near = np.flatnonzero(excess > -HINGE_WIDTH)
+    def excess(plane: _HipInFootPlane, pitch: np.ndarray) -> np.ndarray:
+        return _dorsiflexion(*plane.line(*_lever(pitch)), pitch) - DORSIFLEXION_COMFORT
+
+    first = excess(_HipInFootPlane(hip, ball, forward), heel_up)
+    near = np.flatnonzero(first > -HINGE_WIDTH)
     if near.size == 0:
         return heel_up
     raised = heel_up.copy()
-    for step in range(2):
-        if step:
-            lifted = ankle_about_ball(ball[near], forward[near], raised[near])
-            excess[near] = stance_dorsiflexion(hip[near], lifted, forward[near], raised[near]) - DORSIFLEXION_COMFORT
-        raised[near] += soft_hinge(excess[near])
+    near_raised = heel_up[near] + soft_hinge(first[near])
+    near_raised += soft_hinge(excess(_HipInFootPlane(hip[near], ball[near], forward[near]), near_raised))
+    raised[near] = near_raised
     return np.minimum(raised, MAX_HEEL_UP)
 
 

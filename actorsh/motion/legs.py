@@ -24,7 +24,7 @@ import numpy as np
 from actorsh.motion import skeleton
 from actorsh.motion.curves import smoothstep
 from actorsh.motion.filters import gaussian_smooth, row_gradient, running_maximum
-from actorsh.motion.kinematics import axis_rotation, matrix_to_euler_zxy_near_rest
+from actorsh.motion.kinematics import relative_euler_zxy_near_rest
 from actorsh.motion.leg_ik import ANKLE_TO_BALL, ANKLE_TO_HEEL, foot_rotation, two_bone_ik
 from actorsh.motion.leg_stance import raise_heels
 from actorsh.motion.leg_swing import SwingPlan, swing_ankles
@@ -42,7 +42,7 @@ def hip_offsets(pelvis_rot: np.ndarray) -> np.ndarray:
 
     ``pelvis_rot`` is the Hips joint's world rotation, shape ``(N, 3, 3)``.
     """
-    return np.concatenate([pelvis_rot @ offset for offset in _HIP_JOINTS])
+    return np.concatenate([_rotated(pelvis_rot, offset) for offset in _HIP_JOINTS])
 
 
 _HIP_JOINTS = tuple(np.array(skeleton.JOINTS[skeleton.JOINT_INDEX[f"{side}UpLeg"]].offset) for side in ("Left", "Right"))
@@ -85,16 +85,16 @@ def leg_channels(
     ankle = plan.ankle.copy()
     ankle[:, 1] += clearance_lift(plan.ankle, rotation, toe, ~plan.planned, plan.progress, fps)
     leg = two_bone_ik(hip, ankle, targets.forward)
-    pelvis_both = np.concatenate([pelvis_rot, pelvis_rot])
-    per_joint = {
-        # Of a rotation's two ZXY triples, the one near the rest pose: a knee bent past 90° is
-        # X = its flexion, not 180° − flexion with Z and Y at ±180° by rounding noise.
-        "UpLeg": matrix_to_euler_zxy_near_rest(np.swapaxes(pelvis_both, 1, 2) @ leg["thigh_rot"]),
-        "Leg": matrix_to_euler_zxy_near_rest(np.swapaxes(leg["thigh_rot"], 1, 2) @ leg["shank_rot"]),
-        "Foot": matrix_to_euler_zxy_near_rest(np.swapaxes(leg["shank_rot"], 1, 2) @ rotation),
-        "ToeBase": np.zeros((2 * samples, 3)),
-    }
-    per_joint["ToeBase"][:, 1] = -toe  # toes up is −X (skeleton sign)
+    # Hip, knee and ankle: each bone's rotation under its parent's, the three joints in one
+    # pass (parents and children stacked, shape (3, 2N, 3, 3)). Of a rotation's two ZXY
+    # triples, the one near the rest pose: a knee bent past 90° is X = its flexion, not
+    # 180° − flexion with Z and Y at ±180° by rounding noise.
+    parents = np.stack([np.concatenate([pelvis_rot, pelvis_rot]), leg["thigh_rot"], leg["shank_rot"]])
+    children = np.stack([leg["thigh_rot"], leg["shank_rot"], rotation])
+    hip_knee_ankle = relative_euler_zxy_near_rest(parents, children)  # (3, 2N, 3)
+    toe_channels = np.zeros((2 * samples, 3))
+    toe_channels[:, 1] = -toe  # toes up is −X (skeleton sign)
+    per_joint = dict(zip(LEG_JOINTS, (*hip_knee_ankle, toe_channels)))
     channels: dict[str, np.ndarray] = {}
     for index, side in enumerate(("Left", "Right")):
         for joint in LEG_JOINTS:
@@ -156,6 +156,12 @@ def _spread(deficit: np.ndarray, fps: float) -> np.ndarray:
     return np.maximum(1.15 * spread + 0.05 * smoothstep(spread / 0.2), deficit)
 
 
+def _rotated(rotation: np.ndarray, vector: np.ndarray) -> np.ndarray:
+    """``rotation @ vector`` for one constant 3-vector, shape ``(R, K)`` from ``rotation`` ``(R, K, 3)``,
+    written out: an einsum or a batched product costs several times as much on a few hundred rows."""
+    return rotation[..., 0] * vector[0] + rotation[..., 1] * vector[1] + rotation[..., 2] * vector[2]
+
+
 def clearance_lift(
     ankle: np.ndarray,
     rotation: np.ndarray,
@@ -193,11 +199,16 @@ def clearance_lift(
     np.ndarray
         ``(2N,)`` lift, ≥ 0 (0 in stance and wherever the foot is high enough).
     """
-    ball = ankle + np.einsum("fij,j->fi", rotation, ANKLE_TO_BALL)
+    ball = ankle + _rotated(rotation, ANKLE_TO_BALL)
     # Only the heights of the heel and the toe tip matter: the rotations' up row (index 1).
-    heel_y = ankle[:, 1] + np.einsum("fj,j->f", rotation[:, 1], ANKLE_TO_HEEL)
-    toe_rot = rotation @ axis_rotation("X", np.deg2rad(-toe_extension))
-    toe_y = ball[:, 1] + np.einsum("fj,j->f", toe_rot[:, 1], skeleton.TOE_OFFSET)
+    up_row = rotation[:, 1]
+    heel_y = ankle[:, 1] + _rotated(up_row[:, None], ANKLE_TO_HEEL)[:, 0]
+    # The toe tip: the toe's offset turned by the toe joint (X, −extension), then by the foot.
+    toe = np.deg2rad(-toe_extension)
+    cos_toe, sin_toe = np.cos(toe), np.sin(toe)
+    tip = skeleton.TOE_OFFSET
+    toe_y = ball[:, 1] + (up_row[:, 0] * tip[0] + up_row[:, 1] * (cos_toe * tip[1] - sin_toe * tip[2])
+                          + up_row[:, 2] * (sin_toe * tip[1] + cos_toe * tip[2]))
     per_leg = ball[:, [0, 2]].reshape(2, -1, 2)
     velocity = row_gradient(per_leg)
     step_x, step_z = velocity[..., 0], velocity[..., 1]
