@@ -77,12 +77,16 @@ def gaussian_smooth(values: np.ndarray, sigma: float, edges: str = "wrap") -> np
     radius, kernel = _gaussian_kernel(float(sigma))
     samples = np.asarray(values, dtype=float)
     # Pad each row by the kernel's radius (wrapped round, or its end samples held), then a
-    # "valid" convolution per row gives one output per input sample.
+    # "valid" convolution of the padded rows laid end to end: the outputs whose window lies in
+    # one padded row are that row's, one per input sample (each the same products and sums as
+    # a convolution per row); the 2·radius outputs straddling two rows are dropped. One
+    # convolution call instead of one per row.
+    rows, n = samples.shape
+    width = n + 2 * radius
     padded = _padded(samples, radius, edges)
-    result = np.empty(samples.shape)
-    for row, padded_row in zip(result, padded):
-        row[:] = np.convolve(padded_row, kernel, mode="valid")
-    return result
+    flat = np.empty(rows * width)
+    flat[: rows * width - 2 * radius] = np.convolve(padded.reshape(-1), kernel, mode="valid")
+    return flat.reshape(rows, width)[:, :n]
 
 
 @lru_cache(maxsize=64)
@@ -99,14 +103,16 @@ def _gaussian_kernel(sigma: float) -> tuple[int, np.ndarray]:
 
 def _padded(samples: np.ndarray, radius: int, edges: str) -> np.ndarray:
     """Rows ``(R, N)`` extended by ``radius`` samples each side: ``(R, N + 2·radius)``."""
-    n = samples.shape[1]
-    if edges == "wrap" and radius <= n:  # the common case, without np.pad's overhead
-        return np.concatenate([samples[:, n - radius:], samples, samples[:, :radius]], axis=1)
-    if edges == "nearest":
-        first = np.repeat(samples[:, :1], radius, axis=1)
-        last = np.repeat(samples[:, -1:], radius, axis=1)
-        return np.concatenate([first, samples, last], axis=1)
-    return np.pad(samples, ((0, 0), (radius, radius)), mode="wrap")
+    rows, n = samples.shape
+    if edges == "wrap" and radius > n:  # a kernel wider than the row wraps round it more than once
+        return np.pad(samples, ((0, 0), (radius, radius)), mode="wrap")
+    padded = np.empty((rows, n + 2 * radius))  # written in place: no np.pad or np.repeat overhead
+    padded[:, radius : radius + n] = samples
+    if edges == "wrap":
+        padded[:, :radius], padded[:, radius + n :] = samples[:, n - radius :], samples[:, :radius]
+    else:  # "nearest": the end samples held
+        padded[:, :radius], padded[:, radius + n :] = samples[:, :1], samples[:, -1:]
+    return padded
 
 
 def row_gradient(samples: np.ndarray) -> np.ndarray:

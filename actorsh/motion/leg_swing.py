@@ -99,11 +99,12 @@ def _hermite(t: np.ndarray, p0: np.ndarray, m0: np.ndarray, p1: np.ndarray, m1: 
 
 
 def _anchors(stance: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For every row of one leg, the previous and next stance rows (−1 / N where none)."""
-    n = stance.shape[0]
+    """For every sample of each leg (``stance`` of shape ``(L, N)``), the previous and next
+    stance samples (−1 / N where none), shape ``(L, N)`` each."""
+    n = stance.shape[-1]
     index = np.arange(n)
-    before = np.maximum.accumulate(np.where(stance, index, -1))
-    after = np.minimum.accumulate(np.where(stance, index, n)[::-1])[::-1]
+    before = np.maximum.accumulate(np.where(stance, index, -1), axis=-1)
+    after = np.minimum.accumulate(np.where(stance, index, n)[..., ::-1], axis=-1)[..., ::-1]
     return before, after
 
 
@@ -144,14 +145,11 @@ def swing_ankles(
     thigh = incline + hip_angle(knee)
     side = -offset[:, 0]
 
-    before = np.empty(rows, dtype=int)
-    after = np.empty(rows, dtype=int)
-    for leg in range(2):
-        part = slice(leg * n, (leg + 1) * n)
-        b, a = _anchors(stance[part])
-        valid_b, valid_a = b >= 1, a < n
-        before[part] = np.where(valid_b & valid_a, b + leg * n, -1)
-        after[part] = np.where(valid_b & valid_a, a + leg * n, -1)
+    b, a = _anchors(stance.reshape(2, n))  # both legs at once, then as rows of the stacked arrays
+    valid = (b >= 1) & (a < n)
+    leg_start = np.array([[0], [n]])
+    before = np.where(valid, b + leg_start, -1).reshape(-1)
+    after = np.where(valid, a + leg_start, -1).reshape(-1)
     planned = ~stance & (before >= 0)
     result_ankle = ankle.copy()
     progress = np.zeros(rows)

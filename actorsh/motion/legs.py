@@ -19,6 +19,8 @@ No control parameter is read here: the parameters steer the legs through their t
 
 from __future__ import annotations
 
+from typing import Mapping
+
 import numpy as np
 
 from actorsh.motion import skeleton
@@ -80,10 +82,12 @@ def leg_channels(
     targets = raise_heels(targets, hip, fps)
     plan = swing_ankles(targets.stance, hip, targets.ankle, targets.stance_pitch, targets.toe_extension,
                         knee_peak, retraction)
-    toe = np.where(plan.planned, plan.start_toe * (1.0 - smoothstep(plan.progress / 0.35)), targets.toe_extension)
-    rotation = foot_rotation(targets.yaw, foot_pitch(targets, plan, clearance_toe_up(targets, plan, toe, fps)))
+    eases = swing_eases(plan.progress)
+    toe = np.where(plan.planned, plan.start_toe * (1.0 - eases["toe"]), targets.toe_extension)
+    toe_up = clearance_toe_up(targets, plan, toe, fps, eases)
+    rotation = foot_rotation(targets.yaw, foot_pitch(targets, plan, toe_up, eases))
     ankle = plan.ankle.copy()
-    ankle[:, 1] += clearance_lift(plan.ankle, rotation, toe, ~plan.planned, plan.progress, fps)
+    ankle[:, 1] += clearance_lift(plan.ankle, rotation, toe, ~plan.planned, plan.progress, fps, eases)
     leg = two_bone_ik(hip, ankle, targets.forward)
     # Hip, knee and ankle: each bone's rotation under its parent's, the three joints in one
     # pass (parents and children stacked, shape (3, 2N, 3, 3)). Of a rotation's two ZXY
@@ -102,24 +106,51 @@ def leg_channels(
     return channels
 
 
-def foot_pitch(targets: LegTargets, plan: SwingPlan, toe_up: np.ndarray | float = 0.0) -> np.ndarray:
+_EASES = {  # name: (start, width) of smoothstep((σ − start) / width) over the swing's progress σ
+    "toe": (0.0, 0.35),  # the toes flatten after toe-off
+    "ankle": (0.0, 0.25),  # the ankle takes over its normative curve
+    "landing": (0.8, 0.2),  # the foot turns to its heel-strike pitch
+    "toe_up": (0.3, 0.2),  # the late-swing clearance becomes dorsiflexion
+    "heel_margin": (0.5, 0.4),  # the heel's clearance margin shrinks: it is landing
+    "ball_fade": (1.0, -0.06),  # the ball's deficit fades over the last frames
+    "sole_fade": (1.0, -0.25),  # the sole margins fade over the last quarter
+    "lift_in": (0.0, 0.06),  # the lift fades in after toe-off
+}
+_EASE_START = np.array([start for start, _ in _EASES.values()])[:, None]
+_EASE_WIDTH = np.array([width for _, width in _EASES.values()])[:, None]
+
+
+def swing_eases(progress: np.ndarray) -> dict[str, np.ndarray]:
+    """Every ease over the swing's progress (:data:`_EASES`), each of shape ``(2N,)``, in one pass.
+
+    The foot's pitch, the toes and both clearance passes ease by the same progress σ: one
+    smoothstep over the stacked ``(E, 2N)`` arguments instead of one per ease and pass. A
+    negative width eases 1 → 0 toward ``start`` (``(σ − 1) / −w`` is ``(1 − σ) / w`` exactly).
+    """
+    return dict(zip(_EASES, smoothstep((progress - _EASE_START) / _EASE_WIDTH)))
+
+
+def foot_pitch(targets: LegTargets, plan: SwingPlan, toe_up: np.ndarray | float = 0.0,
+               eases: Mapping[str, np.ndarray] | None = None) -> np.ndarray:
     """World foot pitch (degrees, toe up +, shape ``(2N,)``): roll-over in stance, shank-led in swing.
 
     In swing the ankle follows its normative curve relative to the shank
     (:attr:`LegTargets.ankle_goal`: the push-off plantar flexion just after toe-off, back to
     a few degrees of dorsiflexion by mid-swing), taking over from the ankle angle the foot
     left with over the first quarter of swing, plus ``toe_up`` degrees of dorsiflexion
-    (:func:`clearance_toe_up`), and ending exactly at the heel-strike pitch.
+    (:func:`clearance_toe_up`), and ending exactly at the heel-strike pitch. ``eases``:
+    :func:`swing_eases` of ``plan.progress`` when the caller has them.
     """
-    s = plan.progress
+    eases = swing_eases(plan.progress) if eases is None else eases
     start = plan.start_pitch - plan.start_shank
-    ankle = start + (targets.ankle_goal - start) * smoothstep(s / 0.25) + toe_up
-    landing = smoothstep((s - 0.8) / 0.2)
+    ankle = start + (targets.ankle_goal - start) * eases["ankle"] + toe_up
+    landing = eases["landing"]
     swing = (1.0 - landing) * (plan.shank_pitch + ankle) + landing * targets.strike_pitch
     return np.where(plan.planned, swing, targets.stance_pitch)
 
 
-def clearance_toe_up(targets: LegTargets, plan: SwingPlan, toe: np.ndarray, fps: float) -> np.ndarray:
+def clearance_toe_up(targets: LegTargets, plan: SwingPlan, toe: np.ndarray, fps: float,
+                     eases: Mapping[str, np.ndarray] | None = None) -> np.ndarray:
     """Dorsiflexion (°, ``(2N,)``) that clears the floor in the second half of swing.
 
     From mid-swing on the shank leads the foot forward and the leg reaches for the floor, so
@@ -128,13 +159,15 @@ def clearance_toe_up(targets: LegTargets, plan: SwingPlan, toe: np.ndarray, fps:
     ≈5° at 85 %). So from σ ≈ 0.4 most (:data:`TOE_UP_SHARE`) of the lift
     :func:`clearance_lift` asks for with the normative ankle becomes toe-up pitch about the
     ankle — that lift over how far a degree of pitch raises the ball — at most
-    :data:`MAX_TOE_UP`; whatever remains is lifted.
+    :data:`MAX_TOE_UP`; whatever remains is lifted. ``eases``: :func:`swing_eases` of
+    ``plan.progress`` when the caller has them.
     """
-    pitch = foot_pitch(targets, plan)
-    lift = clearance_lift(plan.ankle, foot_rotation(targets.yaw, pitch), toe, ~plan.planned, plan.progress, fps)
+    eases = swing_eases(plan.progress) if eases is None else eases
+    pitch = foot_pitch(targets, plan, 0.0, eases)
+    lift = clearance_lift(plan.ankle, foot_rotation(targets.yaw, pitch), toe, ~plan.planned, plan.progress, fps, eases)
     p = np.deg2rad(pitch)
     per_degree = np.deg2rad(-ANKLE_TO_BALL[1] * np.sin(p) + ANKLE_TO_BALL[2] * np.cos(p))  # ∂ ball height / ∂ pitch
-    late = TOE_UP_SHARE * smoothstep((plan.progress - 0.3) / 0.2)
+    late = TOE_UP_SHARE * eases["toe_up"]
     return np.where(plan.planned, np.minimum(late * lift / np.maximum(per_degree, 0.1), MAX_TOE_UP), 0.0)
 
 
@@ -169,6 +202,7 @@ def clearance_lift(
     in_stance: np.ndarray,
     swing_progress: np.ndarray,
     fps: float,
+    eases: Mapping[str, np.ndarray] | None = None,
 ) -> np.ndarray:
     """How far (cm) to raise the swing ankle so the moving foot clears the floor and the contact threshold.
 
@@ -193,6 +227,8 @@ def clearance_lift(
         ``(2N,)`` 0…1 through swing.
     fps : float
         Frame rate.
+    eases : Mapping[str, np.ndarray], optional
+        :func:`swing_eases` of ``swing_progress`` when the caller has them.
 
     Returns
     -------
@@ -216,14 +252,14 @@ def clearance_lift(
     swinging = ~in_stance
     low_ball = np.where(swinging & (speed > 0.3), np.maximum(BALL_CLEARANCE - ball[:, 1], 0.0), 0.0)
     # The heel is landing in the second half of swing: its margin shrinks from 0.5 cm to 0.
-    landing = 1.0 - smoothstep((swing_progress - 0.5) / 0.4)
+    eases = swing_eases(swing_progress) if eases is None else eases
+    landing = 1.0 - eases["heel_margin"]
     low_sole = np.where(swinging, np.maximum(np.maximum(0.5 * landing - heel_y, 0.5 - toe_y), 0.0), 0.0)
     below = np.where(swinging, np.maximum(-np.minimum(heel_y, toe_y), 0.0), 0.0)  # never under the floor
     if not ((low_ball > 0.0).any() or (low_sole > 0.0).any() or (below > 0.0).any()):
         return np.zeros(ankle.shape[0])
     # The ball must stay clear while it moves, up to the last frames; the sole margins fade
     # over the last quarter of swing (the foot is landing).
-    deficit = np.maximum(low_ball * smoothstep((1.0 - swing_progress) / 0.06),
-                         low_sole * smoothstep((1.0 - swing_progress) / 0.25))
-    lift = _spread(deficit, fps) * smoothstep(swing_progress / 0.06)
+    deficit = np.maximum(low_ball * eases["ball_fade"], low_sole * eases["sole_fade"])
+    lift = _spread(deficit, fps) * eases["lift_in"]
     return np.where(in_stance, 0.0, np.maximum(lift, below))
