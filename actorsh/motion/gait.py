@@ -193,6 +193,11 @@ def make_timeline(values: Mapping[str, float], timing: GaitTiming, cycles: int, 
     return Timeline(phase, cycles, timing.stride_length * 100.0, grid, length_noise)
 
 
+_FIRST_LEG = skeleton.JOINT_INDEX["LeftUpLeg"]
+assert [joint.name for joint in skeleton.JOINTS[_FIRST_LEG : _FIRST_LEG + 8]] == [
+    f"{side}{joint}" for side in ("Left", "Right") for joint in legs.LEG_JOINTS]
+
+
 def generate(
     params: Mapping[str, float] | None = None,
     *,
@@ -265,13 +270,15 @@ def generate(
     leg_channels = {name: channels[1 : n_frames + 1] for name, channels in leg_ext.items()}
     root[:, 2] -= root[0, 2]  # start at the origin; angles are unaffected
 
-    # IK-derived channels can cross ±180° between frames; keep them continuous.
-    leg_block = np.stack(list(leg_channels.values()), axis=1)  # (F, 8, 3)
+    # Every joint's channels written into one array (joints without a sub-motion stay 0).
+    euler = np.zeros((n_frames, len(skeleton.JOINTS), 3))
+    for name, channels in {"Hips": hips_channels, **upper, **leg_channels}.items():
+        euler[:, skeleton.JOINT_INDEX[name]] = channels
+    # IK-derived channels can cross ±180° between frames; keep them continuous. The leg
+    # joints are consecutive in the skeleton, in the order the legs return them.
+    leg_block = euler[:, _FIRST_LEG : _FIRST_LEG + len(leg_channels)]  # (F, 8, 3), a view
     if (np.abs(leg_block[1:] - leg_block[:-1]) > 180.0).any():
-        leg_block = unwrap_degrees(leg_block, axis=0)
-    by_joint = {"Hips": hips_channels, **upper, **{name: leg_block[:, index] for index, name in enumerate(leg_channels)}}
-    no_channels = np.zeros((n_frames, 3))
-    euler = np.stack([by_joint.get(joint.name, no_channels) for joint in skeleton.JOINTS], axis=1)
+        leg_block[:] = unwrap_degrees(leg_block, axis=0)
 
     stance = targets.stance.reshape(2, n_frames).T
     cycle = np.floor(phase)

@@ -83,11 +83,17 @@ def knee_from_length(distance: np.ndarray) -> np.ndarray:
 
 _COS_1_DEG = float(np.cos(np.deg2rad(1.0)))
 """Cosine of the knee's least flexion (1°, the IK's lock)."""
+_LONGEST = float(np.sqrt(THIGH**2 + SHANK**2 + 2.0 * THIGH * SHANK * _COS_1_DEG))
+"""Hip–ankle distance (cm) at the knee's least flexion."""
 
 
 def hip_angle(knee_deg: np.ndarray) -> np.ndarray:
     """Angle (rad) at the hip between the thigh and the hip→ankle line, same shape."""
-    distance = leg_length(knee_deg)
+    return _hip_angle_at(leg_length(knee_deg))
+
+
+def _hip_angle_at(distance: np.ndarray) -> np.ndarray:
+    """:func:`hip_angle` from the hip–ankle distance the knee gives (its :func:`leg_length`), same shape."""
     return np.arccos(clamp((THIGH**2 + distance**2 - SHANK**2) / (2.0 * THIGH * distance), -1.0, 1.0))
 
 
@@ -142,7 +148,8 @@ def swing_ankles(
     distance = np.sqrt(row_dot(offset, offset))
     knee = knee_from_length(distance)
     incline = np.arctan2(-offset[:, 2], offset[:, 1])  # hip→ankle from straight down, forward +
-    thigh = incline + hip_angle(knee)
+    # The knee's leg length is the distance, held within the bones' reach as knee_from_length holds the knee.
+    thigh = incline + _hip_angle_at(clamp(distance, abs(THIGH - SHANK), _LONGEST))
     side = -offset[:, 0]
 
     b, a = _anchors(stance.reshape(2, n))  # both legs at once, then as rows of the stacked arrays
@@ -197,7 +204,7 @@ def swing_ankles(
     reach = leg_length(swing_knee)
     lateral = side[a] + (side[b] - side[a]) * smoothstep(sigma)
     sagittal = np.sqrt(np.maximum(reach**2 - lateral**2, 1.0))
-    angle = swing_thigh - hip_angle(swing_knee)
+    angle = swing_thigh - _hip_angle_at(reach)
     result_ankle[i] = hip[i] + np.stack([lateral, -sagittal * np.cos(angle), sagittal * np.sin(angle)], axis=1)
     progress[i] = sigma
     shank_pitch[i] = np.rad2deg(swing_thigh) - swing_knee
