@@ -84,6 +84,33 @@ def ankle_about_ball(ball: np.ndarray, forward: np.ndarray, heel_up: np.ndarray)
     return _in_plane(ball, forward, BALL_LEVER, FLAT_ANGLE - np.deg2rad(heel_up))
 
 
+def _lever(heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The ball→ankle lever's parts along the foot and up (cm) at heel-up pitches ``heel_up`` (°), same shape."""
+    angle = FLAT_ANGLE - np.deg2rad(heel_up)
+    return BALL_LEVER * np.cos(angle), BALL_LEVER * np.sin(angle)
+
+
+class _HipInFootPlane:
+    """A hip seen from a stance foot's pivot, for poses that only turn the foot about the pivot.
+
+    The ankle moves in the foot's (forward, up) plane (``forward`` is level), so the ankle→hip
+    line is hip − pivot less the ankle's lever in that plane: its parts along the foot and up,
+    and its sideways part (which the heel never changes), are all a pose needs — no 3-vectors
+    per pitch. ``hip``, ``pivot`` and ``forward`` have shape ``(N, 3)``.
+    """
+
+    def __init__(self, hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray) -> None:
+        offset = hip - pivot
+        self.along, self.up = row_dot(offset, forward), offset[:, 1]
+        self.squared = row_dot(offset, offset)  # |hip − pivot|²
+        self.side_squared = self.squared - self.along * self.along - self.up * self.up
+
+    def line(self, lever_along: np.ndarray, lever_up: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Ankle→hip line along the foot, up, and its length, for levers of shape ``(..., N)``."""
+        along, up = self.along - lever_along, self.up - lever_up
+        return along, up, np.sqrt(along * along + up * up + self.side_squared)
+
+
 def heel_for_reach(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee_deg: np.ndarray,
                    length: np.ndarray | float = BALL_LEVER, angle: np.ndarray | float = FLAT_ANGLE) -> np.ndarray:
     """Heel-up pitch (°) that puts the ankle ``leg_length(knee_deg)`` from the hip, shape ``(N,)``.
@@ -93,12 +120,16 @@ def heel_for_reach(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee
     form. Out-of-reach targets give the nearest pitch (the cosine is clipped). ``knee_deg`` may
     have leading axes (several knees per row: shape ``(..., N)``).
     """
-    offset = hip - pivot
-    along = row_dot(offset, forward)
-    up = offset[:, 1]
+    return _heel_for_reach(_HipInFootPlane(hip, pivot, forward), knee_deg, length, angle)
+
+
+def _heel_for_reach(plane: _HipInFootPlane, knee_deg: np.ndarray, length: np.ndarray | float = BALL_LEVER,
+                    angle: np.ndarray | float = FLAT_ANGLE) -> np.ndarray:
+    """:func:`heel_for_reach` of a hip already seen from the pivot (shared with the heel solve)."""
+    along, up = plane.along, plane.up
     rho = np.maximum(np.hypot(along, up), 1e-9)
     reach = leg_length(knee_deg)
-    cosine = (row_dot(offset, offset) + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
+    cosine = (plane.squared + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
     direction = np.arctan2(up, along) + np.arccos(clamp(cosine, -1.0, 1.0))
     return np.rad2deg(angle - direction)
 
@@ -123,32 +154,6 @@ def _dorsiflexion(along: np.ndarray, up: np.ndarray, distance: np.ndarray, heel_
     return np.rad2deg(lean) - heel_up
 
 
-def _lever(heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The ball→ankle lever's parts along the foot and up (cm) at heel-up pitches ``heel_up`` (°), same shape."""
-    angle = FLAT_ANGLE - np.deg2rad(heel_up)
-    return BALL_LEVER * np.cos(angle), BALL_LEVER * np.sin(angle)
-
-
-class _HipInFootPlane:
-    """A hip seen from a stance foot's pivot, for poses that only turn the foot about the pivot.
-
-    The ankle moves in the foot's (forward, up) plane (``forward`` is level), so the ankle→hip
-    line is hip − pivot less the ankle's lever in that plane: its parts along the foot and up,
-    and its sideways part (which the heel never changes), are all a pose needs — no 3-vectors
-    per pitch. ``hip``, ``pivot`` and ``forward`` have shape ``(N, 3)``.
-    """
-
-    def __init__(self, hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray) -> None:
-        offset = hip - pivot
-        self.along, self.up = row_dot(offset, forward), offset[:, 1]
-        self.side_squared = row_dot(offset, offset) - self.along * self.along - self.up * self.up
-
-    def line(self, lever_along: np.ndarray, lever_up: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Ankle→hip line along the foot, up, and its length, for levers of shape ``(..., N)``."""
-        along, up = self.along - lever_along, self.up - lever_up
-        return along, up, np.sqrt(along * along + up * up + self.side_squared)
-
-
 def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee_goal: np.ndarray,
                             ankle_goal: np.ndarray, start: np.ndarray) -> np.ndarray:
     """Heel-up pitch (°) about ``pivot`` that puts the knee and the ankle nearest their curves, ``(N,)``.
@@ -164,8 +169,12 @@ def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndar
 
     ``hip``, ``pivot`` and ``forward`` have shape ``(N, 3)``; the others ``(N,)``.
     """
-    plane = _HipInFootPlane(hip, pivot, forward)
+    return _heel_for_knee_and_ankle(_HipInFootPlane(hip, pivot, forward), knee_goal, ankle_goal, start)
 
+
+def _heel_for_knee_and_ankle(plane: _HipInFootPlane, knee_goal: np.ndarray, ankle_goal: np.ndarray,
+                             start: np.ndarray) -> np.ndarray:
+    """:func:`heel_for_knee_and_ankle` of a hip already seen from the pivot (shared with the reach)."""
     def pose_at(lever_along: np.ndarray, lever_up: np.ndarray, heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         # Knee and ankle with the pivot→ankle lever's parts (..., N): one pass for every leading axis.
         along, up, distance = plane.line(lever_along, lever_up)
@@ -287,13 +296,11 @@ def raise_heels(targets: LegTargets, hip: np.ndarray, fps: float) -> LegTargets:
             r = t[rocking]
             pivot[rocking] = _in_plane(targets.toe_tip[r], targets.forward[r], TOE_LEVER,
                                        TOE_ANGLE - np.deg2rad(roll[rocking]))
-        hip_t, forward_t, knee_t = hip[t], targets.forward[t], targets.knee_target[t]
+        plane, knee_t = _HipInFootPlane(hip[t], pivot, targets.forward[t]), targets.knee_target[t]
         # The heel for the knee's curve, and for the least knee the ankle may straighten it to
         # (never toward its lock), in one pass.
-        reach, floor = heel_for_reach(hip_t, pivot, forward_t,
-                                      np.stack([knee_t, np.minimum(knee_t, LEAST_STANCE_KNEE)]))
-        goal = heel_for_knee_and_ankle(hip_t, pivot, forward_t, knee_t, targets.ankle_goal[t],
-                                       clamp(reach, 0.0, MAX_HEEL_UP))
+        reach, floor = _heel_for_reach(plane, np.stack([knee_t, np.minimum(knee_t, LEAST_STANCE_KNEE)]))
+        goal = _heel_for_knee_and_ankle(plane, knee_t, targets.ankle_goal[t], clamp(reach, 0.0, MAX_HEEL_UP))
         goal = reach + _smooth_rows(goal - reach, t, targets.stance.shape[0], SMOOTH_S * fps)
         goal = np.maximum(goal, floor)
         blend = smoothstep((targets.leg_phase[t] - CARRY_UNTIL) / REACH_BLEND)
