@@ -84,6 +84,33 @@ def ankle_about_ball(ball: np.ndarray, forward: np.ndarray, heel_up: np.ndarray)
     return _in_plane(ball, forward, BALL_LEVER, FLAT_ANGLE - np.deg2rad(heel_up))
 
 
+def _lever(heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The ball→ankle lever's parts along the foot and up (cm) at heel-up pitches ``heel_up`` (°), same shape."""
+    angle = FLAT_ANGLE - np.deg2rad(heel_up)
+    return BALL_LEVER * np.cos(angle), BALL_LEVER * np.sin(angle)
+
+
+class _HipInFootPlane:
+    """A hip seen from a stance foot's pivot, for poses that only turn the foot about the pivot.
+
+    The ankle moves in the foot's (forward, up) plane (``forward`` is level), so the ankle→hip
+    line is hip − pivot less the ankle's lever in that plane: its parts along the foot and up,
+    and its sideways part (which the heel never changes), are all a pose needs — no 3-vectors
+    per pitch. ``hip``, ``pivot`` and ``forward`` have shape ``(N, 3)``.
+    """
+
+    def __init__(self, hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray) -> None:
+        offset = hip - pivot
+        self.along, self.up = row_dot(offset, forward), offset[:, 1]
+        self.squared = row_dot(offset, offset)  # |hip − pivot|²
+        self.side_squared = self.squared - self.along * self.along - self.up * self.up
+
+    def line(self, lever_along: np.ndarray, lever_up: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Ankle→hip line along the foot, up, and its length, for levers of shape ``(..., N)``."""
+        along, up = self.along - lever_along, self.up - lever_up
+        return along, up, np.sqrt(along * along + up * up + self.side_squared)
+
+
 def heel_for_reach(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee_deg: np.ndarray,
                    length: np.ndarray | float = BALL_LEVER, angle: np.ndarray | float = FLAT_ANGLE) -> np.ndarray:
     """Heel-up pitch (°) that puts the ankle ``leg_length(knee_deg)`` from the hip, shape ``(N,)``.
@@ -93,12 +120,16 @@ def heel_for_reach(hip: np.ndarray, pivot: np.ndarray, forward: np.ndarray, knee
     form. Out-of-reach targets give the nearest pitch (the cosine is clipped). ``knee_deg`` may
     have leading axes (several knees per row: shape ``(..., N)``).
     """
-    offset = hip - pivot
-    along = row_dot(offset, forward)
-    up = offset[:, 1]
+    return _heel_for_reach(_HipInFootPlane(hip, pivot, forward), knee_deg, length, angle)
+
+
+def _heel_for_reach(plane: _HipInFootPlane, knee_deg: np.ndarray, length: np.ndarray | float = BALL_LEVER,
+                    angle: np.ndarray | float = FLAT_ANGLE) -> np.ndarray:
+    """:func:`heel_for_reach` of a hip already seen from the pivot (shared with the heel solve)."""
+    along, up = plane.along, plane.up
     rho = np.maximum(np.hypot(along, up), 1e-9)
     reach = leg_length(knee_deg)
-    cosine = (row_dot(offset, offset) + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
+    cosine = (plane.squared + np.square(length) - reach**2) / (2.0 * np.asarray(length) * rho)
     direction = np.arctan2(up, along) + np.arccos(clamp(cosine, -1.0, 1.0))
     return np.rad2deg(angle - direction)
 
@@ -111,15 +142,15 @@ def stance_dorsiflexion(hip: np.ndarray, ankle: np.ndarray, forward: np.ndarray,
     pitch is the dorsiflexion. Sideways offsets of the hip change it by well under a degree.
     """
     line = hip - ankle
-    return _dorsiflexion(line, np.sqrt(row_dot(line, line)), forward, heel_up)
+    return _dorsiflexion(row_dot(line, forward), line[:, 1], np.sqrt(row_dot(line, line)), heel_up)
 
 
-def _dorsiflexion(line: np.ndarray, distance: np.ndarray, forward: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
-    """:func:`stance_dorsiflexion` from the ankle→hip ``line`` ``(..., N, 3)`` and its length ``(..., N)``."""
-    along = row_dot(line, forward)
+def _dorsiflexion(along: np.ndarray, up: np.ndarray, distance: np.ndarray, heel_up: np.ndarray) -> np.ndarray:
+    """:func:`stance_dorsiflexion` from the ankle→hip line's components along the foot and up and
+    its length (all of shape ``(..., N)``)."""
     thigh, shank = skeleton.THIGH_LENGTH, skeleton.SHANK_LENGTH
     cos_angle = clamp((shank**2 + distance**2 - thigh**2) / (2.0 * shank * distance), -1.0, 1.0)
-    lean = np.arctan2(along, line[..., 1]) + np.arccos(cos_angle)
+    lean = np.arctan2(along, up) + np.arccos(cos_angle)
     return np.rad2deg(lean) - heel_up
 
 
@@ -138,11 +169,19 @@ def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndar
 
     ``hip``, ``pivot`` and ``forward`` have shape ``(N, 3)``; the others ``(N,)``.
     """
+    return _heel_for_knee_and_ankle(_HipInFootPlane(hip, pivot, forward), knee_goal, ankle_goal, start)
+
+
+def _heel_for_knee_and_ankle(plane: _HipInFootPlane, knee_goal: np.ndarray, ankle_goal: np.ndarray,
+                             start: np.ndarray) -> np.ndarray:
+    """:func:`heel_for_knee_and_ankle` of a hip already seen from the pivot (shared with the reach)."""
+    def pose_at(lever_along: np.ndarray, lever_up: np.ndarray, heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        # Knee and ankle with the pivot→ankle lever's parts (..., N): one pass for every leading axis.
+        along, up, distance = plane.line(lever_along, lever_up)
+        return knee_from_length(distance), _dorsiflexion(along, up, distance, heel_up)
+
     def pose(heel_up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        # Knee and ankle at heel-up pitches of shape (..., N): one pass for every leading axis.
-        line = hip - ankle_about_ball(pivot, forward, heel_up)
-        distance = np.sqrt(row_dot(line, line))
-        return knee_from_length(distance), _dorsiflexion(line, distance, forward, heel_up)
+        return pose_at(*_lever(heel_up), heel_up)
 
     def cost(knee: np.ndarray, ankle: np.ndarray) -> np.ndarray:
         return ((knee - knee_goal) / KNEE_SD) ** 2 + ((ankle - ankle_goal) / ANKLE_SD) ** 2
@@ -150,9 +189,12 @@ def heel_for_knee_and_ankle(hip: np.ndarray, pivot: np.ndarray, forward: np.ndar
     # The cost can be flat and have two dips where the goals cannot both be met: start each
     # row from the best of a coarse grid of pitches (and ``start``), then refine.
     count = start.shape[0]
-    candidates = np.empty((1 + HEEL_GRID.size, count))
-    candidates[0], candidates[1:] = start, HEEL_GRID[:, None]
-    knees, ankles = pose(candidates)
+    candidates = np.empty((3, 1 + HEEL_GRID.size, count))  # pitch, lever along, lever up
+    start_angle = FLAT_ANGLE - np.deg2rad(start)
+    candidates[:, 0] = start, BALL_LEVER * np.cos(start_angle), BALL_LEVER * np.sin(start_angle)
+    candidates[:, 1:] = _GRID_LEVERS[:, :, None]  # the grid's levers are constants
+    knees, ankles = pose_at(candidates[1], candidates[2], candidates[0])
+    candidates = candidates[0]
     costs = cost(knees, ankles)
     best = np.argmin(costs, axis=0)
     columns = np.arange(count)
@@ -177,6 +219,9 @@ LEAST_STANCE_KNEE = 7.0
 stance minimum is 10 ± 4.6° at 37 %), well clear of the IK's 1° lock."""
 HEEL_GRID = np.linspace(0.0, 70.0, 8)
 """Heel-up pitches (°) the search starts from."""
+_GRID_LEVERS = np.stack([HEEL_GRID, BALL_LEVER * np.cos(FLAT_ANGLE - np.deg2rad(HEEL_GRID)),
+                         BALL_LEVER * np.sin(FLAT_ANGLE - np.deg2rad(HEEL_GRID))])
+"""Shape ``(3, 8)``: :data:`HEEL_GRID` and the pivot→ankle lever's parts along the foot and up at each."""
 
 
 HINGE_WIDTH = 3.0
@@ -193,16 +238,17 @@ def heel_for_dorsiflexion(hip: np.ndarray, ball: np.ndarray, forward: np.ndarray
     Two fixed-point steps on the rows near the limit: raising the heel also stands the shank
     up, so each step asks for the remaining excess. All arrays have ``N`` rows.
     """
-    excess = stance_dorsiflexion(hip, ankle_about_ball(ball, forward, heel_up), forward, heel_up) - DORSIFLEXION_COMFORT
-    near = np.flatnonzero(excess > -HINGE_WIDTH)
+    def excess(plane: _HipInFootPlane, pitch: np.ndarray) -> np.ndarray:
+        return _dorsiflexion(*plane.line(*_lever(pitch)), pitch) - DORSIFLEXION_COMFORT
+
+    first = excess(_HipInFootPlane(hip, ball, forward), heel_up)
+    near = np.flatnonzero(first > -HINGE_WIDTH)
     if near.size == 0:
         return heel_up
     raised = heel_up.copy()
-    for step in range(2):
-        if step:
-            lifted = ankle_about_ball(ball[near], forward[near], raised[near])
-            excess[near] = stance_dorsiflexion(hip[near], lifted, forward[near], raised[near]) - DORSIFLEXION_COMFORT
-        raised[near] += soft_hinge(excess[near])
+    near_raised = heel_up[near] + soft_hinge(first[near])
+    near_raised += soft_hinge(excess(_HipInFootPlane(hip[near], ball[near], forward[near]), near_raised))
+    raised[near] = near_raised
     return np.minimum(raised, MAX_HEEL_UP)
 
 
@@ -250,13 +296,11 @@ def raise_heels(targets: LegTargets, hip: np.ndarray, fps: float) -> LegTargets:
             r = t[rocking]
             pivot[rocking] = _in_plane(targets.toe_tip[r], targets.forward[r], TOE_LEVER,
                                        TOE_ANGLE - np.deg2rad(roll[rocking]))
-        hip_t, forward_t, knee_t = hip[t], targets.forward[t], targets.knee_target[t]
+        plane, knee_t = _HipInFootPlane(hip[t], pivot, targets.forward[t]), targets.knee_target[t]
         # The heel for the knee's curve, and for the least knee the ankle may straighten it to
         # (never toward its lock), in one pass.
-        reach, floor = heel_for_reach(hip_t, pivot, forward_t,
-                                      np.stack([knee_t, np.minimum(knee_t, LEAST_STANCE_KNEE)]))
-        goal = heel_for_knee_and_ankle(hip_t, pivot, forward_t, knee_t, targets.ankle_goal[t],
-                                       clamp(reach, 0.0, MAX_HEEL_UP))
+        reach, floor = _heel_for_reach(plane, np.stack([knee_t, np.minimum(knee_t, LEAST_STANCE_KNEE)]))
+        goal = _heel_for_knee_and_ankle(plane, knee_t, targets.ankle_goal[t], clamp(reach, 0.0, MAX_HEEL_UP))
         goal = reach + _smooth_rows(goal - reach, t, targets.stance.shape[0], SMOOTH_S * fps)
         goal = np.maximum(goal, floor)
         blend = smoothstep((targets.leg_phase[t] - CARRY_UNTIL) / REACH_BLEND)

@@ -83,11 +83,17 @@ def knee_from_length(distance: np.ndarray) -> np.ndarray:
 
 _COS_1_DEG = float(np.cos(np.deg2rad(1.0)))
 """Cosine of the knee's least flexion (1°, the IK's lock)."""
+_LONGEST = float(np.sqrt(THIGH**2 + SHANK**2 + 2.0 * THIGH * SHANK * _COS_1_DEG))
+"""Hip–ankle distance (cm) at the knee's least flexion."""
 
 
 def hip_angle(knee_deg: np.ndarray) -> np.ndarray:
     """Angle (rad) at the hip between the thigh and the hip→ankle line, same shape."""
-    distance = leg_length(knee_deg)
+    return _hip_angle_at(leg_length(knee_deg))
+
+
+def _hip_angle_at(distance: np.ndarray) -> np.ndarray:
+    """:func:`hip_angle` from the hip–ankle distance the knee gives (its :func:`leg_length`), same shape."""
     return np.arccos(clamp((THIGH**2 + distance**2 - SHANK**2) / (2.0 * THIGH * distance), -1.0, 1.0))
 
 
@@ -99,11 +105,12 @@ def _hermite(t: np.ndarray, p0: np.ndarray, m0: np.ndarray, p1: np.ndarray, m1: 
 
 
 def _anchors(stance: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For every row of one leg, the previous and next stance rows (−1 / N where none)."""
-    n = stance.shape[0]
+    """For every sample of each leg (``stance`` of shape ``(L, N)``), the previous and next
+    stance samples (−1 / N where none), shape ``(L, N)`` each."""
+    n = stance.shape[-1]
     index = np.arange(n)
-    before = np.maximum.accumulate(np.where(stance, index, -1))
-    after = np.minimum.accumulate(np.where(stance, index, n)[::-1])[::-1]
+    before = np.maximum.accumulate(np.where(stance, index, -1), axis=-1)
+    after = np.minimum.accumulate(np.where(stance, index, n)[..., ::-1], axis=-1)[..., ::-1]
     return before, after
 
 
@@ -141,17 +148,15 @@ def swing_ankles(
     distance = np.sqrt(row_dot(offset, offset))
     knee = knee_from_length(distance)
     incline = np.arctan2(-offset[:, 2], offset[:, 1])  # hip→ankle from straight down, forward +
-    thigh = incline + hip_angle(knee)
+    # The knee's leg length is the distance, held within the bones' reach as knee_from_length holds the knee.
+    thigh = incline + _hip_angle_at(clamp(distance, abs(THIGH - SHANK), _LONGEST))
     side = -offset[:, 0]
 
-    before = np.empty(rows, dtype=int)
-    after = np.empty(rows, dtype=int)
-    for leg in range(2):
-        part = slice(leg * n, (leg + 1) * n)
-        b, a = _anchors(stance[part])
-        valid_b, valid_a = b >= 1, a < n
-        before[part] = np.where(valid_b & valid_a, b + leg * n, -1)
-        after[part] = np.where(valid_b & valid_a, a + leg * n, -1)
+    b, a = _anchors(stance.reshape(2, n))  # both legs at once, then as rows of the stacked arrays
+    valid = (b >= 1) & (a < n)
+    leg_start = np.array([[0], [n]])
+    before = np.where(valid, b + leg_start, -1).reshape(-1)
+    after = np.where(valid, a + leg_start, -1).reshape(-1)
     planned = ~stance & (before >= 0)
     result_ankle = ankle.copy()
     progress = np.zeros(rows)
@@ -199,7 +204,7 @@ def swing_ankles(
     reach = leg_length(swing_knee)
     lateral = side[a] + (side[b] - side[a]) * smoothstep(sigma)
     sagittal = np.sqrt(np.maximum(reach**2 - lateral**2, 1.0))
-    angle = swing_thigh - hip_angle(swing_knee)
+    angle = swing_thigh - _hip_angle_at(reach)
     result_ankle[i] = hip[i] + np.stack([lateral, -sagittal * np.cos(angle), sagittal * np.sin(angle)], axis=1)
     progress[i] = sigma
     shank_pitch[i] = np.rad2deg(swing_thigh) - swing_knee
