@@ -194,8 +194,9 @@ def make_timeline(values: Mapping[str, float], timing: GaitTiming, cycles: int, 
 
 
 _FIRST_LEG = skeleton.JOINT_INDEX["LeftUpLeg"]
-assert [joint.name for joint in skeleton.JOINTS[_FIRST_LEG : _FIRST_LEG + 8]] == [
-    f"{side}{joint}" for side in ("Left", "Right") for joint in legs.LEG_JOINTS]
+"""The legs' eight joints follow each other in the skeleton from here, in the order
+:func:`actorsh.motion.legs.leg_channels` returns them (``tests/motion/test_gait.py`` checks it),
+so their channels are written as one block."""
 
 
 def generate(

@@ -187,3 +187,14 @@ def test_stride_variation_is_small_correlated_and_follows_regularity() -> None:
     centred = irregular - irregular.mean()
     lag1 = np.sum(centred[1:] * centred[:-1]) / np.sum(centred**2)
     assert lag1 > 0.2  # persistent (1/f-like), not white
+
+
+def test_the_leg_joints_lie_in_one_block_in_the_order_the_legs_write_them() -> None:
+    """``gait.generate`` writes the eight leg joints' channels as one block from ``_FIRST_LEG``."""
+    from actorsh.motion import legs
+
+    first = gait._FIRST_LEG
+    names = [joint.name for joint in skeleton.JOINTS[first : first + 8]]
+    assert names == [f"{side}{joint}" for side in ("Left", "Right") for joint in legs.LEG_JOINTS]
+    motion = gait.generate(cycles=1, fps=30.0, seed=0)
+    assert np.abs(motion.euler[:, first : first + 8]).max(axis=(0, 2)).min() > 0.0  # every leg joint moves
