@@ -78,7 +78,15 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
                     choices=others, unknown_word=None,
                     question=questions.negated("".join(t.surface for t in tokens[: max(acts.positions) + 1]),
                                                str(feeling.basic), others))
-    if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts):
+    if acts.intent == "feedback" and named and feeling.kind == "one" and _lacking(tokens, acts):
+        # 「寂しさが足りない」「違う、怒りが足りない」: the feeling named is what there is too little of —
+        # more of it; a verdict beside it (違う, 合ってる) keeps its level
+        fields["intensity"] = reading.degree.factor if reading.degree.factor > 1.0 else STILL_MORE
+        if acts.short:
+            return done("emotion", **fields)
+        return done("feedback", feedback=acts.feedback, **fields)
+    if acts.intent == "feedback" and not acts.weak and named and not feeling.excluded \
+            and _topic_rejected(tokens, acts):
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
                     intensity=reading.degree.factor)
@@ -155,6 +163,24 @@ STILL_MORE = 1.3
 """「まだ足りない」 with no degree word: more, like もっと."""
 
 
+_LACKING = frozenset({"足りる", "物足りる"})
+_LACKING_GAP = frozenset({"が", "は", "も", "まだ", "未だ", "全然", "ちょっと", "一寸", "少し", "全く", "ぜんぜん"})
+
+
+def _lacking(tokens: Any, acts: Acts) -> bool:
+    """A "not enough" verdict (足りない) has a content word as its subject: 「寂しさが足りない」 —
+    only が/は/も and small degree words between (a bare 「足りない」 judges the walk, no feeling named)."""
+    for p in acts.positions:
+        if (tokens[p].lemma or "") not in _LACKING or p - 1 in acts.positions:
+            continue
+        k = p - 1
+        while k >= 0 and ((tokens[k].lemma or tokens[k].surface) in _LACKING_GAP or tokens[k].surface in _LACKING_GAP):
+            k -= 1
+        if 0 <= k < p - 1 and tokens[k].pos not in ("助詞", "補助記号", "助動詞", "空白"):
+            return True  # the subject (寂しさ, 怒り) stands right before its particle
+    return False
+
+
 def _still_short(tokens: Any, acts: Acts) -> bool:
     """まだ (未だ) stands before the "not enough" verdict: still too little, so more."""
     first, last = min(acts.positions), max(acts.positions)
@@ -177,7 +203,7 @@ def _conceded_first(tokens: Any, acts: Acts) -> bool:
         lemma = token.lemma or token.surface
         if token.pos in ("補助記号", "感動詞", "空白") or lemma in _HEDGES \
                 or (token.pos == "助詞" and token.pos2 != "接続助詞") \
-                or (acts.intent == "undo" and (lemma in _TARGETS or lemma in _EARLIER)):
+                or (acts.intent == "undo" and (lemma in _TARGETS or lemma in _EARLIER or lemma in _POINTERS)):
             continue
         return False
     return False
@@ -255,7 +281,7 @@ def _degree_is_enough(tokens: Any, reading: Reading, acts: Acts) -> bool:
                                                   for t in between)
 
 
-_TARGETS = frozenset({"奴", "やつ", "バージョン", "歩き方", "パターン", "時", "版"})
+_TARGETS = frozenset({"奴", "やつ", "バージョン", "歩き方", "パターン", "時", "版", "方"})
 
 
 def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
@@ -277,11 +303,21 @@ def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
                 clause -= 1
             before = "".join(t.surface for t in tokens[clause:k])
             return feeling.phrase in before or feeling.phrase[:1] in before  # 怒って for 怒る
+        if token.pos == "代名詞" and (token.lemma or token.surface) in _POINTERS:
+            # 「さっきの怒ってたほうがマシだった、あれに戻して」: あれ points back to the walk the line
+            # described before it (unless that was conceded: 「寂しいけど、あれに戻して」)
+            before = tokens[:k]
+            if any(t.pos == "助詞" and t.pos2 == "接続助詞" and t.surface in _CONCESSIVE for t in before):
+                return False
+            said = "".join(t.surface for t in before)
+            return feeling.phrase in said or feeling.phrase[:1] in said
         if token.pos not in ("助詞", "補助記号", "助動詞") and k not in acts.positions:
             return False
     return False
 
 
+_POINTERS = frozenset({"彼れ", "あれ", "其れ", "それ", "あっち", "彼方", "そっち", "其方"})
+"""Pronouns an undo may go back to (あれに戻して): the walk the line described before them."""
 _NEAR_AFTER = frozenset({"だ", "です", "な", "なん", "で"})
 
 

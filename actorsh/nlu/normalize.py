@@ -160,7 +160,53 @@ def normalize(text: str) -> Normalized:
     kana = romaji_to_kana(folded)
     if kana is not None:
         return Normalized(original=text, text=folded, kana_text=fold_elongation(kana), romaji=True)
-    return Normalized(original=text, text=folded, kana_text=folded, romaji=False)
+    negated = english_negation(folded)
+    clauses = romaji_clauses(negated)
+    if clauses is not None:
+        return Normalized(original=text, text=folded, kana_text=fold_elongation(clauses), romaji=True)
+    return Normalized(original=text, text=folded, kana_text=negated, romaji=False)
+
+
+_EN_NEGATION_RE = re.compile(r"\b(?:not|no|never|don'?t(?:\s+be|\s+look)?)\s+([A-Za-z]{3,})\b", re.IGNORECASE)
+"""An English negator before a word (not happy, no angry, don't be sad): its Japanese form
+(happyじゃない), so the grammar's scope rules negate the word as they negate 嬉しくない.
+Degree words after the negator (not too happy, not so sad) are left alone: less, not not."""
+_EN_NOT_NEGATED = frozenset({"too", "so", "very", "that", "really", "much", "more", "less", "quite", "the", "this", "bad"})
+_CLAUSE_SPLIT_RE = re.compile(r"([,、，。.!?！？]\s*)")
+
+
+def english_negation(text: str) -> str:
+    """``text`` with each English "not X" / "no X" / "don't be X" written "Xじゃない".
+
+    Only applied to a line that did not read as romaji as a whole (in romaji, の is "no").
+
+    >>> english_negation("not happy, sad please")
+    'happyじゃない, sad please'
+    >>> english_negation("not too happy")
+    'not too happy'
+    """
+    def rewrite(match: re.Match[str]) -> str:
+        word = match.group(1)
+        return match.group(0) if word.lower() in _EN_NOT_NEGATED else word + "じゃない"
+    return _EN_NEGATION_RE.sub(rewrite, text)
+
+
+def romaji_clauses(text: str) -> str | None:
+    """``text`` with every clause (parted by commas, full stops, !?) that reads as romaji in
+    hiragana — a line that mixes English and romaji clauses (「not happy, kanashii de」) — or
+    ``None`` when no clause converts. A clause with any kana, kanji or English word is kept."""
+    parts = _CLAUSE_SPLIT_RE.split(text)
+    if len(parts) < 3:
+        return None
+    converted, changed = [], False
+    for part in parts:
+        kana = romaji_to_kana(part.strip()) if part.strip() else None
+        if kana is not None and len(kana.replace(" ", "")) >= 3:
+            converted.append(kana)
+            changed = True
+        else:
+            converted.append(part)
+    return "".join(converted) if changed else None
 
 
 def clean_ime(text: str) -> str:

@@ -216,6 +216,21 @@ def _scope_negator(tokens: tuple[Token, ...], i: int) -> bool:
     return False
 
 
+_LACKING = frozenset({"足りる", "物足りる"})
+"""Verbs whose negation is a verdict of "not enough" (足りない): the feeling before it is wanted, more."""
+_REJECT_LEMMAS = frozenset({"違う", "ちゃう"})
+_TOPIC_MARKS = frozenset({"は", "って", "と"})
+
+
+def _rejects_topic(tokens: tuple[Token, ...], i: int, skip: frozenset[int]) -> bool:
+    """``tokens[i]`` is the first word of a 違う verdict (a feedback phrase, in ``skip``) right after
+    a topic marker (は, って, と, とは): 「Xのは違う」「Xとちゃう」 reject X as a negation would — the
+    verdict is on X, so a feeling named after it is the one wanted (「ハッピーなのとは違う、悲しく」)."""
+    if i < 2 or i - 1 in skip or (tokens[i].lemma or tokens[i].surface) not in _REJECT_LEMMAS:
+        return False
+    return tokens[i - 1].surface in _TOPIC_MARKS and tokens[i - 1].pos == "助詞"
+
+
 def _compare_marker(tokens: tuple[Token, ...], i: int) -> int:
     """Tokens used by a comparison marker at ``i`` (より; っていうか, というか), else 0."""
     token = tokens[i]
@@ -260,6 +275,8 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
     while i < len(tokens):
         token = tokens[i]
         if i in skip or is_boundary(token):
+            if i in skip and _rejects_topic(tokens, i, skip):
+                _negate_last(result.units, clause, i)  # 「楽しそうなのは違う、悲しく」: the topic is what is wrong
             clause += 1
             i += 1
             clause_start = i
@@ -275,6 +292,9 @@ def analyse(tokens: tuple[Token, ...], skip: frozenset[int] = frozenset(), *,
             continue
         if is_negation(token) and _extent_negation(tokens, i):
             i += 1  # 「泣くほどでもない」「怒鳴るほどじゃない」: the feeling, not that far — not its negation
+            continue
+        if is_negation(token) and i - 1 in skip and (tokens[i - 1].lemma or "") in _LACKING:
+            i += 1  # 「寂しさが足りない」: the ない of the verdict 足りない, not a negation of 寂しさ
             continue
         if is_negation(token) and _request_negation(tokens, i):
             i += 1  # 「歩いてくださいませんか」「やってもらえない？」: a polite request, nothing negated

@@ -1,0 +1,45 @@
+"""Round 9 (issue 15): each mechanism fixed on the table dev9, checked on phrasings of our own,
+in no direction set (a table pinned to unidic-lite, like cases_unseen.py).
+
+Only the keys given are checked.
+"""
+
+from __future__ import annotations
+
+E, F, Q, U = "emotion", "feedback", "unknown", "undo"
+
+ROUND9: list[tuple[str, dict[str, object]]] = [
+    # --- 「Xのは違う」「Xとちゃう」: the topic rejected is ruled out; a feeling named after it is wanted ---
+    ("楽しそうなのは違う、悲しく", {"intent": F, "feedback": "medium", "basic": "sad", "excluded": ["joy"]}),
+    ("怒ってるのはちゃう、悲しいんや", {"intent": F, "basic": "sad", "excluded": ["angry"]}),
+    ("悲しいのとちゃう、怒りや", {"intent": F, "basic": "angry", "excluded": ["sad"]}),  # と + ちゃう (Kansai)
+    ("怖いのとは違う、嬉しい感じ", {"intent": F, "basic": "joy", "excluded": ["fear"]}),
+    ("楽しそうなのとは違う", {"intent": F, "basic": None, "excluded": ["joy"], "negated": True}),  # alone: as before
+    ("前のと違う", {"intent": F, "feedback": "medium", "basic": None, "excluded": []}),  # no feeling: a verdict
+    ("まるで違う、もっと悲しんで", {"intent": F, "feedback": "coarse", "basic": "sad"}),  # unchanged
+    # --- 「Xが足りない」: too little of the feeling named — more of it (not its negation) ---
+    ("悲しさが足りない", {"intent": E, "basic": "sad", "intensity": 1.3, "excluded": []}),
+    ("楽しさがまだ足りない", {"intent": E, "basic": "joy", "intensity": 1.3}),
+    ("怒りがちょっと足りない", {"intent": E, "basic": "angry", "intensity": 1.3}),
+    ("違う、怖さが足りない", {"intent": F, "feedback": "medium", "basic": "fear", "intensity": 1.3}),
+    ("方向は合ってる、でも悲しさが足りない", {"intent": F, "feedback": "refine", "basic": "sad", "intensity": 1.3}),
+    ("まだ足りない", {"intent": E, "basic": None, "intensity": 1.3}),  # nothing named: as before
+    ("何か物足りない", {"intent": F, "feedback": "fine"}),  # as before
+    # --- English negators: "not X" / "no X" / "don't be X" are Xじゃない; romaji clauses beside English ---
+    ("not sad", {"intent": E, "basic": None, "negated": True, "excluded": ["sad"]}),
+    ("no angry please", {"intent": E, "basic": None, "excluded": ["angry"]}),
+    ("don't be sad", {"intent": E, "basic": None, "excluded": ["sad"]}),
+    ("not happy, sad please", {"intent": E, "basic": "sad", "excluded": ["joy"]}),
+    ("not scared, ikatte", {"intent": E, "basic": "angry", "excluded": ["fear"]}),  # a romaji clause
+    ("not angry, tanoshii de", {"intent": E, "basic": "joy", "excluded": ["angry"]}),
+    ("not too happy", {"intent": E, "basic": "joy"}),  # a degree after the negator: no negation
+    ("ukiuki de", {"intent": E, "basic": "joy"}),  # a romaji line as before
+    # --- an undo to a walk described before a pronoun (あれ, それ) or as 〜ほう ---
+    ("怖がってたやつ、それに戻して", {"intent": U, "basic": "fear"}),
+    ("うきうきのがよかった。それに戻して", {"intent": U, "basic": "joy"}),
+    ("さっきの悲しいほうがよかった、あれに戻して", {"intent": U, "basic": "sad"}),
+    ("悲しい方に戻して", {"intent": U, "basic": "sad"}),
+    ("寂しいけど、あれに戻して", {"intent": U, "basic": None, "undo_steps": 1}),  # conceded: the undo alone
+    ("あれに戻して", {"intent": U, "undo_steps": 1}),
+    ("嬉しいほうがいい", {"intent": E, "basic": "joy"}),  # no undo: a preference
+]
