@@ -90,6 +90,10 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
                     intensity=reading.degree.factor)
+    if acts.feedback == "refine" and acts.weak and named and feeling.kind == "one" and not reading.gait.changes \
+            and _judged_feeling(tokens, acts, feeling):
+        # 「嬉しい方向は合ってる、もっと弾ける感じに」: the feeling named is the walk judged right — go on from it
+        return done("feedback", feedback="refine", **fields)
     if _right_and_directed(acts, reading, named, feeling, tokens) and not _degree_is_enough(tokens, reading, acts):
         # 「いい感じ、もう少し強く」「いいね！倍にして」: the direction is right — go on from this walk, by this much
         return done("feedback", feedback="refine", intensity=reading.degree.factor)
@@ -179,6 +183,29 @@ def _lacking(tokens: Any, acts: Acts) -> bool:
         if 0 <= k < p - 1 and tokens[k].pos not in ("助詞", "補助記号", "助動詞", "空白"):
             return True  # the subject (寂しさ, 怒り) stands right before its particle
     return False
+
+
+_JUDGED_NOUNS = frozenset({"感じ", "方向", "方向性", "雰囲気", "路線", "線", "方", "ところ", "所", "辺", "の", "は", "が",
+                           "って", "も", "な", "ん", "だ"})
+"""What may stand between a feeling and the right-direction judgement on it (嬉しい|方向|は|合ってる)."""
+
+
+def _judged_feeling(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
+    """The feeling named is the topic of the right-direction judgement: said right before it, with
+    only 方向/感じ/路線 and a topic particle between (「悲しい感じはいい」「嬉しい方向は合ってる」), in
+    the same clause — not a feeling asked for after it (「いいね、もっと悲しく」)."""
+    if not acts.judged or not feeling.phrase:
+        return False
+    k = min(acts.judged) - 1
+    while k >= 0 and ((tokens[k].lemma or "") in _JUDGED_NOUNS or tokens[k].surface in _JUDGED_NOUNS):
+        k -= 1
+    if k < 0 or is_boundary(tokens[k]):
+        return False
+    clause = k
+    while clause > 0 and not is_boundary(tokens[clause - 1]):
+        clause -= 1
+    said = "".join(t.surface for t in tokens[clause : k + 1])
+    return feeling.phrase in said or feeling.phrase[:1] in said  # 怒ってる for the lemma 怒る
 
 
 def _still_short(tokens: Any, acts: Acts) -> bool:

@@ -43,3 +43,11 @@ ROUND9: list[tuple[str, dict[str, object]]] = [
     ("あれに戻して", {"intent": U, "undo_steps": 1}),
     ("嬉しいほうがいい", {"intent": E, "basic": "joy"}),  # no undo: a preference
 ]
+ROUND9 += [
+    # --- a feeling that is the topic of a right-direction judgement names the walk judged right: refine ---
+    ("楽しい方向は合ってる、もっと明るく", {"intent": F, "feedback": "refine", "basic": "joy", "intensity": 1.3}),
+    ("悲しい感じはいい、もう少し", {"intent": F, "feedback": "refine", "basic": "sad", "intensity": 1.2}),
+    ("怒ってる感じは合ってる、もうちょい強く", {"intent": F, "feedback": "refine", "basic": "angry"}),
+    ("いいね、もっと悲しく", {"intent": E, "basic": "sad", "intensity": 1.3}),  # the feeling asked after: a degree
+    ("方向は合ってる、もう少し", {"intent": F, "feedback": "refine", "basic": None}),  # nothing named: as before
+]
