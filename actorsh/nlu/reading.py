@@ -261,12 +261,13 @@ def _postures(tokens: tuple[Token, ...], sigs: Sequence[Sig], clauses: Sequence[
     """Feeling words that ``gait.tsv`` reads whole and that name a posture (胸を張って, 猫背,
     肩をすくめて, うつむいて) describe the body: a gait request on the current feeling, not a
     feeling. A body idiom whose dictionary sense is a feeling (肩を落とす, うなだれる: no gait row)
-    and a mimetic manner word (とぼとぼ, どすどす) stay feelings.
+    and a mimetic manner word (とぼとぼ, どすどす) stay feelings; so does an entry whose key holds the negation
+    (地に足がつかない: restless, though 地に足がついた is a gait request).
 
     Returns the feeling hits left, the posture hits (their feeling is the fallback when no walk is
     shown), the sig positions used and the gait request with the postures' changes."""
     starts = ruleset(tables, "gait:phrase")
-    maybe = [h for h in strong_hits if _body_phrase(tokens, h) and any(
+    maybe = [h for h in strong_hits if _body_phrase(tokens, h) and not h.resolution.negation_included and any(
         starts.starting(s.keys) for s in sigs if s.index in _covered(list(h.units)))]
     if not maybe:  # most feeling words start no gait phrase: no second gait reading
         return strong_hits, [], used, gait

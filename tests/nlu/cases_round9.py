@@ -51,3 +51,17 @@ ROUND9 += [
     ("いいね、もっと悲しく", {"intent": E, "basic": "sad", "intensity": 1.3}),  # the feeling asked after: a degree
     ("方向は合ってる、もう少し", {"intent": F, "feedback": "refine", "basic": None}),  # nothing named: as before
 ]
+ROUND9 += [
+    # --- 地に足が着く (gait.tsv, an idiom with its source): grounded, less bounce; its negated idiom stays a feeling ---
+    ("地に足のついた歩き方で", {"intent": "adjust", "adjust": {"vertical_bounce": -1.0}}),
+    ("もっと地に足ついた感じで", {"intent": "adjust", "adjust": {"vertical_bounce": -1.3}}),
+    ("地に足が着かない", {"intent": Q, "choices": ["joy", "fear"]}),  # idioms.tsv: restless — asked
+    ("胸を張らないで", {"intent": "adjust", "adjust": {"trunk_lean": 1.0}}),  # a negated posture: as before
+    # --- dialect spellings (dialect.tsv text rows) ---
+    ("はよ歩いてや", {"intent": "adjust", "adjust": {"speed": 1.0}}),  # はよ = 早う
+    ("違ぇよ", {"intent": F, "feedback": "medium"}),
+    ("ちげぇな", {"intent": F, "feedback": "medium"}),
+    ("それでよか", {"intent": "accept"}),  # Kyushu よか = いい, at the end
+    ("かっこよか", {"intent": Q}),  # not after a particle: no rewrite
+    ("おはよう", {"intent": Q}),  # はよ inside a word: no rewrite
+]
