@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
 from actorsh.nlu.degree import degree_matches, judged
+from actorsh.nlu.normalize import plain_digits
 from actorsh.nlu.phrase_match import Sig, find_rules, ruleset
 from actorsh.nlu.tables import GaitRule, Tables
 from actorsh.nlu.tokenize import Token
@@ -154,6 +155,55 @@ def _made_into(tokens: Sequence[Token], j: int) -> bool:
     return False
 
 
+_NUMBER_UP = frozenset({"増し", "増", "アップ", "増える", "増やす", "上げる", "up"})
+_NUMBER_DOWN = frozenset({"減", "減らす", "減る", "ダウン", "下げる", "カット", "引き", "down"})
+_PLUS = frozenset({"+", "＋", "プラス"})
+_MINUS = frozenset({"-", "−", "－", "マイナス", "ー"})
+
+
+def _numeric_sizes(tokens: Sequence[Token], view: Sequence[Sig]) -> list[tuple[int, str, int, list[int], tuple[int, ...]]]:
+    """Numbers that say which way a part goes (a designer's 歩幅+20%, 速度0.8倍, 歩幅を2割増しで): size
+    markers ``(view position, "number", sign, view positions, token positions)`` for the part before
+    them (the token positions reach past a decimal point, which may end the clause: 0.8倍).
+
+    A sign before N% or a word of increase/decrease after it (増し, アップ, 減) decides; N% alone is
+    more above 100 and less from 50 to 100 (歩幅80%で); N倍 is more above 1 and less below; N割 needs
+    its word (2割増し). Anything else (20%, 3割 alone: "of" or "more"?) is no marker."""
+    at = {sig.index: k for k, sig in enumerate(view)}
+    found: list[tuple[int, str, int, list[int], tuple[int, ...]]] = []
+    for k, sig in enumerate(view):
+        first = sig.index
+        if not plain_digits(tokens[first].surface) or (first >= 2 and tokens[first - 1].surface in (".", "．")
+                                                        and plain_digits(tokens[first - 2].surface)):
+            continue
+        last, text = first, tokens[first].surface
+        if last + 2 < len(tokens) and tokens[last + 1].surface in (".", "．") and plain_digits(tokens[last + 2].surface):
+            text, last = text + "." + tokens[last + 2].surface, last + 2
+        if last + 1 >= len(tokens):
+            continue
+        value, unit = float(text), tokens[last + 1].surface
+        before = tokens[first - 1].surface if first >= 1 else ""
+        prefix = 1 if before in _PLUS else -1 if before in _MINUS else 0
+        end = last + 1
+        word = tokens[end + 1] if end + 1 < len(tokens) else None
+        lemma = (word.lemma or word.surface) if word is not None else ""
+        worded = 1 if lemma in _NUMBER_UP else -1 if lemma in _NUMBER_DOWN else 0
+        if worded:
+            end += 1
+        if unit in ("%", "％", "パーセント"):
+            sign = prefix or worded or (1 if value > 100 else -1 if 50 <= value < 100 else 0)
+        elif unit == "倍":
+            sign = 1 if value > 1 else -1 if value < 1 else 0
+        elif unit == "割":
+            sign = prefix or worded
+        else:
+            continue
+        span = [at[i] for i in range(first, end + 1) if i in at]
+        if sign:
+            found.append((k, "number", sign, span, tuple(range(first, end + 1))))
+    return found
+
+
 def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[int], tables: Tables,
               used: set[int] | None = None, *, actions: bool = True) -> GaitRequest:
     """The gait request of an input (module docstring); ``used`` sig positions are skipped.
@@ -168,6 +218,7 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
     found_actions: list[GaitRule] = []
     action_at: list[int] = []
     covered: set[int] = set()
+    number_tokens: set[int] = set()
     words: list[str] = []
     clause_of = [clauses[s.index] for s in sigs]
     for clause in dict.fromkeys(clause_of):
@@ -212,8 +263,10 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
             taken.update(span)
         sizes = find_rules(view, ruleset(tables, "gait:size"), taken | local_degree, negatable=True)
         keeps = find_rules(view, ruleset(tables, "gait:keep"), taken | local_degree, negatable=True)
+        numbers = {m[0]: m for m in _numeric_sizes(tokens, view) if not set(m[3]) & taken}
         markers = sorted([(span[0], "size", by_kind["size"][n].sign * _flip(view[span[-1]]), span) for n, span in sizes]
-                         + [(span[0], "keep", 0, span) for _, span in keeps])
+                         + [(span[0], "keep", 0, span) for _, span in keeps]
+                         + [(k, kind, sign, span) for k, kind, sign, span, _ in numbers.values()])
         for p, (number, span) in enumerate(parts):
             rule = by_kind["part"][number]
             limit = parts[p + 1][1][0] if p + 1 < len(parts) else len(view)
@@ -226,9 +279,11 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
             position, kind, sign, marker_span = after[0]
             if excess_at:  # 上下動が大きすぎ: less
                 sign, marker_span = -sign, [*marker_span, excess_at]
-            elif marker_span and judged(tokens, view[marker_span[-1]].index):
+            elif marker_span and kind == "size" and judged(tokens, view[marker_span[-1]].index):
                 sign = -sign  # 「上下動が大きい。」「歩幅が小さいな」: the walk shown judged — the other way
             taken.update(marker_span)
+            if kind == "number":
+                number_tokens.update(numbers[position][4])  # 0.8倍: the whole number, never a degree
             if kind == "keep":
                 kept.append(str(rule.param))
             else:
@@ -246,4 +301,4 @@ def find_gait(tokens: Sequence[Token], sigs: Sequence[Sig], clauses: Sequence[in
         covered.update(members[k] for k in taken | local_degree)
     changes = {k: v for k, v in changes.items() if v != 0.0}
     return GaitRequest(changes, tuple(found_actions), tuple(dict.fromkeys(kept)),
-                       frozenset(sigs[i].index for i in covered), tuple(words), tuple(action_at))
+                       frozenset(sigs[i].index for i in covered) | number_tokens, tuple(words), tuple(action_at))

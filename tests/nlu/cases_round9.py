@@ -65,3 +65,15 @@ ROUND9 += [
     ("かっこよか", {"intent": Q}),  # not after a particle: no rewrite
     ("おはよう", {"intent": Q}),  # はよ inside a word: no rewrite
 ]
+ROUND9 += [
+    # --- numbers that say which way a gait part goes (a designer's shorthand) ---
+    ("歩幅-10%", {"intent": "adjust", "adjust": {"walk_ratio": -1.0}}),
+    ("腕の振り+30%", {"intent": "adjust", "adjust": {"arm_swing": 1.0}}),
+    ("スピード1.5倍で", {"intent": "adjust", "adjust": {"speed": 1.0}, "intensity": 1.0}),  # 倍 is no degree here
+    ("テンポ0.7倍", {"intent": "adjust", "adjust": {"speed": -1.0}, "intensity": 1.0}),  # across the decimal point
+    ("歩幅80%で", {"intent": "adjust", "adjust": {"walk_ratio": -1.0}}),
+    ("速度を3割減", {"intent": "adjust", "adjust": {"speed": -1.0}}),
+    ("歩幅20%", {"intent": Q}),  # "20 % of" or "20 % more"? not a marker
+    ("気持ち130%で", {"intent": E, "basic": None, "intensity": 1.3}),  # no part: a share of the feeling, as before
+    ("2倍嬉しそうに", {"intent": E, "basic": "joy", "intensity": 1.4}),  # 倍 of a feeling: a degree, as before
+]
