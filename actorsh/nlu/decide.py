@@ -268,11 +268,19 @@ def _toned_down(tokens: Any) -> bool:
     for i, surface in enumerate(surfaces[:-1]):
         if surface == "ない" and surfaces[i + 1] == "で" and tokens[i].pos == "助動詞":
             return True  # 「そんなに浮かれないで」: don't be so … = less
-        if surface == "なく" and i + 2 < len(tokens) and surfaces[i + 1] == "て":
+        western = surface == "ん" and (tokens[i].lemma or "") in ("ず", "ぬ") and surfaces[i + 1] == "で"
+        if western and all(t.pos == "補助記号" or t.pos2 == "終助詞" for t in tokens[i + 2 :]):
+            return True  # 「そんなに怖がらんで」: western 〜ないで, don't be so … = less
+        if (surface == "なく" and surfaces[i + 1] == "て" or western) and i + 2 < len(tokens):
+            # 「そこまで落ち込まなくていい」; western 「そんなに怒らんでええ」 (ん = ない, ええ = いい)
             rest = [t for t in tokens[i + 2 : i + 4] if t.surface != "も"]
-            if rest and (rest[0].lemma or "") in ("良い", "言う"):
+            if rest and ((rest[0].lemma or "") in ("良い", "言う") or rest[0].surface in _GOOD_WESTERN):
                 return True
     return False
+
+
+_GOOD_WESTERN = frozenset({"ええ", "えぇ", "ええよ"})
+"""ええ (= いい) in Kansai/western speech; UniDic reads it as the interjection ええ."""
 
 
 def _looks_suffix(tokens: Any, i: int) -> bool:

@@ -77,3 +77,11 @@ ROUND9 += [
     ("気持ち130%で", {"intent": E, "basic": None, "intensity": 1.3}),  # no part: a share of the feeling, as before
     ("2倍嬉しそうに", {"intent": E, "basic": "joy", "intensity": 1.4}),  # 倍 of a feeling: a degree, as before
 ]
+ROUND9 += [
+    # --- western 〜んでええ / 〜んで after an extent word: the same feeling, less (like 〜なくていい) ---
+    ("そんなに怒らんでええ", {"intent": E, "basic": "angry", "intensity": 0.7}),
+    ("そこまで落ち込まんでいい", {"intent": E, "basic": "sad", "intensity": 0.7}),
+    ("そんなに怖がらんで", {"intent": E, "basic": "fear", "intensity": 0.7}),
+    ("そこまで落ち込まなくてええ", {"intent": E, "basic": "sad", "intensity": 0.7}),
+    ("怒らんでええ", {"intent": E, "basic": None, "excluded": ["angry"]}),  # no extent word: not angry
+]
