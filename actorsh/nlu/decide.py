@@ -78,10 +78,22 @@ def decide(done: Any, acts: Acts, reading: Reading, tokens: Any, typo: Any) -> A
                     choices=others, unknown_word=None,
                     question=questions.negated("".join(t.surface for t in tokens[: max(acts.positions) + 1]),
                                                str(feeling.basic), others))
-    if acts.intent == "feedback" and not acts.weak and named and _topic_rejected(tokens, acts):
+    if acts.intent == "feedback" and named and feeling.kind == "one" and _lacking(tokens, acts):
+        # 「寂しさが足りない」「違う、怒りが足りない」: the feeling named is what there is too little of —
+        # more of it; a verdict beside it (違う, 合ってる) keeps its level
+        fields["intensity"] = reading.degree.factor if reading.degree.factor > 1.0 else STILL_MORE
+        if acts.short:
+            return done("emotion", **fields)
+        return done("feedback", feedback=acts.feedback, **fields)
+    if acts.intent == "feedback" and not acts.weak and named and not feeling.excluded \
+            and _topic_rejected(tokens, acts):
         # 「楽しそうなのは違う」: the feeling named is what is wrong, not the one wanted
         return done("feedback", feedback=acts.feedback, negated=True, excluded=(str(feeling.basic),),
                     intensity=reading.degree.factor)
+    if acts.feedback == "refine" and acts.weak and named and feeling.kind == "one" and not reading.gait.changes \
+            and _judged_feeling(tokens, acts, feeling):
+        # 「嬉しい方向は合ってる、もっと弾ける感じに」: the feeling named is the walk judged right — go on from it
+        return done("feedback", feedback="refine", **fields)
     if _right_and_directed(acts, reading, named, feeling, tokens) and not _degree_is_enough(tokens, reading, acts):
         # 「いい感じ、もう少し強く」「いいね！倍にして」: the direction is right — go on from this walk, by this much
         return done("feedback", feedback="refine", intensity=reading.degree.factor)
@@ -155,6 +167,47 @@ STILL_MORE = 1.3
 """「まだ足りない」 with no degree word: more, like もっと."""
 
 
+_LACKING = frozenset({"足りる", "物足りる"})
+_LACKING_GAP = frozenset({"が", "は", "も", "まだ", "未だ", "全然", "ちょっと", "一寸", "少し", "全く", "ぜんぜん"})
+
+
+def _lacking(tokens: Any, acts: Acts) -> bool:
+    """A "not enough" verdict (足りない) has a content word as its subject: 「寂しさが足りない」 —
+    only が/は/も and small degree words between (a bare 「足りない」 judges the walk, no feeling named)."""
+    for p in acts.positions:
+        if (tokens[p].lemma or "") not in _LACKING or p - 1 in acts.positions:
+            continue
+        k = p - 1
+        while k >= 0 and ((tokens[k].lemma or tokens[k].surface) in _LACKING_GAP or tokens[k].surface in _LACKING_GAP):
+            k -= 1
+        if 0 <= k < p - 1 and tokens[k].pos not in ("助詞", "補助記号", "助動詞", "空白"):
+            return True  # the subject (寂しさ, 怒り) stands right before its particle
+    return False
+
+
+_JUDGED_NOUNS = frozenset({"感じ", "方向", "方向性", "雰囲気", "路線", "線", "方", "ところ", "所", "辺", "の", "は", "が",
+                           "って", "も", "な", "ん", "だ"})
+"""What may stand between a feeling and the right-direction judgement on it (嬉しい|方向|は|合ってる)."""
+
+
+def _judged_feeling(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
+    """The feeling named is the topic of the right-direction judgement: said right before it, with
+    only 方向/感じ/路線 and a topic particle between (「悲しい感じはいい」「嬉しい方向は合ってる」), in
+    the same clause — not a feeling asked for after it (「いいね、もっと悲しく」)."""
+    if not acts.judged or not feeling.phrase:
+        return False
+    k = min(acts.judged) - 1
+    while k >= 0 and ((tokens[k].lemma or "") in _JUDGED_NOUNS or tokens[k].surface in _JUDGED_NOUNS):
+        k -= 1
+    if k < 0 or is_boundary(tokens[k]):
+        return False
+    clause = k
+    while clause > 0 and not is_boundary(tokens[clause - 1]):
+        clause -= 1
+    said = "".join(t.surface for t in tokens[clause : k + 1])
+    return feeling.phrase in said or feeling.phrase[:1] in said  # 怒ってる for the lemma 怒る
+
+
 def _still_short(tokens: Any, acts: Acts) -> bool:
     """まだ (未だ) stands before the "not enough" verdict: still too little, so more."""
     first, last = min(acts.positions), max(acts.positions)
@@ -177,7 +230,7 @@ def _conceded_first(tokens: Any, acts: Acts) -> bool:
         lemma = token.lemma or token.surface
         if token.pos in ("補助記号", "感動詞", "空白") or lemma in _HEDGES \
                 or (token.pos == "助詞" and token.pos2 != "接続助詞") \
-                or (acts.intent == "undo" and (lemma in _TARGETS or lemma in _EARLIER)):
+                or (acts.intent == "undo" and (lemma in _TARGETS or lemma in _EARLIER or lemma in _POINTERS)):
             continue
         return False
     return False
@@ -215,11 +268,19 @@ def _toned_down(tokens: Any) -> bool:
     for i, surface in enumerate(surfaces[:-1]):
         if surface == "ない" and surfaces[i + 1] == "で" and tokens[i].pos == "助動詞":
             return True  # 「そんなに浮かれないで」: don't be so … = less
-        if surface == "なく" and i + 2 < len(tokens) and surfaces[i + 1] == "て":
+        western = surface == "ん" and (tokens[i].lemma or "") in ("ず", "ぬ") and surfaces[i + 1] == "で"
+        if western and all(t.pos == "補助記号" or t.pos2 == "終助詞" for t in tokens[i + 2 :]):
+            return True  # 「そんなに怖がらんで」: western 〜ないで, don't be so … = less
+        if (surface == "なく" and surfaces[i + 1] == "て" or western) and i + 2 < len(tokens):
+            # 「そこまで落ち込まなくていい」; western 「そんなに怒らんでええ」 (ん = ない, ええ = いい)
             rest = [t for t in tokens[i + 2 : i + 4] if t.surface != "も"]
-            if rest and (rest[0].lemma or "") in ("良い", "言う"):
+            if rest and ((rest[0].lemma or "") in ("良い", "言う") or rest[0].surface in _GOOD_WESTERN):
                 return True
     return False
+
+
+_GOOD_WESTERN = frozenset({"ええ", "えぇ", "ええよ"})
+"""ええ (= いい) in Kansai/western speech; UniDic reads it as the interjection ええ."""
 
 
 def _looks_suffix(tokens: Any, i: int) -> bool:
@@ -255,7 +316,7 @@ def _degree_is_enough(tokens: Any, reading: Reading, acts: Acts) -> bool:
                                                   for t in between)
 
 
-_TARGETS = frozenset({"奴", "やつ", "バージョン", "歩き方", "パターン", "時", "版"})
+_TARGETS = frozenset({"奴", "やつ", "バージョン", "歩き方", "パターン", "時", "版", "方"})
 
 
 def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
@@ -277,11 +338,21 @@ def _describes_target(tokens: Any, acts: Acts, feeling: Feeling) -> bool:
                 clause -= 1
             before = "".join(t.surface for t in tokens[clause:k])
             return feeling.phrase in before or feeling.phrase[:1] in before  # 怒って for 怒る
+        if token.pos == "代名詞" and (token.lemma or token.surface) in _POINTERS:
+            # 「さっきの怒ってたほうがマシだった、あれに戻して」: あれ points back to the walk the line
+            # described before it (unless that was conceded: 「寂しいけど、あれに戻して」)
+            before = tokens[:k]
+            if any(t.pos == "助詞" and t.pos2 == "接続助詞" and t.surface in _CONCESSIVE for t in before):
+                return False
+            said = "".join(t.surface for t in before)
+            return feeling.phrase in said or feeling.phrase[:1] in said
         if token.pos not in ("助詞", "補助記号", "助動詞") and k not in acts.positions:
             return False
     return False
 
 
+_POINTERS = frozenset({"彼れ", "あれ", "其れ", "それ", "あっち", "彼方", "そっち", "其方"})
+"""Pronouns an undo may go back to (あれに戻して): the walk the line described before them."""
 _NEAR_AFTER = frozenset({"だ", "です", "な", "なん", "で"})
 
 
