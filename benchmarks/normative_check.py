@@ -12,12 +12,12 @@ file with Zeni's events instead.
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
 
-from actorsh.motion import fourier, gait, skeleton
+from actorsh.motion import fourier, gait, gait_measures, skeleton
+from actorsh.motion.gait_report import read_band
 
 CGM_CSV = Path(__file__).resolve().parents[2] / "shared" / "reference" / "gait_mean_curves_CGM23_spont.csv"
 PELVIS_TILT_DEG = 11.4  # normative hip angles are against a pelvis tilted this much (gait-facts §1.2)
@@ -53,24 +53,12 @@ def main() -> None:
 
 def print_cgm_band(motion: gait.Motion) -> None:
     """Per cent of the cycle (every 2 %, both legs' mean cycles) within CGM2.3's mean ± 1 SD."""
-    with CGM_CSV.open(encoding="utf-8") as handle:
-        rows = list(csv.DictReader(handle))
-    column = {name: np.array([float(row[name]) for row in rows]) for name in rows[0]}
-    angles = motion.dof_angles()
-    index = {name: i for i, name in enumerate(skeleton.DOF_NAMES)}
-    curves = (("knee flexion", "Leg.X", column["knee_flex_mean"], column["knee_flex_sd"]),
-              ("ankle dorsiflexion", "Foot.X", column["ankle_dorsi_mean"], column["ankle_dorsi_sd"]))
+    band = read_band(CGM_CSV)
     print()
     print("| curve (own phase, both legs) | in CGM2.3 mean ± 1 SD | RMS difference (°) | outside the band at (% of cycle) |")
     print("|---|---|---|---|")
-    for name, dof, mean, sd in curves:
-        cycles = []
-        for side, offset in (("Left", 0.0), ("Right", 0.5)):
-            bins = np.round(((motion.phase - offset) % 1.0) * 50).astype(int) % 50
-            signal = angles[:, index[f"{side}{dof}"]]
-            cycle = np.array([signal[bins == k].mean() for k in range(50)])
-            cycles.append(np.append(cycle, cycle[0]))
-        ours = np.mean(cycles, axis=0)
+    for name, dof, panel in (("knee flexion", "Leg.X", "knee"), ("ankle dorsiflexion", "Foot.X", "ankle")):
+        ours, mean, sd = gait_measures.own_phase_cycle(motion, dof), band.mean[panel], band.sd[panel]
         outside = np.flatnonzero(np.abs(ours - mean) > sd)
         print(f"| {name} | {100 * (1 - outside.size / ours.size):.0f} % | {np.sqrt(np.mean((ours - mean) ** 2)):.1f} | "
               f"{', '.join(str(2 * k) for k in outside) or '—'} |")

@@ -222,3 +222,25 @@ def cue_measures(walk: WalkPositions) -> dict[str, float]:
         "bounce": _nanmean([_per_cycle_ptp(root[:, 1], events[s]) for s in SIDES]),
         "impact": _nanmean(impacts),
     }
+
+
+def own_phase_cycle(motion: "object", dof: str, samples: int = 51) -> np.ndarray:
+    """Both legs' mean cycle of one anatomical leg angle, read in the walk's own gait phase.
+
+    ``dof`` is a DOF name without its side (``"Leg.X"`` knee flexion, ``"Foot.X"`` ankle
+    dorsiflexion); each frame of a :class:`~actorsh.motion.gait.Motion` goes to its leg's phase
+    bin (0 = that leg's initial contact, the right leg half a cycle later) — as normative curves
+    are normalised, not by kinematic events. Returns shape ``(samples,)`` over 0…100 % (the last
+    sample is the first again).
+    """
+    from actorsh.motion import skeleton  # noqa: PLC0415  (the motion layer, only for its DOF names)
+
+    angles = motion.dof_angles()  # type: ignore[attr-defined]
+    bins_per_cycle = samples - 1
+    cycles = []
+    for side, offset in zip(SIDES, (0.0, 0.5)):
+        bins = np.round(((motion.phase - offset) % 1.0) * bins_per_cycle).astype(int) % bins_per_cycle  # type: ignore[attr-defined]
+        signal = angles[:, skeleton.DOF_NAMES.index(f"{side}{dof}")]
+        cycle = np.array([signal[bins == k].mean() for k in range(bins_per_cycle)])
+        cycles.append(np.append(cycle, cycle[0]))
+    return np.mean(cycles, axis=0)

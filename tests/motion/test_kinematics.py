@@ -32,3 +32,15 @@ def test_the_near_rest_triple_is_the_same_rotation() -> None:
     np.testing.assert_allclose(kinematics.euler_to_matrix(near), matrices, atol=1e-9)
     small = (np.abs(angles[:, 0]) + np.abs(angles[:, 2])) < 90.0  # little twist: the usual triple
     np.testing.assert_allclose(near[small], angles[small], atol=1e-7)
+
+
+def test_the_written_out_conversions_agree_with_the_matrix_ones() -> None:
+    """The generator's fast paths (speed round 2) give the reference functions' values."""
+    rng = np.random.default_rng(11)
+    angles = np.column_stack([rng.uniform(-170, 170, 300), rng.uniform(-89, 89, 300), rng.uniform(-170, 170, 300)])
+    np.testing.assert_allclose(kinematics.euler_zxy_to_matrix(angles), kinematics.euler_to_matrix(angles), atol=1e-12)
+    parent = kinematics.euler_to_matrix(angles)
+    child = kinematics.euler_to_matrix(np.roll(angles, 1, axis=0)) @ kinematics.axis_rotation("X", np.deg2rad(120.0))
+    local = np.swapaxes(parent, -1, -2) @ child
+    np.testing.assert_allclose(kinematics.relative_euler_zxy_near_rest(parent, child),
+                               kinematics.matrix_to_euler_zxy_near_rest(local), atol=1e-7)

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from actorsh.motion import gait, gait_measures, params, skeleton
+from actorsh.motion import gait, gait_measures, params
+from actorsh.motion.gait_report import read_band
 from actorsh.motion import gait_analysis as ga
 from actorsh.motion.leg_ankle import CGM_ANKLE, CGM_STANCE, ankle_goal
 
@@ -89,26 +89,12 @@ def test_many_slow_random_walks_do_not_paw_back_before_contact() -> None:
 NORMS = Path(__file__).resolve().parents[3] / "shared" / "reference" / "gait_mean_curves_CGM23_spont.csv"
 
 
-def _own_phase_in_band(motion: gait.Motion, dof: str, mean: np.ndarray, sd: np.ndarray) -> float:
-    """Per cent of the 51 points of both legs' mean cycle, read in the walk's own phase, within mean ± sd."""
-    angles = motion.dof_angles()
-    index = skeleton.DOF_NAMES.index
-    cycles = []
-    for side, offset in (("Left", 0.0), ("Right", 0.5)):
-        bins = np.round(((motion.phase - offset) % 1.0) * 50).astype(int) % 50
-        signal = angles[:, index(f"{side}{dof}")]
-        cycle = np.array([signal[bins == k].mean() for k in range(50)])
-        cycles.append(np.append(cycle, cycle[0]))
-    return 100.0 * float(np.mean(np.abs(np.mean(cycles, axis=0) - mean) <= sd))
-
-
 @pytest.mark.skipif(not NORMS.is_file(), reason="needs the shared CGM2.3 table (../shared/reference)")
 def test_default_knee_and_ankle_lie_in_the_cgm_band_in_the_walks_own_phase() -> None:
     """The legs round of 12-25: ankle 49–51 → 82–84 %, knee 69 → 76–80 % over seeds 0–4 (the
     ankle's misses are mid-swing, the clearance the skating measure asks for)."""
-    with NORMS.open(encoding="utf-8") as handle:
-        rows = list(csv.DictReader(handle))
-    column = {name: np.array([float(row[name]) for row in rows]) for name in rows[0]}
+    band = read_band(NORMS)
     motion = gait.generate(cycles=8, fps=60.0, seed=0)
-    assert _own_phase_in_band(motion, "Foot.X", column["ankle_dorsi_mean"], column["ankle_dorsi_sd"]) >= 80.0
-    assert _own_phase_in_band(motion, "Leg.X", column["knee_flex_mean"], column["knee_flex_sd"]) >= 75.0
+    for dof, panel, least in (("Foot.X", "ankle", 80.0), ("Leg.X", "knee", 75.0)):
+        ours = gait_measures.own_phase_cycle(motion, dof)
+        assert 100.0 * np.mean(np.abs(ours - band.mean[panel]) <= band.sd[panel]) >= least, panel
